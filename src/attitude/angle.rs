@@ -1,0 +1,59 @@
+//! Angle bookkeeping shared by the charts: wrapping and the tolerance that says "at a pole".
+
+use std::f64::consts::PI;
+
+/// Wraps an angle to (−π, π] (FORMULAS.md §4: ψ, φ, σ, δ after each step and on output).
+///
+/// The common case (already in range, or one turn out after a step) costs two comparisons.
+#[inline]
+pub fn wrap_pi(angle: f64) -> f64 {
+    wrap_half_turn(angle, PI)
+}
+
+/// Wraps to (−half_turn, half_turn]: π for radians, 180 for degrees.
+#[inline]
+pub fn wrap_half_turn(angle: f64, half_turn: f64) -> f64 {
+    let turn = 2.0 * half_turn;
+    if angle > -half_turn && angle <= half_turn {
+        angle
+    } else if angle > half_turn && angle <= 3.0 * half_turn {
+        angle - turn
+    } else if angle <= -half_turn && angle > -3.0 * half_turn {
+        angle + turn
+    } else {
+        let wrapped = angle.rem_euclid(turn);
+        if wrapped > half_turn { wrapped - turn } else { wrapped }
+    }
+}
+
+/// How close (in radians of nose direction, or the equivalent |cos θ|) an attitude must be to a
+/// pole to *be* the pole up to float64 rounding.
+///
+/// `θ = π/2` itself rounds to a float 6.1e-17 rad short of the vertical, and entries of a rotation
+/// matrix carry ~1e-16 of rounding, so anything within a few ulps of the pole cannot be told from
+/// it. At that distance a chart that is singular there would return coordinates of order 1e15
+/// that mean nothing; we report [`ChartSingular`](super::ChartSingular) instead. An attitude
+/// 1e-8 rad from the vertical (f ≈ 1e8) is still represented.
+pub const POLE_TOLERANCE: f64 = 8.0 * f64::EPSILON;
+
+/// Difference of two angles reduced to (−π, π]: the way to compare angles "modulo 2π".
+#[inline]
+pub fn angle_difference(a: f64, b: f64) -> f64 {
+    wrap_pi(a - b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wraps_into_half_open_interval() {
+        assert_eq!(wrap_pi(PI), PI);
+        assert_eq!(wrap_pi(-PI), PI);
+        assert!((wrap_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!((wrap_pi(-3.0 * PI / 2.0) - PI / 2.0).abs() < 1e-15);
+        assert!((wrap_pi(21.0 * PI + 0.25) - (-PI + 0.25)).abs() < 1e-13);
+        assert!((wrap_pi(-40.0 * PI - 0.5) + 0.5).abs() < 1e-13);
+        assert_eq!(wrap_pi(0.3), 0.3);
+    }
+}

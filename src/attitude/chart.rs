@@ -1,0 +1,237 @@
+//! One attitude type over the four representations that can be integrated, and the
+//! conversions among them.
+//!
+//! Conversions take the most exact path there is: Euler → nadir/zenith by Eqs. (8) and (14)
+//! directly, nadir ↔ zenith by inversion in the unit circle, quaternion ↔ nadir/zenith by the
+//! complex half-angle formulas, and everything else through the rotation matrix R with the robust
+//! inverse maps of FORMULAS.md §3.
+
+use std::fmt;
+use std::str::FromStr;
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::euler::Euler;
+use super::nadir::Nadir;
+use super::ode::OdeState;
+use super::quaternion::Quaternion;
+use super::zenith::Zenith;
+
+/// The name of a chart (or of the quaternion), as shown to users and written in files.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Chart {
+    Euler,
+    Nadir,
+    Zenith,
+    Quaternion,
+}
+
+impl Chart {
+    pub const ALL: [Chart; 4] = [Chart::Euler, Chart::Nadir, Chart::Zenith, Chart::Quaternion];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            Chart::Euler => "euler",
+            Chart::Nadir => "nadir",
+            Chart::Zenith => "zenith",
+            Chart::Quaternion => "quaternion",
+        }
+    }
+
+    /// The attitude this chart cannot represent, in words.
+    pub const fn pole(self) -> &'static str {
+        match self {
+            Chart::Euler => "the verticals θ = ±90°",
+            Chart::Nadir => "nose-up (θ = +90°)",
+            Chart::Zenith => "nose-down (θ = −90°)",
+            Chart::Quaternion => "no attitude",
+        }
+    }
+}
+
+impl fmt::Display for Chart {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Chart {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Chart::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| format!("unknown chart '{s}' (valid: euler, nadir, zenith, quaternion)"))
+    }
+}
+
+/// A chart was asked for the one attitude it cannot represent: its own pole.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("the {chart} chart is singular at {}: it has no coordinates for this attitude", .chart.pole())]
+pub struct ChartSingular {
+    pub chart: Chart,
+}
+
+/// What every integrable representation provides to the integrators and to the dynamics.
+pub trait ChartCoordinates: OdeState {
+    const CHART: Chart;
+
+    /// The kinematic right-hand side: the rate of each coordinate for body rates
+    /// `omega_body = (p, q, r)` in rad/s.
+    fn rate(&self, omega_body: &Vector3<f64>) -> Self;
+
+    /// R, mapping body components to Earth (NED) components.
+    fn earth_from_body(&self) -> Matrix3<f64>;
+
+    /// The Earth's down axis in body components, (a31, a32, a33): gravity in body axes is
+    /// `g · down_in_body()` (FORMULAS.md §2). Each chart computes it from its own a3j formulas.
+    fn down_in_body(&self) -> Vector3<f64>;
+
+    /// Canonical pitch angle θ ∈ [−π/2, π/2] of the state.
+    fn theta(&self) -> f64;
+
+    /// The state with its angles wrapped to (−π, π] (quaternion: renormalised). Called after
+    /// each step, never inside one.
+    fn wrapped(&self) -> Self;
+}
+
+/// An attitude held in one of the four representations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Attitude {
+    Euler(Euler),
+    Nadir(Nadir),
+    Zenith(Zenith),
+    Quaternion(Quaternion),
+}
+
+impl Attitude {
+    pub fn chart(&self) -> Chart {
+        match self {
+            Attitude::Euler(_) => Chart::Euler,
+            Attitude::Nadir(_) => Chart::Nadir,
+            Attitude::Zenith(_) => Chart::Zenith,
+            Attitude::Quaternion(_) => Chart::Quaternion,
+        }
+    }
+
+    pub fn earth_from_body(&self) -> Matrix3<f64> {
+        match self {
+            Attitude::Euler(e) => e.earth_from_body(),
+            Attitude::Nadir(n) => n.earth_from_body(),
+            Attitude::Zenith(z) => z.earth_from_body(),
+            Attitude::Quaternion(q) => q.earth_from_body(),
+        }
+    }
+
+    pub fn down_in_body(&self) -> Vector3<f64> {
+        match self {
+            Attitude::Euler(e) => e.down_in_body(),
+            Attitude::Nadir(n) => n.down_in_body(),
+            Attitude::Zenith(z) => z.down_in_body(),
+            Attitude::Quaternion(q) => q.down_in_body(),
+        }
+    }
+
+    /// Canonical θ in radians.
+    pub fn theta(&self) -> f64 {
+        match self {
+            Attitude::Euler(e) => e.theta(),
+            Attitude::Nadir(n) => n.theta(),
+            Attitude::Zenith(z) => z.theta(),
+            Attitude::Quaternion(q) => q.theta(),
+        }
+    }
+
+    /// Canonical Euler angles (FORMULAS.md §3), always defined.
+    pub fn to_euler(&self) -> Euler {
+        match self {
+            Attitude::Euler(e) => e.canonical(),
+            Attitude::Nadir(n) => n.to_euler(),
+            Attitude::Zenith(z) => z.to_euler(),
+            Attitude::Quaternion(q) => Euler::from_matrix(&q.earth_from_body()),
+        }
+    }
+
+    pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
+        match self {
+            Attitude::Euler(e) => e.to_nadir(),
+            Attitude::Nadir(n) => Ok(*n),
+            Attitude::Zenith(z) => z.to_nadir(),
+            Attitude::Quaternion(q) => q.to_nadir(),
+        }
+    }
+
+    pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
+        match self {
+            Attitude::Euler(e) => e.to_zenith(),
+            Attitude::Nadir(n) => n.to_zenith(),
+            Attitude::Zenith(z) => Ok(*z),
+            Attitude::Quaternion(q) => q.to_zenith(),
+        }
+    }
+
+    /// Unit quaternion with the canonical sign.
+    pub fn to_quaternion(&self) -> Quaternion {
+        let q = match self {
+            Attitude::Euler(e) => Quaternion::from_euler(e),
+            Attitude::Nadir(n) => Quaternion::from_nadir(n),
+            Attitude::Zenith(z) => Quaternion::from_zenith(z),
+            Attitude::Quaternion(q) => *q,
+        };
+        q.normalized().canonical_sign()
+    }
+
+    /// The same attitude in another chart.
+    pub fn in_chart(&self, chart: Chart) -> Result<Attitude, ChartSingular> {
+        Ok(match chart {
+            Chart::Euler => Attitude::Euler(self.to_euler()),
+            Chart::Nadir => Attitude::Nadir(self.to_nadir()?),
+            Chart::Zenith => Attitude::Zenith(self.to_zenith()?),
+            Chart::Quaternion => Attitude::Quaternion(self.to_quaternion()),
+        })
+    }
+
+    /// The chart's coordinates as a list: [ψ, θ, φ], [λ_n, μ_n, σ], [λ_z, μ_z, δ] or [w, x, y, z].
+    pub fn coordinates(&self) -> Vec<f64> {
+        match self {
+            Attitude::Euler(e) => vec![e.psi, e.theta, e.phi],
+            Attitude::Nadir(n) => vec![n.lambda, n.mu, n.sigma],
+            Attitude::Zenith(z) => vec![z.lambda, z.mu, z.delta],
+            Attitude::Quaternion(q) => vec![q.w, q.x, q.y, q.z],
+        }
+    }
+
+    /// Every representation of this attitude at once, each by its most exact path.
+    pub fn representations(&self) -> Representations {
+        Representations {
+            euler: self.to_euler(),
+            nadir: self.to_nadir().ok(),
+            zenith: self.to_zenith().ok(),
+            quaternion: self.to_quaternion(),
+            matrix: self.earth_from_body(),
+        }
+    }
+}
+
+/// One attitude in every representation (`None` where a chart is singular).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Representations {
+    pub euler: Euler,
+    pub nadir: Option<Nadir>,
+    pub zenith: Option<Zenith>,
+    pub quaternion: Quaternion,
+    pub matrix: Matrix3<f64>,
+}
+
+impl Representations {
+    /// From a rotation matrix, with the robust inverse maps of FORMULAS.md §3.
+    pub fn from_matrix(matrix: &Matrix3<f64>) -> Self {
+        Self {
+            euler: Euler::from_matrix(matrix),
+            nadir: Nadir::from_matrix(matrix).ok(),
+            zenith: Zenith::from_matrix(matrix).ok(),
+            quaternion: Quaternion::from_matrix(matrix).canonical_sign(),
+            matrix: *matrix,
+        }
+    }
+}

@@ -1,0 +1,175 @@
+//! Nadir coordinates (λ_n, μ_n, σ): the chart of nose-down flight.
+//!
+//! The nose point A on the unit-diameter sphere S is projected stereographically from the zenith
+//! Z onto the plane p_n tangent at the nadir N, giving A_n = (λ_n, μ_n) in (north, east) axes;
+//! the projected wing vector u_n points at σ + 90° from north, σ = ψ + φ (Eqs. (8)–(9)). The chart
+//! covers every attitude except nose-up, where A_n runs off to infinity.
+
+use std::f64::consts::FRAC_PI_2;
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::angle::{POLE_TOLERANCE, wrap_pi};
+use super::chart::{Chart, ChartCoordinates, ChartSingular};
+use super::euler::{Euler, nadir_sigma_from_matrix};
+use super::ode::OdeState;
+use super::zenith::Zenith;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nadir {
+    /// North component of A_n on p_n.
+    pub lambda: f64,
+    /// East component of A_n on p_n.
+    pub mu: f64,
+    /// σ = ψ + φ, radians: rotation of u_n from its reference direction (east).
+    pub sigma: f64,
+}
+
+impl Nadir {
+    pub const fn new(lambda: f64, mu: f64, sigma: f64) -> Self {
+        Self { lambda, mu, sigma }
+    }
+
+    /// f_n² = λ_n² + μ_n² = tan²(θ/2 + π/4): grows without bound as the nose comes up.
+    #[inline]
+    pub fn f_squared(&self) -> f64 {
+        self.lambda * self.lambda + self.mu * self.mu
+    }
+
+    /// D_n = 1 + λ_n² + μ_n² = 2 / (1 − sin θ).
+    #[inline]
+    pub fn d(&self) -> f64 {
+        1.0 + self.f_squared()
+    }
+
+    /// The a_ij of Eq. (1) computed from the nadir coordinates (the nine formulas after Eq. (10)).
+    pub fn earth_from_body(&self) -> Matrix3<f64> {
+        let (l, m) = (self.lambda, self.mu);
+        let d = self.d();
+        let (s, c) = self.sigma.sin_cos();
+        let ll = 2.0 * l * l / d;
+        let mm = 2.0 * m * m / d;
+        let lm = 2.0 * l * m / d;
+        Matrix3::new(
+            2.0 * l / d,
+            (-1.0 + ll) * s - lm * c,
+            (-1.0 + ll) * c + lm * s,
+            2.0 * m / d,
+            (1.0 - mm) * c + lm * s,
+            (-1.0 + mm) * s + lm * c,
+            (1.0 - self.f_squared()) / d,
+            2.0 * (l * s - m * c) / d,
+            2.0 * (l * c + m * s) / d,
+        )
+    }
+
+    /// Inverse of the a_ij (FORMULAS.md §3): λ_n = a11/(1 + a31), μ_n = a21/(1 + a31),
+    /// σ = atan2(−(a12 + a23), a22 − a13). For a31 < 0, 1 + a31 is computed as
+    /// (a11² + a21²)/(1 − a31), which has no cancellation. Fails only at nose-up.
+    pub fn from_matrix(m: &Matrix3<f64>) -> Result<Self, ChartSingular> {
+        let (a11, a21, a31) = (m[(0, 0)], m[(1, 0)], m[(2, 0)]);
+        let horizontal_sq = a11 * a11 + a21 * a21;
+        if a31 < 0.0 && horizontal_sq <= POLE_TOLERANCE * POLE_TOLERANCE {
+            return Err(ChartSingular { chart: Chart::Nadir });
+        }
+        let one_plus_a31 = if a31 < 0.0 {
+            horizontal_sq / (1.0 - a31)
+        } else {
+            1.0 + a31
+        };
+        Ok(Self::new(
+            a11 / one_plus_a31,
+            a21 / one_plus_a31,
+            nadir_sigma_from_matrix(m),
+        ))
+    }
+
+    /// ψ = atan2(μ, λ), θ = 2 atan √(λ² + μ²) − π/2, φ = σ − ψ (FORMULAS.md §3); at the nadir
+    /// itself (λ = μ = 0) θ = −π/2, ψ = σ, φ = 0. Total: every attitude has Euler angles, even
+    /// where their rates (Eqs. (3)–(5)) do not exist.
+    pub fn to_euler(&self) -> Euler {
+        let f = self.f_squared().sqrt();
+        if f == 0.0 {
+            return Euler::new(wrap_pi(self.sigma), -FRAC_PI_2, 0.0);
+        }
+        let psi = self.mu.atan2(self.lambda);
+        Euler::new(psi, 2.0 * f.atan() - FRAC_PI_2, wrap_pi(self.sigma - psi))
+    }
+
+    /// Inversion in the unit circle (FORMULAS.md §3): (λ_z, μ_z) = (λ_n, μ_n)/(λ_n² + μ_n²),
+    /// δ = 2 atan2(μ_n, λ_n) − σ. Fails only at nose-down (A_n at the origin).
+    pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
+        let f_sq = self.f_squared();
+        // Near nose-down f_n ≈ (distance from the pole)/2.
+        if f_sq <= 0.25 * POLE_TOLERANCE * POLE_TOLERANCE {
+            return Err(ChartSingular {
+                chart: Chart::Zenith,
+            });
+        }
+        Ok(Zenith::new(
+            self.lambda / f_sq,
+            self.mu / f_sq,
+            wrap_pi(2.0 * self.mu.atan2(self.lambda) - self.sigma),
+        ))
+    }
+}
+
+impl OdeState for Nadir {
+    #[inline]
+    fn add_scaled(&self, rate: &Self, h: f64) -> Self {
+        Self::new(
+            self.lambda + h * rate.lambda,
+            self.mu + h * rate.mu,
+            self.sigma + h * rate.sigma,
+        )
+    }
+}
+
+impl ChartCoordinates for Nadir {
+    const CHART: Chart = Chart::Nadir;
+
+    /// Eqs. (12)–(13): λ̇_n = D_n (q cos σ − r sin σ)/2, μ̇_n = D_n (q sin σ + r cos σ)/2,
+    /// σ̇ = p + q(λ_n sin σ − μ_n cos σ) + r(λ_n cos σ + μ_n sin σ). Regular everywhere the chart
+    /// is defined, including the nadir itself.
+    #[inline]
+    fn rate(&self, omega_body: &Vector3<f64>) -> Self {
+        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
+        let (s, c) = self.sigma.sin_cos();
+        let half_d = 0.5 * self.d();
+        let eta = self.lambda * s - self.mu * c;
+        let zeta = self.lambda * c + self.mu * s;
+        Self::new(
+            half_d * (q * c - r * s),
+            half_d * (q * s + r * c),
+            p + q * eta + r * zeta,
+        )
+    }
+
+    fn earth_from_body(&self) -> Matrix3<f64> {
+        Nadir::earth_from_body(self)
+    }
+
+    /// (a31, a32, a33) from the nadir formulas: no sec θ or tan θ anywhere.
+    #[inline]
+    fn down_in_body(&self) -> Vector3<f64> {
+        let (s, c) = self.sigma.sin_cos();
+        let (l, m) = (self.lambda, self.mu);
+        let f_sq = l * l + m * m;
+        let d = 1.0 + f_sq;
+        Vector3::new(
+            (1.0 - f_sq) / d,
+            2.0 * (l * s - m * c) / d,
+            2.0 * (l * c + m * s) / d,
+        )
+    }
+
+    /// θ = 2 atan f_n − π/2 (FORMULAS.md §4).
+    fn theta(&self) -> f64 {
+        2.0 * self.f_squared().sqrt().atan() - FRAC_PI_2
+    }
+
+    #[inline]
+    fn wrapped(&self) -> Self {
+        Self::new(self.lambda, self.mu, wrap_pi(self.sigma))
+    }
+}

@@ -1,0 +1,254 @@
+//! Unit quaternions (Euler parameters): the singularity-free reference the charts are measured
+//! against.
+//!
+//! Hamilton convention, scalar first (w, x, y, z), `q = qz(ψ) ⊗ qy(θ) ⊗ qx(φ)`, and
+//! `q̇ = ½ q ⊗ (0, p, q, r)` (FORMULAS.md §2). `q` and `−q` are the same attitude.
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::angle::{POLE_TOLERANCE, wrap_pi};
+use super::chart::{Chart, ChartCoordinates, ChartSingular};
+use super::euler::Euler;
+use super::nadir::Nadir;
+use super::ode::OdeState;
+use super::zenith::Zenith;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quaternion {
+    pub w: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+impl Quaternion {
+    pub const IDENTITY: Self = Self::new(1.0, 0.0, 0.0, 0.0);
+
+    pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
+        Self { w, x, y, z }
+    }
+
+    pub fn norm(&self) -> f64 {
+        (self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z).sqrt()
+    }
+
+    /// The unit quaternion of the same direction (RK4 does not keep the norm; we renormalise
+    /// after every step).
+    #[inline]
+    pub fn normalized(&self) -> Self {
+        let inv = 1.0 / self.norm();
+        Self::new(self.w * inv, self.x * inv, self.y * inv, self.z * inv)
+    }
+
+    /// The representative with a positive first non-zero component, for output and comparison.
+    pub fn canonical_sign(&self) -> Self {
+        let first = [self.w, self.x, self.y, self.z]
+            .into_iter()
+            .find(|c| *c != 0.0)
+            .unwrap_or(1.0);
+        if first < 0.0 {
+            Self::new(-self.w, -self.x, -self.y, -self.z)
+        } else {
+            *self
+        }
+    }
+
+    /// `qz(ψ) ⊗ qy(θ) ⊗ qx(φ)` with half-angle products.
+    pub fn from_euler(e: &Euler) -> Self {
+        let (sp, cp) = (0.5 * e.psi).sin_cos();
+        let (st, ct) = (0.5 * e.theta).sin_cos();
+        let (sf, cf) = (0.5 * e.phi).sin_cos();
+        Self::new(
+            cp * ct * cf + sp * st * sf,
+            cp * ct * sf - sp * st * cf,
+            cp * st * cf + sp * ct * sf,
+            sp * ct * cf - cp * st * sf,
+        )
+    }
+
+    /// `earth_from_body` of a unit quaternion.
+    pub fn earth_from_body(&self) -> Matrix3<f64> {
+        let Self { w, x, y, z } = *self;
+        Matrix3::new(
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        )
+    }
+
+    /// Shepperd's method: divide by the largest of 4w², 4x², 4y², 4z², so no division is by a
+    /// small number.
+    pub fn from_matrix(m: &Matrix3<f64>) -> Self {
+        let (a11, a22, a33) = (m[(0, 0)], m[(1, 1)], m[(2, 2)]);
+        let trace = a11 + a22 + a33;
+        let q = if trace >= a11 && trace >= a22 && trace >= a33 {
+            let s = 2.0 * (1.0 + trace).sqrt();
+            Self::new(
+                0.25 * s,
+                (m[(2, 1)] - m[(1, 2)]) / s,
+                (m[(0, 2)] - m[(2, 0)]) / s,
+                (m[(1, 0)] - m[(0, 1)]) / s,
+            )
+        } else if a11 >= a22 && a11 >= a33 {
+            let s = 2.0 * (1.0 + a11 - a22 - a33).sqrt();
+            Self::new(
+                (m[(2, 1)] - m[(1, 2)]) / s,
+                0.25 * s,
+                (m[(0, 1)] + m[(1, 0)]) / s,
+                (m[(0, 2)] + m[(2, 0)]) / s,
+            )
+        } else if a22 >= a33 {
+            let s = 2.0 * (1.0 + a22 - a11 - a33).sqrt();
+            Self::new(
+                (m[(0, 2)] - m[(2, 0)]) / s,
+                (m[(0, 1)] + m[(1, 0)]) / s,
+                0.25 * s,
+                (m[(1, 2)] + m[(2, 1)]) / s,
+            )
+        } else {
+            let s = 2.0 * (1.0 + a33 - a11 - a22).sqrt();
+            Self::new(
+                (m[(1, 0)] - m[(0, 1)]) / s,
+                (m[(0, 2)] + m[(2, 0)]) / s,
+                (m[(1, 2)] + m[(2, 1)]) / s,
+                0.25 * s,
+            )
+        };
+        q.normalized()
+    }
+
+    /// The complex numbers A = (w − y) + i(z + x) and B = (w + y) + i(z − x) of FORMULAS.md §3:
+    /// |A|² = 1 − sin θ, |B|² = 1 + sin θ, arg A = σ/2, arg B = δ/2.
+    #[inline]
+    fn stereographic_pair(&self) -> ((f64, f64), (f64, f64)) {
+        (
+            (self.w - self.y, self.z + self.x),
+            (self.w + self.y, self.z - self.x),
+        )
+    }
+
+    fn from_stereographic_pair(a: (f64, f64), b: (f64, f64)) -> Self {
+        Self::new(
+            0.5 * (a.0 + b.0),
+            0.5 * (a.1 - b.1),
+            0.5 * (b.0 - a.0),
+            0.5 * (a.1 + b.1),
+        )
+    }
+
+    /// σ = 2 arg A, λ_n + iμ_n = B / conj(A) (FORMULAS.md §3). Fails only at nose-up (A = 0).
+    pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
+        let (a, b) = self.stereographic_pair();
+        let a_sq = a.0 * a.0 + a.1 * a.1;
+        // |A|² = 1 − sin θ ≈ (distance from the pole)²/2.
+        if a_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
+            return Err(ChartSingular { chart: Chart::Nadir });
+        }
+        // B / conj(A) = B·A / |A|².
+        Ok(Nadir::new(
+            (b.0 * a.0 - b.1 * a.1) / a_sq,
+            (b.0 * a.1 + b.1 * a.0) / a_sq,
+            wrap_pi(2.0 * a.1.atan2(a.0)),
+        ))
+    }
+
+    /// δ = 2 arg B, λ_z + iμ_z = A / conj(B). Fails only at nose-down (B = 0).
+    pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
+        let (a, b) = self.stereographic_pair();
+        let b_sq = b.0 * b.0 + b.1 * b.1;
+        if b_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
+            return Err(ChartSingular {
+                chart: Chart::Zenith,
+            });
+        }
+        Ok(Zenith::new(
+            (a.0 * b.0 - a.1 * b.1) / b_sq,
+            (a.0 * b.1 + a.1 * b.0) / b_sq,
+            wrap_pi(2.0 * b.1.atan2(b.0)),
+        ))
+    }
+
+    /// The inverse of [`Quaternion::to_nadir`]: A = √(2/D_n)·e^{iσ/2}, B = (λ_n + iμ_n)·conj(A).
+    /// Exact and trigonometric only in σ/2; valid at the nadir itself.
+    pub fn from_nadir(n: &Nadir) -> Self {
+        let scale = (2.0 / n.d()).sqrt();
+        let (s, c) = (0.5 * n.sigma).sin_cos();
+        let a = (scale * c, scale * s);
+        let b = (n.lambda * a.0 + n.mu * a.1, n.mu * a.0 - n.lambda * a.1);
+        Self::from_stereographic_pair(a, b)
+    }
+
+    /// The inverse of [`Quaternion::to_zenith`]: B = √(2/D_z)·e^{iδ/2}, A = (λ_z + iμ_z)·conj(B).
+    pub fn from_zenith(z: &Zenith) -> Self {
+        let scale = (2.0 / z.d()).sqrt();
+        let (s, c) = (0.5 * z.delta).sin_cos();
+        let b = (scale * c, scale * s);
+        let a = (z.lambda * b.0 + z.mu * b.1, z.mu * b.0 - z.lambda * b.1);
+        Self::from_stereographic_pair(a, b)
+    }
+}
+
+impl OdeState for Quaternion {
+    #[inline]
+    fn add_scaled(&self, rate: &Self, h: f64) -> Self {
+        Self::new(
+            self.w + h * rate.w,
+            self.x + h * rate.x,
+            self.y + h * rate.y,
+            self.z + h * rate.z,
+        )
+    }
+}
+
+impl ChartCoordinates for Quaternion {
+    const CHART: Chart = Chart::Quaternion;
+
+    /// `q̇ = ½ q ⊗ (0, p, q, r)`: polynomial, no trigonometry and no singularity.
+    #[inline]
+    fn rate(&self, omega_body: &Vector3<f64>) -> Self {
+        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
+        let Self { w, x, y, z } = *self;
+        Self::new(
+            0.5 * (-x * p - y * q - z * r),
+            0.5 * (w * p + y * r - z * q),
+            0.5 * (w * q + z * p - x * r),
+            0.5 * (w * r + x * q - y * p),
+        )
+    }
+
+    fn earth_from_body(&self) -> Matrix3<f64> {
+        Quaternion::earth_from_body(self)
+    }
+
+    /// Third row of the rotation matrix.
+    #[inline]
+    fn down_in_body(&self) -> Vector3<f64> {
+        let Self { w, x, y, z } = *self;
+        Vector3::new(
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        )
+    }
+
+    /// θ = atan2(−a31, √(a11² + a21²)), which stays accurate next to the vertical where asin
+    /// would not.
+    fn theta(&self) -> f64 {
+        let Self { w, x, y, z } = *self;
+        let a11 = 1.0 - 2.0 * (y * y + z * z);
+        let a21 = 2.0 * (x * y + w * z);
+        (-2.0 * (x * z - w * y)).atan2(a11.hypot(a21))
+    }
+
+    /// Renormalised: the quaternion's only "wrapping".
+    #[inline]
+    fn wrapped(&self) -> Self {
+        self.normalized()
+    }
+}

@@ -1,0 +1,291 @@
+//! Switching among the charts so that no singularity is ever met (the paper's last section,
+//! FORMULAS.md §4).
+//!
+//! Three regimes (the paper's preferred form): Euler angles for −Θ ≤ θ ≤ Θ, zenith coordinates
+//! above Θ, nadir coordinates below −Θ. Each step is one whole RK4 step in the current chart; after
+//! it, one comparison decides whether the regime changed, and only then is the state converted
+//! exactly (chart → R → new chart) and the switch logged. The two-regime variant keeps the state
+//! in zenith or nadir coordinates only, switching at ±Θ.
+
+use std::f64::consts::FRAC_PI_4;
+use std::fmt;
+use std::str::FromStr;
+
+use nalgebra::Vector3;
+
+use super::chart::{Attitude, Chart, ChartCoordinates};
+use super::euler::Euler;
+use super::nadir::Nadir;
+use super::ode::rk4_step;
+use super::zenith::Zenith;
+
+/// How the attitude is integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Scheme {
+    /// Euler / zenith / nadir with switching at ±Θ (the paper's preferred scheme).
+    ThreeRegime,
+    /// Zenith / nadir only, switching at ±Θ (the paper's alternative).
+    TwoRegime,
+    /// Plain Euler angles throughout: fails near the vertical, kept to show why.
+    EulerOnly,
+    /// Renormalised quaternion: the reference.
+    Quaternion,
+}
+
+impl Scheme {
+    pub const ALL: [Scheme; 4] = [
+        Scheme::ThreeRegime,
+        Scheme::TwoRegime,
+        Scheme::EulerOnly,
+        Scheme::Quaternion,
+    ];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            Scheme::ThreeRegime => "three-regime",
+            Scheme::TwoRegime => "two-regime",
+            Scheme::EulerOnly => "euler",
+            Scheme::Quaternion => "quaternion",
+        }
+    }
+}
+
+impl fmt::Display for Scheme {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Scheme {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Scheme::ALL.into_iter().find(|c| c.name() == s).ok_or_else(|| {
+            format!("unknown scheme '{s}' (valid: three-regime, two-regime, euler, quaternion)")
+        })
+    }
+}
+
+/// Θ and the hysteresis, validated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwitchingConfig {
+    threshold: f64,
+    hysteresis: f64,
+}
+
+/// A switching parameter outside its allowed range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    #[error(
+        "threshold Θ = {0}° is out of range (allowed {min}°–{max}°; above ~80° the Euler chart's errors grow 10×–10⁵×)",
+        min = SwitchingConfig::THRESHOLD_MIN_DEG,
+        max = SwitchingConfig::THRESHOLD_MAX_DEG
+    )]
+    Threshold(f64),
+    #[error(
+        "hysteresis {0}° is out of range (allowed 0°–{max}°; 0.5° already removes chattering)",
+        max = SwitchingConfig::HYSTERESIS_MAX_DEG
+    )]
+    Hysteresis(f64),
+}
+
+impl SwitchingConfig {
+    pub const THRESHOLD_DEFAULT_DEG: f64 = 60.0;
+    pub const THRESHOLD_MIN_DEG: f64 = 30.0;
+    pub const THRESHOLD_MAX_DEG: f64 = 75.0;
+    pub const HYSTERESIS_MAX_DEG: f64 = 10.0;
+
+    /// Θ and h in degrees (the units users give them in).
+    pub fn from_degrees(threshold_deg: f64, hysteresis_deg: f64) -> Result<Self, ConfigError> {
+        if !(Self::THRESHOLD_MIN_DEG..=Self::THRESHOLD_MAX_DEG).contains(&threshold_deg) {
+            return Err(ConfigError::Threshold(threshold_deg));
+        }
+        if !(0.0..=Self::HYSTERESIS_MAX_DEG).contains(&hysteresis_deg) {
+            return Err(ConfigError::Hysteresis(hysteresis_deg));
+        }
+        Ok(Self {
+            threshold: threshold_deg.to_radians(),
+            hysteresis: hysteresis_deg.to_radians(),
+        })
+    }
+
+    /// Θ in radians.
+    pub fn threshold(&self) -> f64 {
+        self.threshold
+    }
+
+    /// h in radians.
+    pub fn hysteresis(&self) -> f64 {
+        self.hysteresis
+    }
+}
+
+impl Default for SwitchingConfig {
+    fn default() -> Self {
+        Self {
+            threshold: Self::THRESHOLD_DEFAULT_DEG.to_radians(),
+            hysteresis: 0.0,
+        }
+    }
+}
+
+/// One entry of the switch log.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChartSwitch {
+    /// Simulation time of the switch, s.
+    pub t: f64,
+    pub from: Chart,
+    pub to: Chart,
+    /// θ at the switch, radians.
+    pub theta: f64,
+}
+
+/// The regime rule of a scheme, reduced to one precomputed comparison per chart, and the log of
+/// every switch it made.
+#[derive(Debug, Clone)]
+pub struct ChartSwitching {
+    scheme: Scheme,
+    config: SwitchingConfig,
+    /// An Euler state leaves its regime when |θ| exceeds this.
+    euler_leave_theta: f64,
+    /// A zenith or nadir state leaves its regime when f² = λ² + μ² exceeds this.
+    vertical_leave_f_squared: f64,
+    log: Vec<ChartSwitch>,
+}
+
+impl ChartSwitching {
+    pub fn new(scheme: Scheme, config: SwitchingConfig) -> Self {
+        let threshold = config.threshold();
+        // θ falls below Θ − h in zenith coordinates exactly when f_z > tan(π/4 − (Θ − h)/2), and
+        // rises above −(Θ − h) in nadir coordinates when f_n exceeds the same value.
+        let three_regime_exit = (FRAC_PI_4 - 0.5 * (threshold - config.hysteresis())).tan();
+        // Two regimes: zenith is left below −Θ, where f_z > tan(π/4 + Θ/2); nadir above +Θ.
+        let two_regime_exit = (FRAC_PI_4 + 0.5 * threshold).tan();
+        let (euler_leave_theta, vertical_leave_f_squared) = match scheme {
+            Scheme::ThreeRegime => (threshold, three_regime_exit.powi(2)),
+            Scheme::TwoRegime => (-1.0, two_regime_exit.powi(2)),
+            Scheme::EulerOnly => (f64::INFINITY, -1.0),
+            Scheme::Quaternion => (-1.0, -1.0),
+        };
+        Self {
+            scheme,
+            config,
+            euler_leave_theta,
+            vertical_leave_f_squared,
+            log: Vec::new(),
+        }
+    }
+
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+
+    pub fn config(&self) -> SwitchingConfig {
+        self.config
+    }
+
+    /// Every switch made so far, in order.
+    pub fn log(&self) -> &[ChartSwitch] {
+        &self.log
+    }
+
+    pub fn clear_log(&mut self) {
+        self.log.clear();
+    }
+
+    /// The chart a scheme holds an attitude of pitch θ in, when it has no history: FORMULAS.md
+    /// §4.1 (|θ| = Θ belongs to the normal regime) and §4.6 (two regimes start in zenith for
+    /// θ ≥ 0).
+    pub fn regime_chart(&self, theta: f64) -> Chart {
+        let threshold = self.config.threshold();
+        match self.scheme {
+            Scheme::ThreeRegime if theta > threshold => Chart::Zenith,
+            Scheme::ThreeRegime if theta < -threshold => Chart::Nadir,
+            Scheme::ThreeRegime | Scheme::EulerOnly => Chart::Euler,
+            Scheme::TwoRegime if theta >= 0.0 => Chart::Zenith,
+            Scheme::TwoRegime => Chart::Nadir,
+            Scheme::Quaternion => Chart::Quaternion,
+        }
+    }
+
+    /// The attitude in the chart this scheme starts from.
+    pub fn initial(&self, attitude: &Attitude) -> Attitude {
+        let chart = self.regime_chart(attitude.theta());
+        convert_away_from_pole(attitude, chart)
+    }
+
+    /// After a step: wraps the angles, makes the one regime comparison, and converts and logs
+    /// when the regime changed (FORMULAS.md §4, steps 3–5).
+    #[inline]
+    pub fn settle(&mut self, next: Attitude, t: f64) -> Attitude {
+        let (wrapped, leaves) = match next {
+            Attitude::Euler(e) => {
+                let e = e.wrapped();
+                (Attitude::Euler(e), e.theta.abs() > self.euler_leave_theta)
+            }
+            Attitude::Zenith(z) => {
+                let z = z.wrapped();
+                (
+                    Attitude::Zenith(z),
+                    z.f_squared() > self.vertical_leave_f_squared,
+                )
+            }
+            Attitude::Nadir(n) => {
+                let n = n.wrapped();
+                (
+                    Attitude::Nadir(n),
+                    n.f_squared() > self.vertical_leave_f_squared,
+                )
+            }
+            Attitude::Quaternion(q) => (
+                Attitude::Quaternion(q.wrapped()),
+                self.scheme != Scheme::Quaternion,
+            ),
+        };
+        if leaves {
+            self.switch(wrapped, t)
+        } else {
+            wrapped
+        }
+    }
+
+    #[cold]
+    fn switch(&mut self, attitude: Attitude, t: f64) -> Attitude {
+        let theta = attitude.theta();
+        let from = attitude.chart();
+        let to = match (self.scheme, from) {
+            (Scheme::TwoRegime, Chart::Zenith) => Chart::Nadir,
+            (Scheme::TwoRegime, Chart::Nadir) => Chart::Zenith,
+            _ => self.regime_chart(theta),
+        };
+        if to == from {
+            return attitude;
+        }
+        let earth_from_body = attitude.earth_from_body();
+        let converted = match to {
+            Chart::Euler => Some(Attitude::Euler(Euler::from_matrix(&earth_from_body))),
+            Chart::Zenith => Zenith::from_matrix(&earth_from_body).ok().map(Attitude::Zenith),
+            Chart::Nadir => Nadir::from_matrix(&earth_from_body).ok().map(Attitude::Nadir),
+            Chart::Quaternion => Some(Attitude::Quaternion(attitude.to_quaternion())),
+        };
+        match converted {
+            Some(converted) => {
+                self.log.push(ChartSwitch { t, from, to, theta });
+                converted
+            }
+            // The target is chosen at least Θ − h ≥ 20° away from its own pole, so this branch
+            // is unreachable; keeping the old chart is the safe answer if it ever were not.
+            None => attitude,
+        }
+    }
+}
+
+/// Converts into a chart the caller chose away from that chart's pole.
+fn convert_away_from_pole(attitude: &Attitude, chart: Chart) -> Attitude {
+    attitude.in_chart(chart).unwrap_or(*attitude)
+}
+
+/// Advances any chart by one RK4 step at constant body rates.
+#[inline]
+pub fn rk4_chart_step<C: ChartCoordinates>(state: &C, omega_body: &Vector3<f64>, dt: f64) -> C {
+    rk4_step(state, dt, |s| s.rate(omega_body))
+}

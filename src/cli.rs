@@ -1,0 +1,334 @@
+//! The `stereoflight` command line: headless conversions and integrations with a JSON contract
+//! (DESIGN.md "Interfaces"). Bad input gives a one-line error naming the value and the valid
+//! choices, and exit status 2.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use nalgebra::Matrix3;
+use serde::Serialize;
+
+use crate::attitude::{
+    Attitude, ChartSwitch, Euler, Nadir, Representations, Scheme, SwitchingConfig, Zenith,
+};
+use crate::scenario::{KinematicScenario, MAX_STEPS, check_rotation, unit_quaternion};
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "stereoflight",
+    version,
+    about = "Attitude in the extended Euler angles: Euler, nadir and zenith charts with switching",
+    arg_required_else_help = true
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print one attitude in every representation (JSON).
+    ///
+    /// Example: stereoflight convert --from euler --deg 15 0 35
+    Convert(ConvertArgs),
+    /// Integrate a kinematic scenario (constant body rates per segment) and print the final
+    /// attitude and the chart-switch log (JSON).
+    Integrate(IntegrateArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InputChart {
+    Euler,
+    Nadir,
+    Zenith,
+    Quaternion,
+    Matrix,
+}
+
+#[derive(Debug, Args)]
+pub struct ConvertArgs {
+    /// Representation of the values: euler ψ θ φ | nadir λ μ σ | zenith λ μ δ |
+    /// quaternion w x y z | matrix a11 a12 a13 a21 … a33 (row-major)
+    #[arg(long, value_enum, value_name = "CHART")]
+    pub from: InputChart,
+    /// Angles (ψ θ φ, σ, δ) are in degrees instead of radians
+    #[arg(long)]
+    pub deg: bool,
+    /// The values; negative numbers need no `--`
+    #[arg(required = true, allow_negative_numbers = true, value_name = "V")]
+    pub values: Vec<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct IntegrateArgs {
+    /// Kinematic scenario file (JSON): initial attitude, dt, segments of body rates
+    pub scenario: PathBuf,
+    /// Integration scheme [default: the file's, else three-regime]
+    #[arg(long, value_parser = parse_scheme)]
+    pub scheme: Option<Scheme>,
+    /// Switching threshold Θ in degrees, 30–75 [default: the file's, else 60]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true)]
+    pub threshold_deg: Option<f64>,
+    /// Hysteresis in degrees, 0–10 [default: the file's, else 0]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true)]
+    pub hysteresis_deg: Option<f64>,
+    /// Step in seconds [default: the file's dt]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+}
+
+fn parse_scheme(s: &str) -> Result<Scheme, String> {
+    s.parse()
+}
+
+fn parse_finite(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("'{s}' is not a finite number")),
+        Err(_) => Err(format!("'{s}' is not a number")),
+    }
+}
+
+/// A failure reported once, here at the edge.
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: exit status 2.
+    Usage(String),
+    /// The input was fine but the computation could not finish: exit status 1.
+    Failure(String),
+}
+
+/// Parses `args` and runs the command, printing JSON on stdout and errors on stderr.
+pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => return report_clap_error(e),
+    };
+    let result = match cli.command {
+        Command::Convert(args) => convert(&args),
+        Command::Integrate(args) => integrate(&args),
+    };
+    match result {
+        Ok(json) => {
+            println!("{json}");
+            ExitCode::SUCCESS
+        }
+        Err(CliError::Usage(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+        Err(CliError::Failure(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// clap's messages span several lines; ours are one line (help and version print as usual).
+fn report_clap_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            }
+        }
+        _ => {
+            let rendered = e.render().to_string();
+            let line = rendered
+                .lines()
+                .map(str::trim)
+                .filter(|l| {
+                    !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("Usage:")
+                })
+                .collect::<Vec<_>>()
+                .join(" ");
+            eprintln!("{line}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// The `convert` output (DESIGN.md): radians unless the key ends in `_deg`; `null` where a chart
+/// is singular.
+#[derive(Debug, Serialize)]
+struct ConvertOutput {
+    euler: [f64; 3],
+    euler_deg: [f64; 3],
+    nadir: Option<[f64; 3]>,
+    zenith: Option<[f64; 3]>,
+    quaternion: [f64; 4],
+    matrix: [[f64; 3]; 3],
+    theta_deg: f64,
+}
+
+fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
+    [0, 1, 2].map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
+}
+
+impl From<&Representations> for ConvertOutput {
+    fn from(r: &Representations) -> Self {
+        let e = r.euler;
+        let q = r.quaternion;
+        Self {
+            euler: [e.psi, e.theta, e.phi],
+            euler_deg: e.to_degrees(),
+            nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma]),
+            zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta]),
+            quaternion: [q.w, q.x, q.y, q.z],
+            matrix: rows(&r.matrix),
+            theta_deg: e.theta.to_degrees(),
+        }
+    }
+}
+
+fn parse_values(args: &ConvertArgs) -> Result<Vec<f64>, CliError> {
+    args.values
+        .iter()
+        .map(|s| {
+            parse_finite(s).map_err(|e| CliError::Usage(format!("value {e}: every value must be a finite number")))
+        })
+        .collect()
+}
+
+fn convert(args: &ConvertArgs) -> Result<String, CliError> {
+    let (expected, names) = match args.from {
+        InputChart::Euler => (3, "ψ θ φ"),
+        InputChart::Nadir => (3, "λ_n μ_n σ"),
+        InputChart::Zenith => (3, "λ_z μ_z δ"),
+        InputChart::Quaternion => (4, "w x y z"),
+        InputChart::Matrix => (9, "a11 a12 a13 a21 a22 a23 a31 a32 a33"),
+    };
+    let name = args.from.to_possible_value().map(|v| v.get_name().to_string()).unwrap_or_default();
+    if args.values.len() != expected {
+        return Err(CliError::Usage(format!(
+            "--from {name} takes {expected} values ({names}), got {}: {}",
+            args.values.len(),
+            args.values.join(" ")
+        )));
+    }
+    let v = parse_values(args)?;
+    let angle = |x: f64| if args.deg { x.to_radians() } else { x };
+    if args.deg && matches!(args.from, InputChart::Quaternion | InputChart::Matrix) {
+        return Err(CliError::Usage(format!(
+            "--deg applies to angles (--from euler, nadir, zenith); {name} values have no unit"
+        )));
+    }
+    let representations = match args.from {
+        InputChart::Euler => {
+            Attitude::Euler(Euler::new(angle(v[0]), angle(v[1]), angle(v[2]))).representations()
+        }
+        InputChart::Nadir => Attitude::Nadir(Nadir::new(v[0], v[1], angle(v[2]))).representations(),
+        InputChart::Zenith => {
+            Attitude::Zenith(Zenith::new(v[0], v[1], angle(v[2]))).representations()
+        }
+        InputChart::Quaternion => {
+            let q = unit_quaternion([v[0], v[1], v[2], v[3]])
+                .map_err(|e| CliError::Usage(e.to_string()))?;
+            Attitude::Quaternion(q).representations()
+        }
+        InputChart::Matrix => {
+            let m = Matrix3::from_row_slice(&v);
+            check_rotation(&m).map_err(|e| CliError::Usage(e.to_string()))?;
+            Representations::from_matrix(&m)
+        }
+    };
+    let mut output = ConvertOutput::from(&representations);
+    if args.deg && args.from == InputChart::Euler {
+        // Degrees in, degrees out exactly as typed (canonicalised in degrees, not via radians).
+        output.euler_deg = Euler::canonical_degrees(v[0], v[1], v[2]);
+        output.theta_deg = output.euler_deg[1];
+    }
+    to_json(&output)
+}
+
+fn to_json(value: &impl Serialize) -> Result<String, CliError> {
+    serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(format!("cannot write JSON: {e}")))
+}
+
+#[derive(Debug, Serialize)]
+struct IntegrateOutput {
+    #[serde(rename = "final")]
+    final_attitude: FinalAttitude,
+    steps: u64,
+    switches: Vec<SwitchOutput>,
+}
+
+#[derive(Debug, Serialize)]
+struct FinalAttitude {
+    matrix: [[f64; 3]; 3],
+    euler: [f64; 3],
+    quaternion: [f64; 4],
+    chart: &'static str,
+    state: Vec<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct SwitchOutput {
+    t: f64,
+    from: &'static str,
+    to: &'static str,
+    theta_deg: f64,
+}
+
+impl From<&ChartSwitch> for SwitchOutput {
+    fn from(s: &ChartSwitch) -> Self {
+        Self {
+            t: s.t,
+            from: s.from.name(),
+            to: s.to.name(),
+            theta_deg: s.theta.to_degrees(),
+        }
+    }
+}
+
+fn integrate(args: &IntegrateArgs) -> Result<String, CliError> {
+    let path = args.scenario.display();
+    let text = std::fs::read_to_string(&args.scenario)
+        .map_err(|e| CliError::Usage(format!("cannot read scenario '{path}': {e}")))?;
+    let scenario = KinematicScenario::from_json(&text)
+        .map_err(|e| CliError::Usage(format!("scenario '{path}': {e}")))?;
+    let scheme = args.scheme.or(scenario.scheme).unwrap_or(Scheme::ThreeRegime);
+    let config = SwitchingConfig::from_degrees(
+        args.threshold_deg
+            .or(scenario.threshold_deg)
+            .unwrap_or(SwitchingConfig::THRESHOLD_DEFAULT_DEG),
+        args.hysteresis_deg.or(scenario.hysteresis_deg).unwrap_or(0.0),
+    )
+    .map_err(|e| CliError::Usage(e.to_string()))?;
+    let dt = args.dt.unwrap_or(scenario.dt);
+    if dt <= 0.0 {
+        return Err(CliError::Usage(format!("--dt {dt} must be a positive number of seconds")));
+    }
+    let steps = scenario.total_steps(dt);
+    if steps > MAX_STEPS {
+        return Err(CliError::Usage(format!(
+            "dt = {dt} s over {} s would take {steps} steps (at most {MAX_STEPS}); choose a larger dt",
+            scenario.duration()
+        )));
+    }
+    let integrator = scenario
+        .integrate(scheme, config, dt)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let attitude = integrator.attitude();
+    let euler = attitude.to_euler();
+    let q = attitude.to_quaternion();
+    let output = IntegrateOutput {
+        final_attitude: FinalAttitude {
+            matrix: rows(&attitude.earth_from_body()),
+            euler: [euler.psi, euler.theta, euler.phi],
+            quaternion: [q.w, q.x, q.y, q.z],
+            chart: attitude.chart().name(),
+            state: attitude.coordinates(),
+        },
+        steps: integrator.steps(),
+        switches: integrator.switches().iter().map(SwitchOutput::from).collect(),
+    };
+    to_json(&output)
+}

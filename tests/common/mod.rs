@@ -1,0 +1,56 @@
+//! Helpers shared by the integration tests: reading the reference vectors and comparing
+//! attitudes.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+
+use nalgebra::Matrix3;
+use serde_json::Value;
+
+/// The reference vectors. A copy is committed under `tests/vectors/` so a fresh clone tests on
+/// its own; `vectors_match_the_shared_originals` fails if the copy drifts from `../shared/vectors`.
+pub fn vectors_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/vectors")
+}
+
+pub fn shared_vectors_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/vectors")
+}
+
+pub fn load(name: &str) -> Value {
+    let path = vectors_dir().join(name);
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+pub fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+pub fn vec3(v: &Value) -> [f64; 3] {
+    let a = v.as_array().expect("array");
+    assert_eq!(a.len(), 3, "{v}");
+    [f(&a[0]), f(&a[1]), f(&a[2])]
+}
+
+pub fn vec4(v: &Value) -> [f64; 4] {
+    let a = v.as_array().expect("array");
+    assert_eq!(a.len(), 4, "{v}");
+    [f(&a[0]), f(&a[1]), f(&a[2]), f(&a[3])]
+}
+
+/// Row-major 3×3 from nested arrays.
+pub fn matrix(v: &Value) -> Matrix3<f64> {
+    let rows = v.as_array().expect("rows");
+    Matrix3::from_fn(|i, j| f(&rows[i][j]))
+}
+
+pub fn max_abs_diff(a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
+    (a - b).abs().max()
+}
+
+/// |a − b| modulo 2π.
+pub fn angle_err(a: f64, b: f64) -> f64 {
+    stereoflight::attitude::angle::angle_difference(a, b).abs()
+}

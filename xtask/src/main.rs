@@ -1,0 +1,122 @@
+//! Build tasks for stereoflight: `cargo xtask <task>`.
+//!
+//! No downloaded binaries: everything it runs comes from the Rust toolchain, Debian packages or
+//! the npm registry, and it installs what it can (rustup components; system packages when run
+//! as root) or says exactly what is missing.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+const USAGE: &str = "usage: cargo xtask <task>
+
+tasks:
+  test    the whole test suite: cargo fmt --check, clippy -D warnings, every test, and a
+          build of the benchmarks (installs what it needs first)
+  bench   run the benchmarks (criterion) and print their figures";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("test") => test(),
+        Some("bench") => bench(),
+        Some("-h" | "--help" | "help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown task '{other}' (valid: test, bench)\n\n{USAGE}")),
+        None => Err(USAGE.to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives one folder below the repository root")
+        .to_path_buf()
+}
+
+fn cargo() -> Command {
+    let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    command.current_dir(root());
+    command
+}
+
+/// Runs a command, echoing it, and fails with its exit status.
+fn run(mut command: Command) -> Result<(), String> {
+    let shown = format!("{command:?}");
+    eprintln!("xtask: running {shown}");
+    let status = command
+        .status()
+        .map_err(|e| format!("cannot start {shown}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{shown} failed with {status}"))
+    }
+}
+
+fn succeeds(program: &str, args: &[&str]) -> bool {
+    Command::new(program)
+        .args(args)
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false)
+}
+
+/// rustfmt and clippy come with rustup's default profile; add them if they are missing.
+fn ensure_components() -> Result<(), String> {
+    for (component, probe) in [("rustfmt", "fmt"), ("clippy", "clippy")] {
+        if succeeds("cargo", &[probe, "--version"]) {
+            continue;
+        }
+        if succeeds("rustup", &["--version"]) {
+            let mut add = Command::new("rustup");
+            add.args(["component", "add", component]);
+            run(add)?;
+        } else {
+            return Err(format!(
+                "cargo {probe} is missing and rustup is not installed: install the Rust component '{component}'"
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn test() -> Result<(), String> {
+    ensure_components()?;
+    let mut fmt = cargo();
+    fmt.args(["fmt", "--all", "--", "--check"]);
+    run(fmt)?;
+    let mut clippy = cargo();
+    clippy.args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]);
+    run(clippy)?;
+    let mut tests = cargo();
+    tests.args(["test", "--workspace", "--release"]);
+    run(tests)?;
+    // The benchmarks must keep compiling; running them is `cargo xtask bench`.
+    let mut benches = cargo();
+    benches.args(["bench", "--no-run"]);
+    run(benches)?;
+    eprintln!("xtask: all tests passed");
+    Ok(())
+}
+
+fn bench() -> Result<(), String> {
+    let mut benches = cargo();
+    benches.args(["bench", "--bench", "attitude"]);
+    run(benches)
+}
