@@ -320,3 +320,13 @@ impl KinematicScenario {
         Ok(integrator)
     }
 }
+
+impl KinematicScenario {
+    /// The exact final attitude, `R0 · Π exp(T_i [ω_i]×)` (Rodrigues' formula per segment): the
+    /// reference every scheme is measured against.
+    pub fn exact_final_matrix(&self) -> Matrix3<f64> {
+        self.segments.iter().fold(self.initial.earth_from_body(), |r, s| {
+            r * crate::attitude::exact::body_rotation(&s.omega_body, s.duration)
+        })
+    }
+}
