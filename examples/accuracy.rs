@@ -41,15 +41,21 @@ fn main() {
                 Scheme::Quaternion,
             ]
             .map(error);
+            let ratio = three / quat;
+            let ratio = if ratio < 0.01 {
+                format!("{ratio:.1e}")
+            } else {
+                format!("{ratio:.2}")
+            };
             println!(
-                "{:<26} {:>6} {:>11.2e} {:>11.2e} {:>11.2e} {:>11.2e} {:>9.2}",
+                "{:<26} {:>6} {:>11.2e} {:>11.2e} {:>11.2e} {:>11.2e} {:>9}",
                 path.file_name().unwrap().to_string_lossy(),
                 dt,
                 euler,
                 two,
                 three,
                 quat,
-                three / quat
+                ratio
             );
         }
     }

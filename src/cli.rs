@@ -145,7 +145,9 @@ fn report_clap_error(e: clap::Error) -> ExitCode {
                 .lines()
                 .map(str::trim)
                 .filter(|l| {
-                    !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("Usage:")
+                    !l.is_empty()
+                        && !l.starts_with("For more information")
+                        && !l.starts_with("Usage:")
                 })
                 .collect::<Vec<_>>()
                 .join(" ");
@@ -192,7 +194,9 @@ fn parse_values(args: &ConvertArgs) -> Result<Vec<f64>, CliError> {
     args.values
         .iter()
         .map(|s| {
-            parse_finite(s).map_err(|e| CliError::Usage(format!("value {e}: every value must be a finite number")))
+            parse_finite(s).map_err(|e| {
+                CliError::Usage(format!("value {e}: every value must be a finite number"))
+            })
         })
         .collect()
 }
@@ -205,7 +209,11 @@ fn convert(args: &ConvertArgs) -> Result<String, CliError> {
         InputChart::Quaternion => (4, "w x y z"),
         InputChart::Matrix => (9, "a11 a12 a13 a21 a22 a23 a31 a32 a33"),
     };
-    let name = args.from.to_possible_value().map(|v| v.get_name().to_string()).unwrap_or_default();
+    let name = args
+        .from
+        .to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default();
     if args.values.len() != expected {
         return Err(CliError::Usage(format!(
             "--from {name} takes {expected} values ({names}), got {}: {}",
@@ -249,7 +257,8 @@ fn convert(args: &ConvertArgs) -> Result<String, CliError> {
 }
 
 fn to_json(value: &impl Serialize) -> Result<String, CliError> {
-    serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(format!("cannot write JSON: {e}")))
+    serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::Failure(format!("cannot write JSON: {e}")))
 }
 
 #[derive(Debug, Serialize)]
@@ -294,17 +303,24 @@ fn integrate(args: &IntegrateArgs) -> Result<String, CliError> {
         .map_err(|e| CliError::Usage(format!("cannot read scenario '{path}': {e}")))?;
     let scenario = KinematicScenario::from_json(&text)
         .map_err(|e| CliError::Usage(format!("scenario '{path}': {e}")))?;
-    let scheme = args.scheme.or(scenario.scheme).unwrap_or(Scheme::ThreeRegime);
+    let scheme = args
+        .scheme
+        .or(scenario.scheme)
+        .unwrap_or(Scheme::ThreeRegime);
     let config = SwitchingConfig::from_degrees(
         args.threshold_deg
             .or(scenario.threshold_deg)
             .unwrap_or(SwitchingConfig::THRESHOLD_DEFAULT_DEG),
-        args.hysteresis_deg.or(scenario.hysteresis_deg).unwrap_or(0.0),
+        args.hysteresis_deg
+            .or(scenario.hysteresis_deg)
+            .unwrap_or(0.0),
     )
     .map_err(|e| CliError::Usage(e.to_string()))?;
     let dt = args.dt.unwrap_or(scenario.dt);
     if dt <= 0.0 {
-        return Err(CliError::Usage(format!("--dt {dt} must be a positive number of seconds")));
+        return Err(CliError::Usage(format!(
+            "--dt {dt} must be a positive number of seconds"
+        )));
     }
     let steps = scenario.total_steps(dt);
     if steps > MAX_STEPS {
@@ -328,7 +344,11 @@ fn integrate(args: &IntegrateArgs) -> Result<String, CliError> {
             state: attitude.coordinates(),
         },
         steps: integrator.steps(),
-        switches: integrator.switches().iter().map(SwitchOutput::from).collect(),
+        switches: integrator
+            .switches()
+            .iter()
+            .map(SwitchOutput::from)
+            .collect(),
     };
     to_json(&output)
 }

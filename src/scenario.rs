@@ -298,7 +298,8 @@ impl KinematicScenario {
         config: crate::attitude::SwitchingConfig,
         dt: f64,
     ) -> Result<crate::attitude::AttitudeIntegrator, IntegrationBlewUp> {
-        let mut integrator = crate::attitude::AttitudeIntegrator::new(&self.initial, scheme, config);
+        let mut integrator =
+            crate::attitude::AttitudeIntegrator::new(&self.initial, scheme, config);
         let mut last_finite_theta = integrator.attitude().theta();
         for segment in &self.segments {
             let n = Self::steps_in(segment.duration, dt);
@@ -325,8 +326,10 @@ impl KinematicScenario {
     /// The exact final attitude, `R0 · Π exp(T_i [ω_i]×)` (Rodrigues' formula per segment): the
     /// reference every scheme is measured against.
     pub fn exact_final_matrix(&self) -> Matrix3<f64> {
-        self.segments.iter().fold(self.initial.earth_from_body(), |r, s| {
-            r * crate::attitude::exact::body_rotation(&s.omega_body, s.duration)
-        })
+        self.segments
+            .iter()
+            .fold(self.initial.earth_from_body(), |r, s| {
+                r * crate::attitude::exact::body_rotation(&s.omega_body, s.duration)
+            })
     }
 }

@@ -14,7 +14,10 @@ use stereoflight::attitude::{
 fn vectors_match_the_shared_originals() {
     let shared = shared_vectors_dir();
     if !shared.exists() {
-        eprintln!("{} not present: testing the committed copy only", shared.display());
+        eprintln!(
+            "{} not present: testing the committed copy only",
+            shared.display()
+        );
         return;
     }
     for name in ["conversions.json", "kinematics.json"] {
@@ -37,7 +40,10 @@ fn cases(name: &str) -> Vec<Value> {
 /// The singular chart must be reported as undefined: a ChartSingular error, or coordinates of
 /// order 1e15 and more (the file's "huge |lam|" alternative). We return the error.
 fn assert_singular<T: std::fmt::Debug>(id: &str, what: &str, r: Result<T, impl std::fmt::Debug>) {
-    assert!(r.is_err(), "{id}: {what} should be ChartSingular, got {r:?}");
+    assert!(
+        r.is_err(),
+        "{id}: {what} should be ChartSingular, got {r:?}"
+    );
 }
 
 #[test]
@@ -58,23 +64,53 @@ fn conversions_match_every_case() {
         // euler_to_quat up to sign
         let q = Quaternion::from_euler(&euler);
         let [w, x, y, z] = vec4(&case["quat_wxyz"]);
-        let plus = (q.w - w).abs().max((q.x - x).abs()).max((q.y - y).abs()).max((q.z - z).abs());
-        let minus = (q.w + w).abs().max((q.x + x).abs()).max((q.y + y).abs()).max((q.z + z).abs());
-        assert!(plus.min(minus) <= 1e-13, "{id}: euler→quaternion off by {}", plus.min(minus));
+        let plus = (q.w - w)
+            .abs()
+            .max((q.x - x).abs())
+            .max((q.y - y).abs())
+            .max((q.z - z).abs());
+        let minus = (q.w + w)
+            .abs()
+            .max((q.x + x).abs())
+            .max((q.y + y).abs())
+            .max((q.z + z).abs());
+        assert!(
+            plus.min(minus) <= 1e-13,
+            "{id}: euler→quaternion off by {}",
+            plus.min(minus)
+        );
         // and back: quaternion → matrix
         let err = max_abs_diff(&q.earth_from_body(), &m);
         assert!(err <= tol_matrix, "{id}: quaternion→matrix off by {err:e}");
         let err = max_abs_diff(&Quaternion::from_matrix(&m).earth_from_body(), &m);
-        assert!(err <= 1e-13, "{id}: matrix→quaternion→matrix off by {err:e}");
+        assert!(
+            err <= 1e-13,
+            "{id}: matrix→quaternion→matrix off by {err:e}"
+        );
 
         // matrix_to_euler
         let canonical = vec3(&case["euler_canonical_rad"]);
         let e = Euler::from_matrix(&m);
         let theta_tol = if kind == "regular" { 1e-13 } else { 1e-7 };
-        assert!((e.theta - canonical[1]).abs() <= theta_tol, "{id}: θ {} vs {}", e.theta, canonical[1]);
+        assert!(
+            (e.theta - canonical[1]).abs() <= theta_tol,
+            "{id}: θ {} vs {}",
+            e.theta,
+            canonical[1]
+        );
         if let Some(tol) = case["tol_euler_psi_phi"].as_f64() {
-            assert!(angle_err(e.psi, canonical[0]) <= tol, "{id}: ψ {} vs {}", e.psi, canonical[0]);
-            assert!(angle_err(e.phi, canonical[2]) <= tol, "{id}: φ {} vs {}", e.phi, canonical[2]);
+            assert!(
+                angle_err(e.psi, canonical[0]) <= tol,
+                "{id}: ψ {} vs {}",
+                e.psi,
+                canonical[0]
+            );
+            assert!(
+                angle_err(e.phi, canonical[2]) <= tol,
+                "{id}: φ {} vs {}",
+                e.phi,
+                canonical[2]
+            );
         }
         let err = max_abs_diff(&e.earth_from_body(), &m);
         assert!(err <= 1e-13, "{id}: matrix→euler→matrix off by {err:e}");
@@ -82,8 +118,15 @@ fn conversions_match_every_case() {
         let err = max_abs_diff(&euler.canonical().earth_from_body(), &m);
         assert!(err <= 1e-13, "{id}: canonical euler off by {err:e}");
         if kind != "regular" {
-            assert_eq!(euler.canonical().phi, 0.0, "{id}: φ = 0 at an exact vertical");
-            assert!(angle_err(euler.canonical().psi, canonical[0]) <= 1e-13, "{id}");
+            assert_eq!(
+                euler.canonical().phi,
+                0.0,
+                "{id}: φ = 0 at an exact vertical"
+            );
+            assert!(
+                angle_err(euler.canonical().psi, canonical[0]) <= 1e-13,
+                "{id}"
+            );
         }
 
         // nadir
@@ -97,14 +140,33 @@ fn conversions_match_every_case() {
                 let (lam, mu, sigma) = (f(&n["lam"]), f(&n["mu"]), f(&n["sigma"]));
                 let tol_lm = f(&n["tol_lam_mu"]);
                 let c = euler.to_nadir().unwrap_or_else(|e| panic!("{id}: {e}"));
-                assert!((c.lambda - lam).abs() <= tol_lm, "{id}: λn {} vs {lam}", c.lambda);
+                assert!(
+                    (c.lambda - lam).abs() <= tol_lm,
+                    "{id}: λn {} vs {lam}",
+                    c.lambda
+                );
                 assert!((c.mu - mu).abs() <= tol_lm, "{id}: μn {} vs {mu}", c.mu);
-                assert!(angle_err(c.sigma, sigma) <= f(&n["tol_sigma_from_euler"]), "{id}: σ");
+                assert!(
+                    angle_err(c.sigma, sigma) <= f(&n["tol_sigma_from_euler"]),
+                    "{id}: σ"
+                );
                 let c = Nadir::from_matrix(&m).unwrap_or_else(|e| panic!("{id}: {e}"));
-                assert!((c.lambda - lam).abs() <= tol_lm, "{id}: matrix λn {} vs {lam}", c.lambda);
-                assert!((c.mu - mu).abs() <= tol_lm, "{id}: matrix μn {} vs {mu}", c.mu);
+                assert!(
+                    (c.lambda - lam).abs() <= tol_lm,
+                    "{id}: matrix λn {} vs {lam}",
+                    c.lambda
+                );
+                assert!(
+                    (c.mu - mu).abs() <= tol_lm,
+                    "{id}: matrix μn {} vs {mu}",
+                    c.mu
+                );
                 if let Some(tol) = n["tol_sigma_from_matrix"].as_f64() {
-                    assert!(angle_err(c.sigma, sigma) <= tol, "{id}: matrix σ {} vs {sigma}", c.sigma);
+                    assert!(
+                        angle_err(c.sigma, sigma) <= tol,
+                        "{id}: matrix σ {} vs {sigma}",
+                        c.sigma
+                    );
                 }
                 let exact = Nadir::new(lam, mu, sigma);
                 let err = max_abs_diff(&exact.earth_from_body(), &m);
@@ -133,14 +195,33 @@ fn conversions_match_every_case() {
                 let (lam, mu, delta) = (f(&z["lam"]), f(&z["mu"]), f(&z["delta"]));
                 let tol_lm = f(&z["tol_lam_mu"]);
                 let c = euler.to_zenith().unwrap_or_else(|e| panic!("{id}: {e}"));
-                assert!((c.lambda - lam).abs() <= tol_lm, "{id}: λz {} vs {lam}", c.lambda);
+                assert!(
+                    (c.lambda - lam).abs() <= tol_lm,
+                    "{id}: λz {} vs {lam}",
+                    c.lambda
+                );
                 assert!((c.mu - mu).abs() <= tol_lm, "{id}: μz {} vs {mu}", c.mu);
-                assert!(angle_err(c.delta, delta) <= f(&z["tol_delta_from_euler"]), "{id}: δ");
+                assert!(
+                    angle_err(c.delta, delta) <= f(&z["tol_delta_from_euler"]),
+                    "{id}: δ"
+                );
                 let c = Zenith::from_matrix(&m).unwrap_or_else(|e| panic!("{id}: {e}"));
-                assert!((c.lambda - lam).abs() <= tol_lm, "{id}: matrix λz {} vs {lam}", c.lambda);
-                assert!((c.mu - mu).abs() <= tol_lm, "{id}: matrix μz {} vs {mu}", c.mu);
+                assert!(
+                    (c.lambda - lam).abs() <= tol_lm,
+                    "{id}: matrix λz {} vs {lam}",
+                    c.lambda
+                );
+                assert!(
+                    (c.mu - mu).abs() <= tol_lm,
+                    "{id}: matrix μz {} vs {mu}",
+                    c.mu
+                );
                 if let Some(tol) = z["tol_delta_from_matrix"].as_f64() {
-                    assert!(angle_err(c.delta, delta) <= tol, "{id}: matrix δ {} vs {delta}", c.delta);
+                    assert!(
+                        angle_err(c.delta, delta) <= tol,
+                        "{id}: matrix δ {} vs {delta}",
+                        c.delta
+                    );
                 }
                 let exact = Zenith::new(lam, mu, delta);
                 let err = max_abs_diff(&exact.earth_from_body(), &m);
@@ -162,7 +243,10 @@ fn conversions_match_every_case() {
 fn assert_rhs(id: &str, chart: &str, got: &[f64], want: &[f64]) {
     for (k, (g, w)) in got.iter().zip(want).enumerate() {
         let tol = 1e-12 * (1.0 + w.abs());
-        assert!((g - w).abs() <= tol, "{id} {chart}[{k}]: {g} vs {w} (tol {tol:e})");
+        assert!(
+            (g - w).abs() <= tol,
+            "{id} {chart}[{k}]: {g} vs {w} (tol {tol:e})"
+        );
     }
 }
 
@@ -170,7 +254,13 @@ fn nums(v: &Value) -> Vec<f64> {
     v.as_array().unwrap().iter().map(f).collect()
 }
 
-fn check_chart_state(id: &str, chart: &str, entry: &Value, omega: &Vector3<f64>, m: &nalgebra::Matrix3<f64>) {
+fn check_chart_state(
+    id: &str,
+    chart: &str,
+    entry: &Value,
+    omega: &Vector3<f64>,
+    m: &nalgebra::Matrix3<f64>,
+) {
     let s = nums(&entry["state"]);
     let want = nums(&entry["deriv"]);
     let (got, matrix): (Vec<f64>, _) = match chart {
@@ -220,10 +310,16 @@ fn kinematics_match_every_case() {
         }
         // Where the file says a chart is undefined, our conversion says so too.
         if case["charts"]["nadir"].is_null() {
-            assert!(Nadir::from_matrix(&m).is_err(), "{id}: nadir should be singular");
+            assert!(
+                Nadir::from_matrix(&m).is_err(),
+                "{id}: nadir should be singular"
+            );
         }
         if case["charts"]["zenith"].is_null() {
-            assert!(Zenith::from_matrix(&m).is_err(), "{id}: zenith should be singular");
+            assert!(
+                Zenith::from_matrix(&m).is_err(),
+                "{id}: zenith should be singular"
+            );
         }
     }
     assert!(checked > 200, "only {checked} chart states checked");

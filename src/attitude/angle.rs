@@ -22,7 +22,11 @@ pub fn wrap_half_turn(angle: f64, half_turn: f64) -> f64 {
         angle + turn
     } else {
         let wrapped = angle.rem_euclid(turn);
-        if wrapped > half_turn { wrapped - turn } else { wrapped }
+        if wrapped > half_turn {
+            wrapped - turn
+        } else {
+            wrapped
+        }
     }
 }
 

@@ -100,7 +100,7 @@ impl Euler {
             } else {
                 nadir_sigma_from_matrix(m)
             };
-            return Self::new(about_vertical, FRAC_PI_2.copysign(theta), 0.0);
+            return Self::new(wrap_pi(about_vertical), FRAC_PI_2.copysign(theta), 0.0);
         }
         let psi = a21.atan2(a11);
         let phi = if horizontal > 0.5 {
@@ -110,14 +110,16 @@ impl Euler {
         } else {
             nadir_sigma_from_matrix(m) - psi
         };
-        Self::new(psi, theta, wrap_pi(phi))
+        Self::new(wrap_pi(psi), theta, wrap_pi(phi))
     }
 
     /// Nadir coordinates by Eqs. (8)–(9) directly, not through R, so σ = ψ + φ stays exact beside
     /// the poles. Fails only at nose-up, the nadir chart's pole.
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
         if self.is_at_pole(1.0) {
-            return Err(ChartSingular { chart: Chart::Nadir });
+            return Err(ChartSingular {
+                chart: Chart::Nadir,
+            });
         }
         let f = (0.5 * self.theta + 0.25 * PI).tan();
         let (s_psi, c_psi) = self.psi.sin_cos();

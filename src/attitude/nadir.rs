@@ -70,7 +70,9 @@ impl Nadir {
         let (a11, a21, a31) = (m[(0, 0)], m[(1, 0)], m[(2, 0)]);
         let horizontal_sq = a11 * a11 + a21 * a21;
         if a31 < 0.0 && horizontal_sq <= POLE_TOLERANCE * POLE_TOLERANCE {
-            return Err(ChartSingular { chart: Chart::Nadir });
+            return Err(ChartSingular {
+                chart: Chart::Nadir,
+            });
         }
         let one_plus_a31 = if a31 < 0.0 {
             horizontal_sq / (1.0 - a31)

@@ -21,7 +21,10 @@ pub fn rk4_step<S: OdeState>(y: &S, h: f64, mut f: impl FnMut(&S) -> S) -> S {
     let k2 = f(&y.add_scaled(&k1, 0.5 * h));
     let k3 = f(&y.add_scaled(&k2, 0.5 * h));
     let k4 = f(&y.add_scaled(&k3, h));
-    let sum = k1.add_scaled(&k2, 2.0).add_scaled(&k3, 2.0).add_scaled(&k4, 1.0);
+    let sum = k1
+        .add_scaled(&k2, 2.0)
+        .add_scaled(&k3, 2.0)
+        .add_scaled(&k4, 1.0);
     y.add_scaled(&sum, h / 6.0)
 }
 

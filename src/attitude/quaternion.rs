@@ -148,7 +148,9 @@ impl Quaternion {
         let a_sq = a.0 * a.0 + a.1 * a.1;
         // |A|² = 1 − sin θ ≈ (distance from the pole)²/2.
         if a_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
-            return Err(ChartSingular { chart: Chart::Nadir });
+            return Err(ChartSingular {
+                chart: Chart::Nadir,
+            });
         }
         // B / conj(A) = B·A / |A|².
         Ok(Nadir::new(

@@ -59,9 +59,12 @@ impl fmt::Display for Scheme {
 impl FromStr for Scheme {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Scheme::ALL.into_iter().find(|c| c.name() == s).ok_or_else(|| {
-            format!("unknown scheme '{s}' (valid: three-regime, two-regime, euler, quaternion)")
-        })
+        Scheme::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| {
+                format!("unknown scheme '{s}' (valid: three-regime, two-regime, euler, quaternion)")
+            })
     }
 }
 
@@ -263,8 +266,12 @@ impl ChartSwitching {
         let earth_from_body = attitude.earth_from_body();
         let converted = match to {
             Chart::Euler => Some(Attitude::Euler(Euler::from_matrix(&earth_from_body))),
-            Chart::Zenith => Zenith::from_matrix(&earth_from_body).ok().map(Attitude::Zenith),
-            Chart::Nadir => Nadir::from_matrix(&earth_from_body).ok().map(Attitude::Nadir),
+            Chart::Zenith => Zenith::from_matrix(&earth_from_body)
+                .ok()
+                .map(Attitude::Zenith),
+            Chart::Nadir => Nadir::from_matrix(&earth_from_body)
+                .ok()
+                .map(Attitude::Nadir),
             Chart::Quaternion => Some(Attitude::Quaternion(attitude.to_quaternion())),
         };
         match converted {

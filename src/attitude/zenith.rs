@@ -101,7 +101,9 @@ impl Zenith {
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
         let f_sq = self.f_squared();
         if f_sq <= 0.25 * POLE_TOLERANCE * POLE_TOLERANCE {
-            return Err(ChartSingular { chart: Chart::Nadir });
+            return Err(ChartSingular {
+                chart: Chart::Nadir,
+            });
         }
         Ok(Nadir::new(
             self.lambda / f_sq,

@@ -54,3 +54,32 @@ pub fn max_abs_diff(a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
 pub fn angle_err(a: f64, b: f64) -> f64 {
     stereoflight::attitude::angle::angle_difference(a, b).abs()
 }
+
+use stereoflight::attitude::{Scheme, SwitchingConfig, exact::geodesic_distance};
+use stereoflight::scenario::KinematicScenario;
+
+pub fn scenario(name: &str) -> KinematicScenario {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenarios/kinematic")
+        .join(name);
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    KinematicScenario::from_json(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Geodesic error of the final attitude of `scheme` at step `dt` against the exact solution.
+pub fn final_error(s: &KinematicScenario, scheme: Scheme, dt: f64) -> f64 {
+    final_error_with(s, scheme, SwitchingConfig::default(), dt)
+}
+
+pub fn final_error_with(
+    s: &KinematicScenario,
+    scheme: Scheme,
+    config: SwitchingConfig,
+    dt: f64,
+) -> f64 {
+    let run = s
+        .integrate(scheme, config, dt)
+        .unwrap_or_else(|e| panic!("{scheme}: {e}"));
+    geodesic_distance(&run.attitude().earth_from_body(), &s.exact_final_matrix())
+}

@@ -23,7 +23,9 @@ fn main() -> ExitCode {
             println!("{USAGE}");
             Ok(())
         }
-        Some(other) => Err(format!("unknown task '{other}' (valid: test, bench)\n\n{USAGE}")),
+        Some(other) => Err(format!(
+            "unknown task '{other}' (valid: test, bench)\n\n{USAGE}"
+        )),
         None => Err(USAGE.to_string()),
     };
     match result {

@@ -1,0 +1,327 @@
+//! The `stereoflight` binary as a user runs it: the JSON contract of DESIGN.md and one-line
+//! errors with exit status 2 for bad input.
+
+mod common;
+
+use std::process::{Command, Output};
+
+use common::*;
+use serde_json::Value;
+
+fn stereoflight(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = stereoflight(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
+
+/// Bad input: exit status 2, nothing on stdout, one line on stderr that contains `needles`.
+fn rejects(args: &[&str], needles: &[&str]) {
+    let out = stereoflight(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    for needle in needles {
+        assert!(
+            stderr.contains(needle),
+            "{args:?}: {stderr:?} lacks {needle:?}"
+        );
+    }
+}
+
+fn nums(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(f).collect()
+}
+
+#[test]
+fn convert_prints_the_papers_figure_1_attitude() {
+    let out = json(&["convert", "--from", "euler", "--deg", "15", "0", "35"]);
+    let cases = load("conversions.json");
+    let fig1 = cases["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| {
+            c["tags"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|t| t == "paper_fig1")
+        })
+        .expect("the vectors hold Fig. 1");
+    assert_eq!(nums(&out["euler_deg"]), [15.0, 0.0, 35.0]);
+    assert_eq!(f(&out["theta_deg"]), 0.0);
+    let got = matrix(&out["matrix"]);
+    assert!(max_abs_diff(&got, &matrix(&fig1["matrix"])) <= f(&fig1["tol_matrix"]));
+    let nadir = nums(&out["nadir"]);
+    let n = &fig1["nadir"];
+    assert!((nadir[0] - f(&n["lam"])).abs() <= f(&n["tol_lam_mu"]));
+    assert!((nadir[1] - f(&n["mu"])).abs() <= f(&n["tol_lam_mu"]));
+    assert!(angle_err(nadir[2], f(&n["sigma"])) <= 1e-13);
+    let zenith = nums(&out["zenith"]);
+    assert!(angle_err(zenith[2], f(&fig1["zenith"]["delta"])) <= 1e-13);
+    let q = nums(&out["quaternion"]);
+    let want = vec4(&fig1["quat_wxyz"]);
+    for k in 0..4 {
+        assert!((q[k] - want[k]).abs() <= 1e-13);
+    }
+    let e = nums(&out["euler"]);
+    assert!((e[0] - 15f64.to_radians()).abs() < 1e-15);
+}
+
+#[test]
+fn convert_accepts_negative_values_and_reports_null_at_a_pole() {
+    let out = json(&["convert", "--from", "euler", "--deg", "-30", "89.9", "-170"]);
+    assert_eq!(nums(&out["euler_deg"]), [-30.0, 89.9, -170.0]);
+    assert!(out["nadir"].is_array() && out["zenith"].is_array());
+
+    let up = json(&["convert", "--from", "euler", "--deg", "30", "90", "10"]);
+    assert!(
+        up["nadir"].is_null(),
+        "nadir is singular nose-up: {}",
+        up["nadir"]
+    );
+    assert_eq!(
+        nums(&up["euler_deg"]),
+        [20.0, 90.0, 0.0],
+        "φ = 0, ψ = δ at the lock"
+    );
+    let down = json(&["convert", "--from", "nadir", "0", "0", "0.5"]);
+    assert!(down["zenith"].is_null());
+    assert!((f(&down["theta_deg"]) + 90.0).abs() < 1e-12);
+}
+
+#[test]
+fn convert_from_every_representation_agrees() {
+    let from_euler = json(&["convert", "--from", "euler", "--deg", "123", "-71", "44"]);
+    let m = matrix(&from_euler["matrix"]);
+    let q: Vec<String> = nums(&from_euler["quaternion"])
+        .iter()
+        .map(|v| v.to_string())
+        .collect();
+    let n: Vec<String> = nums(&from_euler["nadir"])
+        .iter()
+        .map(|v| v.to_string())
+        .collect();
+    let z: Vec<String> = nums(&from_euler["zenith"])
+        .iter()
+        .map(|v| v.to_string())
+        .collect();
+    let flat: Vec<String> = m.transpose().iter().map(|v| v.to_string()).collect();
+    let mut runs = vec![];
+    for (chart, values) in [
+        ("quaternion", &q),
+        ("nadir", &n),
+        ("zenith", &z),
+        ("matrix", &flat),
+    ] {
+        let mut args = vec!["convert", "--from", chart];
+        args.extend(values.iter().map(String::as_str));
+        runs.push((chart, json(&args)));
+    }
+    for (chart, out) in runs {
+        assert!(max_abs_diff(&matrix(&out["matrix"]), &m) < 1e-14, "{chart}");
+        let e = nums(&out["euler_deg"]);
+        assert!(
+            (e[0] - 123.0).abs() < 1e-11
+                && (e[1] + 71.0).abs() < 1e-11
+                && (e[2] - 44.0).abs() < 1e-11,
+            "{chart}: {e:?}"
+        );
+    }
+}
+
+#[test]
+fn convert_rejects_bad_input_in_one_line() {
+    rejects(
+        &["convert", "--from", "polar", "1", "2", "3"],
+        &["polar", "euler", "nadir", "zenith", "quaternion", "matrix"],
+    );
+    rejects(
+        &["convert", "--from", "euler", "1", "2"],
+        &["3 values", "got 2"],
+    );
+    rejects(
+        &["convert", "--from", "matrix", "1", "0", "0"],
+        &["9 values"],
+    );
+    rejects(
+        &["convert", "--from", "euler", "NaN", "0", "0"],
+        &["NaN", "finite"],
+    );
+    rejects(&["convert", "--from", "euler", "1", "inf", "0"], &["inf"]);
+    rejects(&["convert", "--from", "euler", "1", "x", "0"], &["'x'"]);
+    rejects(
+        &[
+            "convert",
+            "--from",
+            "quaternion",
+            "--deg",
+            "1",
+            "0",
+            "0",
+            "0",
+        ],
+        &["--deg"],
+    );
+    rejects(
+        &["convert", "--from", "quaternion", "2", "0", "0", "0"],
+        &["norm"],
+    );
+    rejects(
+        &[
+            "convert", "--from", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "-1",
+        ],
+        &["reflection"],
+    );
+    rejects(
+        &[
+            "convert", "--from", "matrix", "1", "1", "0", "0", "1", "0", "0", "0", "1",
+        ],
+        &["orthonormal"],
+    );
+    rejects(&["convert", "--from", "euler"], &["V"]);
+    rejects(&["rotate"], &["rotate"]);
+}
+
+#[test]
+fn integrate_the_hammerhead_logs_every_switch() {
+    let out = json(&["integrate", "assets/scenarios/kinematic/hammerhead.json"]);
+    let charts: Vec<(&str, &str)> = out["switches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| (s["from"].as_str().unwrap(), s["to"].as_str().unwrap()))
+        .collect();
+    assert_eq!(
+        charts,
+        [
+            ("euler", "zenith"),
+            ("zenith", "euler"),
+            ("euler", "nadir"),
+            ("nadir", "euler")
+        ]
+    );
+    assert_eq!(out["final"]["chart"], "euler");
+    assert_eq!(out["steps"], 942);
+    // Heading reversed, level: ψ = 180°, θ = 0, φ = 0 (the exact answer of this profile).
+    let e = nums(&out["final"]["euler"]);
+    assert!(
+        angle_err(e[0], std::f64::consts::PI) < 1e-10
+            && e[1].abs() < 1e-10
+            && angle_err(e[2], 0.0) < 1e-10,
+        "{e:?}"
+    );
+    for s in out["switches"].as_array().unwrap() {
+        assert!(f(&s["t"]) > 0.0 && f(&s["theta_deg"]).abs() > 59.0);
+    }
+    assert_eq!(nums(&out["final"]["state"]).len(), 3);
+    assert_eq!(nums(&out["final"]["quaternion"]).len(), 4);
+
+    let quat = json(&[
+        "integrate",
+        "assets/scenarios/kinematic/hammerhead.json",
+        "--scheme",
+        "quaternion",
+        "--dt",
+        "0.005",
+    ]);
+    assert_eq!(quat["final"]["chart"], "quaternion");
+    assert_eq!(quat["steps"], 1884);
+    assert!(quat["switches"].as_array().unwrap().is_empty());
+    let two = json(&[
+        "integrate",
+        "assets/scenarios/kinematic/hammerhead.json",
+        "--scheme",
+        "two-regime",
+        "--threshold-deg",
+        "45",
+    ]);
+    assert_eq!(two["switches"].as_array().unwrap().len(), 1);
+}
+
+#[test]
+fn integrate_rejects_bad_input_in_one_line() {
+    let hh = "assets/scenarios/kinematic/hammerhead.json";
+    rejects(
+        &["integrate", hh, "--threshold-deg", "80"],
+        &["80", "30°–75°"],
+    );
+    rejects(&["integrate", hh, "--threshold-deg", "NaN"], &["NaN"]);
+    rejects(
+        &["integrate", hh, "--hysteresis-deg", "-1"],
+        &["-1", "0°–10°"],
+    );
+    rejects(
+        &["integrate", hh, "--scheme", "rk45"],
+        &["rk45", "three-regime", "two-regime", "euler", "quaternion"],
+    );
+    rejects(&["integrate", hh, "--dt", "0"], &["dt"]);
+    rejects(&["integrate", hh, "--dt", "1e-12"], &["steps"]);
+    rejects(&["integrate", "no/such/file.json"], &["no/such/file.json"]);
+
+    let dir = std::env::temp_dir().join(format!("stereoflight-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_string_lossy().into_owned()
+    };
+    let malformed = write(
+        "malformed.json",
+        "{\n  \"initial\": {\"euler_deg\": [0, 0, 0]},\n  \"dt\": 0.01,\n  \"segments\": [ {\"duration\": 1, \"body_rates\": [0, 1 0]} ]\n}\n",
+    );
+    rejects(
+        &["integrate", &malformed],
+        &["line 4, column", "malformed.json"],
+    );
+    let unknown = write(
+        "unknown.json",
+        r#"{"initial": {"euler_deg": [0, 0, 0]}, "dt": 0.01, "segmnts": []}"#,
+    );
+    rejects(&["integrate", &unknown], &["segmnts", "segments", "line 1"]);
+    let both = write(
+        "both.json",
+        r#"{"initial": {"euler_deg": [0, 0, 0], "quaternion": [1, 0, 0, 0]}, "dt": 0.01, "segments": [{"duration": 1, "body_rates": [0, 0, 0]}]}"#,
+    );
+    rejects(
+        &["integrate", &both],
+        &["exactly one of euler_deg, matrix, quaternion"],
+    );
+    let rates = write(
+        "rates.json",
+        r#"{"initial": {"euler_deg": [0, 0, 0]}, "dt": 0.01, "segments": [{"duration": -1, "body_rates": [0, 0, 0]}]}"#,
+    );
+    rejects(&["integrate", &rates], &["segments[0].duration = -1"]);
+    let scheme = write(
+        "scheme.json",
+        r#"{"initial": {"euler_deg": [0, 0, 0]}, "dt": 0.01, "scheme": "rk", "segments": [{"duration": 1, "body_rates": [0, 0, 0]}]}"#,
+    );
+    rejects(&["integrate", &scheme], &["'rk'", "three-regime"]);
+    let file_threshold = write(
+        "threshold.json",
+        r#"{"initial": {"matrix": [[1,0,0],[0,1,0],[0,0,1]]}, "dt": 0.01, "threshold_deg": 20, "segments": [{"duration": 1, "body_rates_deg_s": [0, 10, 0]}]}"#,
+    );
+    rejects(&["integrate", &file_threshold], &["20°"]);
+    // ...and a flag overrides the file.
+    let ok = json(&["integrate", &file_threshold, "--threshold-deg", "45"]);
+    assert_eq!(ok["steps"], 100);
+    std::fs::remove_dir_all(&dir).ok();
+}
