@@ -108,13 +108,49 @@ fn test() -> Result<(), String> {
     run(clippy)?;
     let mut tests = cargo();
     tests.args(["test", "--workspace", "--release"]);
-    run(tests)?;
+    let (passed, failed) = run_counting_tests(tests)?;
     // The benchmarks must keep compiling; running them is `cargo xtask bench`.
     let mut benches = cargo();
     benches.args(["bench", "--no-run"]);
     run(benches)?;
-    eprintln!("xtask: all tests passed");
+    println!("xtask: {passed} passed, {failed} failed");
     Ok(())
+}
+
+/// Runs `cargo test`, passing its output through, and adds up its "test result:" lines so the
+/// suite ends with one closing count for all of its test binaries.
+fn run_counting_tests(mut command: Command) -> Result<(u64, u64), String> {
+    use std::io::{BufRead, BufReader};
+    let shown = format!("{command:?}");
+    eprintln!("xtask: running {shown}");
+    let mut child = command
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot start {shown}: {e}"))?;
+    let (mut passed, mut failed) = (0, 0);
+    if let Some(stdout) = child.stdout.take() {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            println!("{line}");
+            if let Some(rest) = line.strip_prefix("test result: ") {
+                passed += count_before(rest, " passed");
+                failed += count_before(rest, " failed");
+            }
+        }
+    }
+    let status = child.wait().map_err(|e| format!("{shown}: {e}"))?;
+    if status.success() {
+        Ok((passed, failed))
+    } else {
+        println!("xtask: {passed} passed, {failed} failed");
+        Err(format!("{shown} failed with {status}"))
+    }
+}
+
+/// The number just before `label` in "ok. 8 passed; 0 failed; …".
+fn count_before(text: &str, label: &str) -> u64 {
+    text.find(label)
+        .and_then(|end| text[..end].rsplit([' ', '.']).next()?.parse().ok())
+        .unwrap_or(0)
 }
 
 fn bench() -> Result<(), String> {
