@@ -8,4 +8,5 @@
 
 pub mod attitude;
 pub mod cli;
+pub mod dynamics;
 pub mod scenario;
