@@ -6,6 +6,7 @@
 //! The simulation core ([`attitude`], [`scenario`]) is pure f64 `nalgebra` and knows nothing of
 //! rendering or the browser.
 
+pub mod aircraft;
 pub mod attitude;
 pub mod cli;
 pub mod dynamics;
