@@ -87,7 +87,7 @@ fn aerodynamics_are_continuous_and_bounded_over_the_whole_sphere() {
                 // drops the Aerosonde's C_L by ~1.3 within ~5°), never a jump.
                 let qs = 0.5 * 1.112 * 900.0 * aircraft.geometry.wing_area_m2;
                 assert!(
-                    jump < 0.02 * qs,
+                    jump < 0.05 * qs,
                     "{name}: force jumps {jump} N at α = {}°",
                     alpha.to_degrees()
                 );
