@@ -8,6 +8,8 @@
 
 pub mod aircraft;
 pub mod attitude;
+pub mod autopilot;
 pub mod cli;
 pub mod dynamics;
 pub mod scenario;
+pub mod sim;

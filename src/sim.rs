@@ -1,0 +1,327 @@
+//! The `Simulation` the UI and the command line drive: one fixed-step clock with an
+//! accumulator, the aircraft and its pilot (manual inputs or a figure's controller), the history,
+//! the chart-switch log, and the running difference between the extended-Euler attitude and its
+//! shadow quaternion.
+
+use std::collections::VecDeque;
+
+use nalgebra::Vector3;
+
+use crate::aircraft::{Aircraft, ControlInputs, Surfaces, TrimError};
+use crate::attitude::{Attitude, Chart, ChartSwitch, Scheme, SwitchingConfig};
+use crate::autopilot::{Figure, FlightContext, Maneuver};
+use crate::dynamics::{FlightState, RigidBodyIntegrator};
+
+/// Default step: 1/240 s.
+pub const DEFAULT_DT: f64 = 1.0 / 240.0;
+/// Default altitude of a trimmed start, m (there is no terrain; the figures need room).
+pub const START_ALTITUDE: f64 = 1500.0;
+
+/// How a simulation is set up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimConfig {
+    /// Fixed step, s.
+    pub dt: f64,
+    pub scheme: Scheme,
+    pub switching: SwitchingConfig,
+    /// At most this many steps per call of [`Simulation::advance`] (no spiral of death after a
+    /// hidden tab or a slow frame).
+    pub max_steps_per_advance: u32,
+    /// Samples kept in the history ring buffer.
+    pub history_capacity: usize,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            dt: DEFAULT_DT,
+            scheme: Scheme::ThreeRegime,
+            switching: SwitchingConfig::default(),
+            max_steps_per_advance: 64,
+            history_capacity: 240 * 120,
+        }
+    }
+}
+
+/// One recorded step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// s
+    pub t: f64,
+    pub state: FlightState,
+    pub chart: Chart,
+    pub surfaces: Surfaces,
+    pub inputs: ControlInputs,
+    /// The figure phase, or "manual".
+    pub phase: &'static str,
+    /// Geodesic distance between the chart attitude and the shadow quaternion, rad.
+    pub shadow_error: f64,
+}
+
+/// Who flies.
+#[derive(Debug)]
+enum Pilot {
+    Manual,
+    Figure(Box<dyn Maneuver>),
+}
+
+/// A running flight.
+#[derive(Debug)]
+pub struct Simulation {
+    aircraft: Aircraft,
+    config: SimConfig,
+    integrator: RigidBodyIntegrator,
+    surfaces: Surfaces,
+    inputs: ControlInputs,
+    pilot: Pilot,
+    accumulator: f64,
+    paused: bool,
+    time_scale: f64,
+    history: VecDeque<Sample>,
+    start: FlightState,
+    start_surfaces: Surfaces,
+    blew_up: bool,
+}
+
+/// A time scale outside ×0.1–×4.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("time scale {0} is out of range (allowed 0.1–4)")]
+pub struct BadTimeScale(pub f64);
+
+impl Simulation {
+    /// Starts in trimmed level flight at `speed` m/s, heading north, at [`START_ALTITUDE`].
+    pub fn trimmed(aircraft: Aircraft, speed: f64, config: SimConfig) -> Result<Self, TrimError> {
+        let trim = aircraft.trim(speed, START_ALTITUDE, 0.0)?;
+        Ok(Self::from_state(
+            aircraft,
+            trim.state,
+            trim.surfaces,
+            config,
+        ))
+    }
+
+    /// Starts from any state, with the surfaces at `surfaces`.
+    pub fn from_state(
+        aircraft: Aircraft,
+        state: FlightState,
+        surfaces: Surfaces,
+        config: SimConfig,
+    ) -> Self {
+        let integrator = RigidBodyIntegrator::new(state, config.scheme, config.switching);
+        let inputs = surfaces.to_inputs(&aircraft.controls);
+        let mut sim = Self {
+            start: *integrator.state(),
+            start_surfaces: surfaces,
+            aircraft,
+            config,
+            integrator,
+            surfaces,
+            inputs,
+            pilot: Pilot::Manual,
+            accumulator: 0.0,
+            paused: false,
+            time_scale: 1.0,
+            history: VecDeque::with_capacity(config.history_capacity.min(1 << 20)),
+            blew_up: false,
+        };
+        sim.record();
+        sim
+    }
+
+    pub fn aircraft(&self) -> &Aircraft {
+        &self.aircraft
+    }
+
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    pub fn state(&self) -> &FlightState {
+        self.integrator.state()
+    }
+
+    pub fn t(&self) -> f64 {
+        self.integrator.t()
+    }
+
+    pub fn surfaces(&self) -> &Surfaces {
+        &self.surfaces
+    }
+
+    pub fn inputs(&self) -> &ControlInputs {
+        &self.inputs
+    }
+
+    pub fn switches(&self) -> &[ChartSwitch] {
+        self.integrator.switches()
+    }
+
+    pub fn history(&self) -> &VecDeque<Sample> {
+        &self.history
+    }
+
+    pub fn paused(&self) -> bool {
+        self.paused
+    }
+
+    pub fn time_scale(&self) -> f64 {
+        self.time_scale
+    }
+
+    /// Whether the state has left the finite numbers (plain Euler angles at the vertical); the
+    /// simulation stops stepping until it is reset.
+    pub fn blew_up(&self) -> bool {
+        self.blew_up
+    }
+
+    /// The figure phase now, or "manual".
+    pub fn phase(&self) -> &'static str {
+        match &self.pilot {
+            Pilot::Manual => "manual",
+            Pilot::Figure(m) => m.phase(),
+        }
+    }
+
+    /// The figure being flown, if any, and whether it has finished.
+    pub fn maneuver(&self) -> Option<(&'static str, bool)> {
+        match &self.pilot {
+            Pilot::Manual => None,
+            Pilot::Figure(m) => Some((m.name(), m.is_done())),
+        }
+    }
+
+    /// Hands the controls to the pilot's `inputs` (keyboard, schedule); ends any figure.
+    pub fn set_manual_inputs(&mut self, inputs: ControlInputs) {
+        self.pilot = Pilot::Manual;
+        self.inputs = inputs.clamped();
+    }
+
+    /// Starts flying `figure` from the current state.
+    pub fn start_figure(&mut self, figure: Figure) {
+        self.pilot = Pilot::Figure(figure.controller(&self.aircraft));
+    }
+
+    pub fn pause(&mut self) {
+        self.paused = true;
+    }
+
+    pub fn resume(&mut self) {
+        self.paused = false;
+        self.accumulator = 0.0;
+    }
+
+    pub fn set_time_scale(&mut self, scale: f64) -> Result<(), BadTimeScale> {
+        if !(0.1..=4.0).contains(&scale) {
+            return Err(BadTimeScale(scale));
+        }
+        self.time_scale = scale;
+        Ok(())
+    }
+
+    /// Back to the starting state, manual pilot, empty history and switch log.
+    pub fn reset(&mut self) {
+        self.integrator.reset(self.start, 0.0);
+        self.surfaces = self.start_surfaces;
+        self.inputs = self.surfaces.to_inputs(&self.aircraft.controls);
+        self.pilot = Pilot::Manual;
+        self.accumulator = 0.0;
+        self.history.clear();
+        self.blew_up = false;
+        self.record();
+    }
+
+    /// Teach mode: puts the aircraft at `attitude` (velocity and rates kept in body axes).
+    pub fn set_attitude(&mut self, attitude: Attitude) {
+        let s = *self.state();
+        let t = self.t();
+        self.integrator.reset(
+            FlightState::new(s.position_ned, s.velocity_body, s.omega_body, attitude),
+            t,
+        );
+        self.blew_up = false;
+        self.record();
+    }
+
+    /// Advances by `real_dt` seconds of wall time (scaled by the time scale), in fixed steps,
+    /// at most `max_steps_per_advance` of them; time beyond that is dropped, not owed. Returns
+    /// the number of steps taken.
+    pub fn advance(&mut self, real_dt: f64) -> u32 {
+        if self.paused || !real_dt.is_finite() || real_dt <= 0.0 {
+            return 0;
+        }
+        self.accumulator += real_dt * self.time_scale;
+        let dt = self.config.dt;
+        let mut steps = 0;
+        while self.accumulator >= dt && steps < self.config.max_steps_per_advance {
+            self.step();
+            self.accumulator -= dt;
+            steps += 1;
+        }
+        if steps == self.config.max_steps_per_advance {
+            self.accumulator = self.accumulator.min(dt);
+        }
+        steps
+    }
+
+    /// One fixed step (also while paused: the single-step button).
+    pub fn step(&mut self) {
+        if self.blew_up {
+            return;
+        }
+        let dt = self.config.dt;
+        if let Pilot::Figure(maneuver) = &mut self.pilot {
+            let ctx = FlightContext {
+                t: self.integrator.t(),
+                dt,
+                state: self.integrator.state(),
+                aircraft: &self.aircraft,
+                surfaces: &self.surfaces,
+            };
+            self.inputs = maneuver.update(&ctx).clamped();
+        }
+        let target = Surfaces::commanded(&self.inputs, &self.aircraft.controls);
+        self.surfaces
+            .slew_toward(&target, &self.aircraft.controls, dt);
+        let (aircraft, surfaces) = (&self.aircraft, self.surfaces);
+        self.integrator.step(&aircraft.mass, dt, |motion| {
+            aircraft.wrench(motion, &surfaces)
+        });
+        if !self.integrator.state().is_finite() {
+            self.blew_up = true;
+        }
+        self.record();
+    }
+
+    fn record(&mut self) {
+        if self.config.history_capacity == 0 {
+            return;
+        }
+        if self.history.len() >= self.config.history_capacity {
+            self.history.pop_front();
+        }
+        let state = *self.integrator.state();
+        self.history.push_back(Sample {
+            t: self.integrator.t(),
+            state,
+            chart: state.attitude.chart(),
+            surfaces: self.surfaces,
+            inputs: self.inputs,
+            phase: self.phase(),
+            shadow_error: if self.integrator.with_shadow {
+                state.shadow_error()
+            } else {
+                0.0
+            },
+        });
+    }
+
+    /// Airspeed, m/s.
+    pub fn airspeed(&self) -> f64 {
+        self.state().velocity_body.norm()
+    }
+
+    /// Velocity in NED, m/s.
+    pub fn velocity_ned(&self) -> Vector3<f64> {
+        self.state().velocity_ned()
+    }
+}
