@@ -325,3 +325,158 @@ fn integrate_rejects_bad_input_in_one_line() {
     assert_eq!(ok["steps"], 100);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn simulate_the_hammerhead_writes_a_trajectory_with_the_chart_switching() {
+    let dir = std::env::temp_dir().join(format!("stereoflight-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("hammerhead.csv");
+    let out = stereoflight(&[
+        "simulate",
+        "assets/scenarios/hammerhead.toml",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for column in [
+        "t",
+        "altitude_m",
+        "airspeed",
+        "alpha_deg",
+        "beta_deg",
+        "psi_deg",
+        "theta_deg",
+        "phi_deg",
+        "chart",
+        "chart_1",
+        "qw",
+        "p",
+        "q",
+        "r",
+        "elevator_deg",
+        "throttle",
+        "phase",
+    ] {
+        assert!(header.contains(&column), "missing column {column}");
+    }
+    let chart = header.iter().position(|c| *c == "chart").unwrap();
+    let mut sequence: Vec<String> = vec![];
+    let mut rows = 0;
+    for line in lines {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), header.len(), "{line}");
+        if sequence.last().map(String::as_str) != Some(fields[chart]) {
+            sequence.push(fields[chart].to_string());
+        }
+        rows += 1;
+    }
+    assert!(rows > 100);
+    assert_eq!(sequence, ["euler", "zenith", "euler", "nadir", "euler"]);
+
+    let json_path = dir.join("hammerhead.json");
+    let out = stereoflight(&[
+        "simulate",
+        "assets/scenarios/hammerhead.toml",
+        "--out",
+        json_path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
+    assert_eq!(doc["aircraft"], "extra300");
+    assert_eq!(doc["switches"].as_array().unwrap().len(), 4);
+    assert!(doc["samples"].as_array().unwrap().len() > 100);
+
+    // A schedule of inputs instead of a figure, to stdout.
+    let out = stereoflight(&["simulate", "assets/scenarios/stall-spin.toml"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).lines().count() > 500);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn simulate_rejects_bad_scenarios_in_one_line() {
+    let dir = std::env::temp_dir().join(format!("stereoflight-simbad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_string_lossy().into_owned()
+    };
+    let f = write("plane.toml", "aircraft = \"cessna\"\nmaneuver = \"loop\"\n");
+    rejects(&["simulate", &f], &["cessna", "extra300", "aerosonde"]);
+    let f = write(
+        "figure.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"barrel-roll\"\n",
+    );
+    rejects(
+        &["simulate", &f],
+        &[
+            "barrel-roll",
+            "loop",
+            "hammerhead",
+            "vertical-roll",
+            "immelmann",
+            "split-s",
+            "cuban-eight",
+        ],
+    );
+    let f = write(
+        "syntax.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"loop\"\ndt = [\n",
+    );
+    rejects(&["simulate", &f], &["line 3", "syntax.toml"]);
+    let f = write(
+        "typo.toml",
+        "aircraft = \"extra300\"\nmaneuvre = \"loop\"\n",
+    );
+    rejects(&["simulate", &f], &["maneuvre"]);
+    let f = write(
+        "nan.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"loop\"\ndt = nan\n",
+    );
+    rejects(&["simulate", &f], &["dt = NaN"]);
+    let f = write(
+        "duration.toml",
+        "aircraft = \"extra300\"\n[[inputs]]\nt = 0.0\npitch = 0.1\n",
+    );
+    rejects(&["simulate", &f], &["duration"]);
+    let f = write(
+        "stick.toml",
+        "aircraft = \"extra300\"\nduration = 5.0\n[[inputs]]\nt = 0.0\npitch = 3.0\n",
+    );
+    rejects(&["simulate", &f], &["pitch = 3", "−1…1"]);
+    let f = write(
+        "slow.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"loop\"\n[initial]\ntrim_speed = 20.0\n",
+    );
+    rejects(&["simulate", &f], &["20 m/s", "stall"]);
+    let f = write(
+        "threshold.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"loop\"\nthreshold_deg = 85.0\n",
+    );
+    rejects(&["simulate", &f], &["85", "30°–75°"]);
+    let f = write("scenario.yaml", "aircraft: extra300\n");
+    rejects(&["simulate", &f], &[".toml", ".json"]);
+    rejects(
+        &[
+            "simulate",
+            "assets/scenarios/hammerhead.toml",
+            "--out",
+            "x.png",
+        ],
+        &[".csv", ".json"],
+    );
+    let f = write(
+        "json.json",
+        "{\"aircraft\": \"extra300\", \"maneuver\": \"loop\", \"dt\": -1}",
+    );
+    rejects(&["simulate", &f], &["dt = -1"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -1,4 +1,4 @@
-//! Scenario files for headless runs.
+//! Kinematic scenario files: an initial attitude and segments of constant body rates.
 //!
 //! A *kinematic* scenario (for `stereoflight integrate`) is an initial attitude and a list of
 //! segments of constant body rates:
