@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 
 use super::controls::Surfaces;
 use super::definition::Aircraft;
-use crate::dynamics::atmosphere::isa;
+use crate::dynamics::atmosphere::isa_density;
 use crate::dynamics::{Motion, Wrench};
 
 /// Air data at one instant.
@@ -53,10 +53,12 @@ pub fn air_angles(velocity_body: &Vector3<f64>) -> (f64, f64, f64) {
 }
 
 /// Beard & McLain's stall blending function σ(α) (eq. 4.10): 0 in the linear region, 1 beyond
-/// ±α0, with transition sharpness M.
+/// ±α0, with transition sharpness M. With k = e^{Mα0} and x = e^{Mα} its two exponentials are k/x
+/// and k·x: one exp.
 pub fn stall_blend(alpha: f64, alpha0: f64, sharpness: f64) -> f64 {
-    let a = (-sharpness * (alpha - alpha0)).exp();
-    let b = (sharpness * (alpha + alpha0)).exp();
+    let k = (sharpness * alpha0).exp();
+    let x = (sharpness * alpha).exp();
+    let (a, b) = (k / x, k * x);
     let blend = (1.0 + a + b) / ((1.0 + a) * (1.0 + b));
     if blend.is_finite() { blend } else { 1.0 }
 }
@@ -79,30 +81,43 @@ impl Aircraft {
 
     /// Lift and drag coefficients at α, β (the full-range blend).
     pub fn lift_drag(&self, alpha: f64, beta: f64) -> (f64, f64) {
+        self.lift_drag_with(alpha, alpha.sin_cos(), beta.sin())
+    }
+
+    /// [`Aircraft::lift_drag`] with sin α, cos α and sin β already known.
+    #[inline]
+    fn lift_drag_with(&self, alpha: f64, (s, co): (f64, f64), sin_beta: f64) -> (f64, f64) {
         let c = &self.aero;
         let blend = stall_blend(alpha, c.alpha_stall_deg.to_radians(), c.stall_sharpness);
-        let (s, co) = alpha.sin_cos();
         let linear = c.lift_0 + c.lift_alpha * alpha;
         let linear_part = if blend < 1.0 { 1.0 - blend } else { 0.0 };
         let lift = linear_part * linear + blend * c.flat_plate_normal * s * co;
         let drag = linear_part * (c.drag_0 + c.drag_induced * linear * linear)
             + blend * (c.drag_0 + c.flat_plate_normal * s * s)
-            + c.side_drag * beta.sin().powi(2);
+            + c.side_drag * sin_beta * sin_beta;
         (lift, drag)
     }
 
     /// Air data at a state and throttle.
     pub fn air_data(&self, motion: &Motion, throttle: f64) -> AirData {
-        let density = isa(-motion.position_ned.z).density;
-        let (airspeed, alpha, beta) = air_angles(&motion.velocity_body);
-        let u = motion.velocity_body.x;
-        let thrust = self.thrust(throttle, u);
+        let mut air = self.flow(motion, throttle);
+        air.beta = air_angles(&motion.velocity_body).2;
+        air
+    }
+
+    /// Air data without β (the force model needs only sin β, which is v/V).
+    #[inline]
+    fn flow(&self, motion: &Motion, throttle: f64) -> AirData {
+        let density = isa_density(-motion.position_ned.z);
+        let v = &motion.velocity_body;
+        let airspeed = v.norm();
+        let thrust = self.thrust(throttle, v.x);
         let disc = PI * 0.25 * self.propulsion.prop_diameter_m.powi(2);
-        let tail_pressure = 0.5 * density * (u * u.abs() + 2.0 * thrust / (density * disc));
+        let tail_pressure = 0.5 * density * (v.x * v.x.abs() + 2.0 * thrust / (density * disc));
         AirData {
             airspeed,
-            alpha,
-            beta,
+            alpha: v.z.atan2(v.x),
+            beta: 0.0,
             dynamic_pressure: 0.5 * density * airspeed * airspeed,
             density,
             thrust,
@@ -112,7 +127,7 @@ impl Aircraft {
 
     /// Forces and moments at `motion` with the surfaces at `surfaces` (gravity excluded).
     pub fn wrench(&self, motion: &Motion, surfaces: &Surfaces) -> Wrench {
-        let air = self.air_data(motion, surfaces.throttle);
+        let air = self.flow(motion, surfaces.throttle);
         let c = &self.aero;
         let g = &self.geometry;
         let (area, span, chord) = (g.wing_area_m2, g.span_m, g.chord_m);
@@ -122,12 +137,22 @@ impl Aircraft {
             motion.omega_body.z,
         );
         let v = &motion.velocity_body;
-        let (sa, ca) = air.alpha.sin_cos();
-        let (sb, cb) = air.beta.sin_cos();
+        // sin and cos of α and β from the velocity itself (no trigonometric calls).
+        let symmetric_speed = (v.x * v.x + v.z * v.z).sqrt();
+        let (sa, ca) = if symmetric_speed > 0.0 {
+            (v.z / symmetric_speed, v.x / symmetric_speed)
+        } else {
+            (0.0, 1.0)
+        };
+        let (sb, cb) = if air.airspeed > 1e-9 {
+            (v.y / air.airspeed, symmetric_speed / air.airspeed)
+        } else {
+            (0.0, 1.0)
+        };
         let qs = air.dynamic_pressure * area;
         let qts = air.tail_pressure * area;
 
-        let (cl, cd) = self.lift_drag(air.alpha, air.beta);
+        let (cl, cd) = self.lift_drag_with(air.alpha, (sa, ca), sb);
         let cy = c.side_beta * sb * cb;
         let (lift, drag, side) = (qs * cl, qs * cd, qs * cy);
         let wind_x = Vector3::new(ca * cb, sb, sa * cb);

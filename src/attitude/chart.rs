@@ -83,6 +83,13 @@ pub trait ChartCoordinates: OdeState {
     /// R, mapping body components to Earth (NED) components.
     fn earth_from_body(&self) -> Matrix3<f64>;
 
+    /// The kinematic rate and R together, sharing the trigonometry the two need: what one stage
+    /// of the 6-DOF step asks of the chart.
+    #[inline]
+    fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
+        (self.rate(omega_body), self.earth_from_body())
+    }
+
     /// The Earth's down axis in body components, (a31, a32, a33): gravity in body axes is
     /// `g · down_in_body()` (FORMULAS.md §2). Each chart computes it from its own a3j formulas.
     fn down_in_body(&self) -> Vector3<f64>;

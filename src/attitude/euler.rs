@@ -68,9 +68,17 @@ impl Euler {
 
     /// Rotation matrix `earth_from_body`, Eq. (1).
     pub fn earth_from_body(&self) -> Matrix3<f64> {
+        self.earth_from_body_with(self.theta.sin_cos(), self.phi.sin_cos())
+    }
+
+    /// Eq. (1) with (sin θ, cos θ) and (sin φ, cos φ) already computed.
+    #[inline]
+    fn earth_from_body_with(
+        &self,
+        (s_theta, c_theta): (f64, f64),
+        (s_phi, c_phi): (f64, f64),
+    ) -> Matrix3<f64> {
         let (s_psi, c_psi) = self.psi.sin_cos();
-        let (s_theta, c_theta) = self.theta.sin_cos();
-        let (s_phi, c_phi) = self.phi.sin_cos();
         Matrix3::new(
             c_psi * c_theta,
             -s_psi * c_phi + c_psi * s_theta * s_phi,
@@ -184,6 +192,18 @@ fn canonical_in([psi, theta, phi]: [f64; 3], half_turn: f64) -> [f64; 3] {
     ]
 }
 
+/// Eqs. (3)–(5) with the sines and cosines of θ and φ already computed.
+#[inline]
+fn euler_rate(
+    omega_body: &Vector3<f64>,
+    (s_theta, c_theta): (f64, f64),
+    (s_phi, c_phi): (f64, f64),
+) -> Euler {
+    let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
+    let turn = (q * s_phi + r * c_phi) / c_theta;
+    Euler::new(turn, q * c_phi - r * s_phi, p + turn * s_theta)
+}
+
 /// δ = ψ − φ from the matrix: atan2(a23 − a12, a22 + a13), well conditioned nose-up
 /// (|(a23 − a12, a22 + a13)| = 1 + sin θ).
 pub(crate) fn zenith_delta_from_matrix(m: &Matrix3<f64>) -> f64 {
@@ -214,11 +234,16 @@ impl ChartCoordinates for Euler {
     /// φ̇ = p + (q sin φ + r cos φ) tan θ. Singular at cos θ = 0.
     #[inline]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
-        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
-        let (s_phi, c_phi) = self.phi.sin_cos();
-        let (s_theta, c_theta) = self.theta.sin_cos();
-        let turn = (q * s_phi + r * c_phi) / c_theta;
-        Self::new(turn, q * c_phi - r * s_phi, p + turn * s_theta)
+        euler_rate(omega_body, self.theta.sin_cos(), self.phi.sin_cos())
+    }
+
+    #[inline]
+    fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
+        let (theta, phi) = (self.theta.sin_cos(), self.phi.sin_cos());
+        (
+            euler_rate(omega_body, theta, phi),
+            self.earth_from_body_with(theta, phi),
+        )
     }
 
     fn earth_from_body(&self) -> Matrix3<f64> {

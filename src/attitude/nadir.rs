@@ -44,9 +44,14 @@ impl Nadir {
 
     /// The a_ij of Eq. (1) computed from the nadir coordinates (the nine formulas after Eq. (10)).
     pub fn earth_from_body(&self) -> Matrix3<f64> {
+        self.earth_from_body_with(self.sigma.sin_cos())
+    }
+
+    /// The a_ij with (sin σ, cos σ) already computed.
+    #[inline]
+    fn earth_from_body_with(&self, (s, c): (f64, f64)) -> Matrix3<f64> {
         let (l, m) = (self.lambda, self.mu);
         let d = self.d();
-        let (s, c) = self.sigma.sin_cos();
         let ll = 2.0 * l * l / d;
         let mm = 2.0 * m * m / d;
         let lm = 2.0 * l * m / d;
@@ -60,6 +65,20 @@ impl Nadir {
             (1.0 - self.f_squared()) / d,
             2.0 * (l * s - m * c) / d,
             2.0 * (l * c + m * s) / d,
+        )
+    }
+
+    /// Eqs. (12)–(13) with (sin σ, cos σ) already computed.
+    #[inline]
+    fn rate_with(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
+        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
+        let half_d = 0.5 * self.d();
+        let eta = self.lambda * s - self.mu * c;
+        let zeta = self.lambda * c + self.mu * s;
+        Self::new(
+            half_d * (q * c - r * s),
+            half_d * (q * s + r * c),
+            p + q * eta + r * zeta,
         )
     }
 
@@ -135,15 +154,15 @@ impl ChartCoordinates for Nadir {
     /// is defined, including the nadir itself.
     #[inline]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
-        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
-        let (s, c) = self.sigma.sin_cos();
-        let half_d = 0.5 * self.d();
-        let eta = self.lambda * s - self.mu * c;
-        let zeta = self.lambda * c + self.mu * s;
-        Self::new(
-            half_d * (q * c - r * s),
-            half_d * (q * s + r * c),
-            p + q * eta + r * zeta,
+        self.rate_with(omega_body, self.sigma.sin_cos())
+    }
+
+    #[inline]
+    fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
+        let trig = self.sigma.sin_cos();
+        (
+            self.rate_with(omega_body, trig),
+            self.earth_from_body_with(trig),
         )
     }
 

@@ -43,9 +43,14 @@ impl Zenith {
 
     /// The a_ij of Eq. (1) computed from the zenith coordinates (the nine formulas after Eq. (16)).
     pub fn earth_from_body(&self) -> Matrix3<f64> {
+        self.earth_from_body_with(self.delta.sin_cos())
+    }
+
+    /// The a_ij with (sin δ, cos δ) already computed.
+    #[inline]
+    fn earth_from_body_with(&self, (s, c): (f64, f64)) -> Matrix3<f64> {
         let (l, m) = (self.lambda, self.mu);
         let d = self.d();
-        let (s, c) = self.delta.sin_cos();
         let ll = 2.0 * l * l / d;
         let mm = 2.0 * m * m / d;
         let lm = 2.0 * l * m / d;
@@ -59,6 +64,20 @@ impl Zenith {
             (-1.0 + self.f_squared()) / d,
             2.0 * (-l * s + m * c) / d,
             2.0 * (l * c + m * s) / d,
+        )
+    }
+
+    /// Eqs. (18)–(19) with (sin δ, cos δ) already computed.
+    #[inline]
+    fn rate_with(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
+        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
+        let half_d = 0.5 * self.d();
+        let eta = -self.lambda * s + self.mu * c;
+        let zeta = self.lambda * c + self.mu * s;
+        Self::new(
+            -half_d * (q * c + r * s),
+            -half_d * (q * s - r * c),
+            -p + q * eta + r * zeta,
         )
     }
 
@@ -133,15 +152,15 @@ impl ChartCoordinates for Zenith {
     /// In a vertical roll (q = r = 0) only δ̇ = −p is left, which RK4 integrates exactly.
     #[inline]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
-        let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
-        let (s, c) = self.delta.sin_cos();
-        let half_d = 0.5 * self.d();
-        let eta = -self.lambda * s + self.mu * c;
-        let zeta = self.lambda * c + self.mu * s;
-        Self::new(
-            -half_d * (q * c + r * s),
-            -half_d * (q * s - r * c),
-            -p + q * eta + r * zeta,
+        self.rate_with(omega_body, self.delta.sin_cos())
+    }
+
+    #[inline]
+    fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
+        let trig = self.delta.sin_cos();
+        (
+            self.rate_with(omega_body, trig),
+            self.earth_from_body_with(trig),
         )
     }
 

@@ -47,6 +47,20 @@ pub fn isa(altitude_m: f64) -> Air {
     }
 }
 
+/// ISA density alone, kg/m³: ρ0·(T/T0)^(g/(R·L) − 1) in the troposphere. The same values as
+/// [`isa`], without its pressure and speed of sound: the force model asks for it four times a
+/// step.
+#[inline]
+pub fn isa_density(altitude_m: f64) -> f64 {
+    let h = altitude_m.clamp(-500.0, 20_000.0);
+    if h <= TROPOPAUSE {
+        let rho0 = P0 / (R_AIR * T0);
+        rho0 * ((T0 - LAPSE * h) / T0).powf(G0 / (R_AIR * LAPSE) - 1.0)
+    } else {
+        isa(h).density
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -64,5 +78,8 @@ mod tests {
         let h15 = isa(15_000.0);
         assert!((h15.temperature - 216.65).abs() < 1e-9);
         assert!((h15.density - 0.1948).abs() < 1e-3);
+        for h in [-500.0, 0.0, 1500.0, 10_999.0, 11_000.0, 15_000.0] {
+            assert!((isa_density(h) - isa(h).density).abs() < 1e-12 * isa(h).density);
+        }
     }
 }

@@ -137,20 +137,20 @@ impl<A: ChartCoordinates> BodyState<A> {
         g: f64,
         with_shadow: bool,
     ) -> Self {
-        let earth_from_body = self.attitude.earth_from_body();
+        let omega = &self.omega_body;
+        let (attitude_rate, earth_from_body) = self.attitude.rate_and_earth_from_body(omega);
         // The third row of R is the Earth's down axis in body components (the chart's a3j).
         let down_body = Vector3::new(
             earth_from_body[(2, 0)],
             earth_from_body[(2, 1)],
             earth_from_body[(2, 2)],
         );
-        let omega = &self.omega_body;
         let angular_momentum = body.inertia * omega + wrench.rotor_momentum_body;
         Self {
             position_ned: earth_from_body * self.velocity_body,
             velocity_body: wrench.force_body / body.mass + down_body * g
                 - omega.cross(&self.velocity_body),
-            attitude: self.attitude.rate(omega),
+            attitude: attitude_rate,
             omega_body: body.inertia_inverse
                 * (wrench.moment_body - omega.cross(&angular_momentum)),
             shadow: if with_shadow {

@@ -154,7 +154,10 @@ fn count_before(text: &str, label: &str) -> u64 {
 }
 
 fn bench() -> Result<(), String> {
-    let mut benches = cargo();
-    benches.args(["bench", "--bench", "attitude"]);
-    run(benches)
+    for name in ["attitude", "flight"] {
+        let mut benches = cargo();
+        benches.args(["bench", "--bench", name]);
+        run(benches)?;
+    }
+    Ok(())
 }

@@ -1,0 +1,122 @@
+//! 6-DOF benchmarks: one RK4 step of the whole rigid-body state under the Extra's full-envelope
+//! forces (four force evaluations), with the attitude in the three-regime charts and in a
+//! quaternion, and one whole simulation step (autopilot, actuators, step, history).
+//!
+//! cargo bench --bench flight        (or: cargo xtask bench)
+//!
+//! After criterion's report it prints steps per second and the ratio
+//! "three-regime 6-DOF step / quaternion 6-DOF step", both measured in this run.
+
+use std::collections::BTreeMap;
+use std::hint::black_box;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use criterion::{Bencher, Criterion};
+use stereoflight::aircraft::Aircraft;
+use stereoflight::attitude::{Scheme, SwitchingConfig};
+use stereoflight::autopilot::Figure;
+use stereoflight::dynamics::RigidBodyIntegrator;
+use stereoflight::sim::{DEFAULT_DT, SimConfig, Simulation};
+
+static TIMINGS: Mutex<BTreeMap<&'static str, (u64, Duration)>> = Mutex::new(BTreeMap::new());
+
+fn timed(b: &mut Bencher, name: &'static str, mut body: impl FnMut()) {
+    b.iter_custom(|iters| {
+        let start = Instant::now();
+        for _ in 0..iters {
+            body();
+        }
+        let elapsed = start.elapsed();
+        let mut timings = TIMINGS.lock().unwrap();
+        let entry = timings.entry(name).or_default();
+        entry.0 += iters;
+        entry.1 += elapsed;
+        elapsed
+    });
+}
+
+/// A looping Extra: the integrator runs a 2-minute sequence of steps and restarts it, so both
+/// schemes see the same mixture of attitudes (and the three-regime one its switches).
+fn bench_rigid_body(c: &mut Criterion) {
+    let aircraft = Aircraft::builtin("extra300").unwrap();
+    let trim = aircraft.trim(80.0, 1500.0, 0.0).unwrap();
+    let mut surfaces = trim.surfaces;
+    surfaces.elevator -= 0.12; // a steady pull: the aircraft loops
+    surfaces.throttle = 1.0;
+    let mut group = c.benchmark_group("six_dof_rk4_step");
+    for (name, scheme) in [
+        ("three-regime", Scheme::ThreeRegime),
+        ("quaternion", Scheme::Quaternion),
+    ] {
+        let fresh = || RigidBodyIntegrator::new(trim.state, scheme, SwitchingConfig::default());
+        let mut integrator = fresh();
+        group.bench_function(name, |b| {
+            timed(b, name, || {
+                if integrator.steps() >= 240 * 120 {
+                    integrator = fresh();
+                }
+                integrator.step(&aircraft.mass, DEFAULT_DT, |motion| {
+                    aircraft.wrench(black_box(motion), &surfaces)
+                });
+            })
+        });
+    }
+    group.finish();
+}
+
+fn bench_simulation(c: &mut Criterion) {
+    let mut group = c.benchmark_group("simulation_step");
+    let aircraft = Aircraft::builtin("extra300").unwrap();
+    let speed = Figure::Hammerhead.entry_speed(&aircraft);
+    let fresh = || {
+        let mut sim = Simulation::trimmed(aircraft.clone(), speed, SimConfig::default()).unwrap();
+        sim.start_figure(Figure::Hammerhead);
+        sim
+    };
+    let mut sim = fresh();
+    group.bench_function("hammerhead_with_autopilot", |b| {
+        timed(b, "simulation step, hammerhead autopilot", || {
+            if sim.maneuver().is_some_and(|(_, done)| done) {
+                sim = fresh();
+            }
+            sim.step();
+        })
+    });
+    group.finish();
+}
+
+fn print_summary() {
+    let timings = TIMINGS.lock().unwrap();
+    if timings.is_empty() {
+        return;
+    }
+    println!("\nsummary (mean over every iteration criterion ran, this run):");
+    let mean = |name: &str| {
+        timings
+            .get(name)
+            .map(|(iters, total)| total.as_secs_f64() / *iters as f64)
+    };
+    for name in timings.keys() {
+        let s = mean(name).unwrap_or(f64::NAN);
+        println!(
+            "  {name:<40} {:>9.1} ns   {:>12.0} steps/s",
+            s * 1e9,
+            1.0 / s
+        );
+    }
+    if let (Some(three), Some(quat)) = (mean("three-regime"), mean("quaternion")) {
+        println!(
+            "  ratio three-regime 6-DOF step / quaternion 6-DOF step: {:.2}",
+            three / quat
+        );
+    }
+}
+
+fn main() {
+    let mut criterion = Criterion::default().configure_from_args();
+    bench_rigid_body(&mut criterion);
+    bench_simulation(&mut criterion);
+    criterion.final_summary();
+    print_summary();
+}
