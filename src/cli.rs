@@ -455,10 +455,13 @@ fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         }
         None => {
             use std::io::Write;
-            std::io::stdout()
-                .write_all(&buffer)
-                .map_err(|e| CliError::Failure(format!("cannot write the trajectory: {e}")))?;
-            Ok(String::new())
+            match std::io::stdout().write_all(&buffer) {
+                // A reader that stops early (`| head`) is not an error.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Failure(
+                    format!("cannot write the trajectory: {e}"),
+                )),
+                _ => Ok(String::new()),
+            }
         }
     }
 }

@@ -65,7 +65,7 @@ pub fn isa_density(altitude_m: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// Values of the ISO 2533 tables.
+    /// Values of the ISO 2533 / US 1976 tables by geopotential altitude.
     #[test]
     fn matches_the_standard_tables() {
         let sea = isa(0.0);
@@ -77,7 +77,8 @@ mod tests {
         assert!((h5.density - 0.7361).abs() < 1e-3);
         let h15 = isa(15_000.0);
         assert!((h15.temperature - 216.65).abs() < 1e-9);
-        assert!((h15.density - 0.1948).abs() < 1e-3);
+        assert!((h15.pressure - 12_044.6).abs() < 1.0);
+        assert!((h15.density - 0.193_67).abs() < 1e-4);
         for h in [-500.0, 0.0, 1500.0, 10_999.0, 11_000.0, 15_000.0] {
             assert!((isa_density(h) - isa(h).density).abs() < 1e-12 * isa(h).density);
         }
