@@ -13,3 +13,4 @@ pub mod cli;
 pub mod dynamics;
 pub mod scenario;
 pub mod sim;
+pub mod sphere;
