@@ -11,6 +11,10 @@ pub mod attitude;
 pub mod autopilot;
 pub mod cli;
 pub mod dynamics;
+#[cfg(feature = "app")]
+pub mod render;
 pub mod scenario;
+#[cfg(feature = "app")]
+pub mod scene;
 pub mod sim;
 pub mod sphere;

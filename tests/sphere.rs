@@ -8,7 +8,12 @@ use stereoflight::attitude::{Euler, angle::angle_difference};
 use stereoflight::sphere::{self, Plane, Symbol};
 
 fn attitude() -> impl Strategy<Value = Euler> {
-    (-3.2..3.2f64, (-FRAC_PI_2 + 1e-4)..(FRAC_PI_2 - 1e-4), -3.2..3.2f64).prop_map(|(a, b, c)| Euler::new(a, b, c))
+    (
+        -3.2..3.2f64,
+        (-FRAC_PI_2 + 1e-4)..(FRAC_PI_2 - 1e-4),
+        -3.2..3.2f64,
+    )
+        .prop_map(|(a, b, c)| Euler::new(a, b, c))
 }
 
 proptest! {

@@ -1,0 +1,584 @@
+//! The wgpu renderer: `Renderer::render(&Scene, target)` draws one frame into a texture it is
+//! given, with its own multisampled colour and depth buffers, so the same code serves the
+//! browser, the native window and the offscreen tests.
+//!
+//! Order of drawing: opaque meshes, translucent meshes (both write depth), the lines twice — dimmed
+//! where a surface hides them, in full where nothing does (lines write no depth, so the segments
+//! of a polyline never cut each other) — and the overlay lines on top. Lines are thick, anti-aliased quads expanded in screen space
+//! (`shaders/lines.wgsl`); meshes are lit two-sided (`shaders/mesh.wgsl`). All GPU resources are
+//! built from CPU data, so a lost device is replaced by building a new `Renderer`.
+
+pub mod mesh;
+pub mod offscreen;
+pub mod stroke_font;
+
+use std::collections::HashMap;
+
+use wgpu::util::DeviceExt;
+
+use crate::scene::{MeshKind, Scene, Segment};
+use mesh::{Mesh, Vertex};
+
+/// Multisampling of every pass.
+pub const SAMPLE_COUNT: u32 = 4;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// How much of a line shows through the surface of S or a plane in front of it.
+const HIDDEN_LINE_VISIBILITY: f64 = 0.3;
+/// Uniform blocks of per-draw data are this far apart (the minimum dynamic-offset alignment).
+const DRAW_STRIDE: u64 = 256;
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct FrameUniform {
+    clip_from_world: [[f32; 4]; 4],
+    eye: [f32; 4],
+    viewport: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct DrawUniform {
+    world_from_model: [[f32; 4]; 4],
+    color: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct SegmentInstance {
+    a: [f32; 4],
+    b: [f32; 4],
+    color: [f32; 4],
+}
+
+impl From<&Segment> for SegmentInstance {
+    fn from(s: &Segment) -> Self {
+        Self {
+            a: [s.a.x, s.a.y, s.a.z, s.width],
+            b: [s.b.x, s.b.y, s.b.z, 0.0],
+            color: s.color,
+        }
+    }
+}
+
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    count: u32,
+}
+
+struct Targets {
+    size: (u32, u32),
+    color: wgpu::TextureView,
+    depth: wgpu::TextureView,
+}
+
+/// Draws [`Scene`]s into textures of one format.
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    format: wgpu::TextureFormat,
+    frame_buffer: wgpu::Buffer,
+    frame_group: wgpu::BindGroup,
+    draw_layout: wgpu::BindGroupLayout,
+    draw_buffer: wgpu::Buffer,
+    draw_group: wgpu::BindGroup,
+    draw_capacity: u64,
+    line_buffer: wgpu::Buffer,
+    line_capacity: u64,
+    meshes: HashMap<MeshKind, GpuMesh>,
+    opaque_pipeline: wgpu::RenderPipeline,
+    translucent_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    hidden_line_pipeline: wgpu::RenderPipeline,
+    overlay_pipeline: wgpu::RenderPipeline,
+    targets: Option<Targets>,
+}
+
+impl Renderer {
+    /// A renderer for targets of `format` (an sRGB format gives correct blending).
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("draw"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(
+                        std::mem::size_of::<DrawUniform>() as u64
+                    ),
+                },
+                count: None,
+            }],
+        });
+        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("frame"),
+            size: std::mem::size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let frame_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &frame_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: frame_buffer.as_entire_binding(),
+            }],
+        });
+        let draw_capacity = 16;
+        let (draw_buffer, draw_group) = Self::draw_resources(device, &draw_layout, draw_capacity);
+        let line_capacity = 4096;
+        let line_buffer = Self::line_resources(device, line_capacity);
+
+        let mesh_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mesh.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/mesh.wgsl").into()),
+        });
+        let line_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("lines.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/lines.wgsl").into()),
+        });
+        let mesh_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("mesh"),
+            bind_group_layouts: &[Some(&frame_layout), Some(&draw_layout)],
+            immediate_size: 0,
+        });
+        let line_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("lines"),
+            bind_group_layouts: &[Some(&frame_layout)],
+            immediate_size: 0,
+        });
+        let mesh_vertex = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+        };
+        let segment_instance = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<SegmentInstance>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4],
+        };
+        let pipeline = |label: &str,
+                        layout: &wgpu::PipelineLayout,
+                        shader: &wgpu::ShaderModule,
+                        buffer: &wgpu::VertexBufferLayout,
+                        depth_write: bool,
+                        depth_compare: wgpu::CompareFunction,
+                        cull: Option<wgpu::Face>,
+                        blend: Option<wgpu::BlendState>,
+                        constants: &[(&str, f64)]| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(layout),
+                vertex: wgpu::VertexState {
+                    module: shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants,
+                        ..Default::default()
+                    },
+                    buffers: &[Some(buffer.clone())],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    cull_mode: cull,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(depth_compare),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: SAMPLE_COUNT,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: shader,
+                    entry_point: Some("fs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants,
+                        ..Default::default()
+                    },
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        use wgpu::CompareFunction::{Always, Greater, LessEqual};
+        let alpha = Some(wgpu::BlendState::ALPHA_BLENDING);
+        let opaque_pipeline = pipeline(
+            "opaque meshes",
+            &mesh_layout,
+            &mesh_shader,
+            &mesh_vertex,
+            true,
+            LessEqual,
+            None,
+            None,
+            &[],
+        );
+        let translucent_pipeline = pipeline(
+            "translucent meshes",
+            &mesh_layout,
+            &mesh_shader,
+            &mesh_vertex,
+            true,
+            LessEqual,
+            Some(wgpu::Face::Back),
+            alpha,
+            &[],
+        );
+        let hidden_line_pipeline = pipeline(
+            "hidden lines",
+            &line_layout,
+            &line_shader,
+            &segment_instance,
+            false,
+            Greater,
+            None,
+            alpha,
+            &[("visibility", HIDDEN_LINE_VISIBILITY)],
+        );
+        let line_pipeline = pipeline(
+            "lines",
+            &line_layout,
+            &line_shader,
+            &segment_instance,
+            false,
+            LessEqual,
+            None,
+            alpha,
+            &[],
+        );
+        let overlay_pipeline = pipeline(
+            "overlay",
+            &line_layout,
+            &line_shader,
+            &segment_instance,
+            false,
+            Always,
+            None,
+            alpha,
+            &[],
+        );
+
+        let upload = |mesh: Mesh| GpuMesh {
+            vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("mesh"),
+                contents: bytemuck::cast_slice(&mesh.vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            }),
+            count: mesh.vertices.len() as u32,
+        };
+        let mut meshes = HashMap::new();
+        meshes.insert(MeshKind::Sphere, upload(Mesh::uv_sphere(48, 96)));
+        meshes.insert(MeshKind::Square, upload(Mesh::square()));
+        // The model is part of the binary and tested to parse; an empty mesh would only hide
+        // the aircraft, never stop the frame.
+        meshes.insert(
+            MeshKind::Aircraft,
+            upload(Mesh::from_obj(mesh::MONOPLANE_OBJ).unwrap_or_default()),
+        );
+
+        Self {
+            device: device.clone(),
+            queue: queue.clone(),
+            format,
+            frame_buffer,
+            frame_group,
+            draw_layout,
+            draw_buffer,
+            draw_group,
+            draw_capacity,
+            line_buffer,
+            line_capacity,
+            meshes,
+            opaque_pipeline,
+            translucent_pipeline,
+            line_pipeline,
+            hidden_line_pipeline,
+            overlay_pipeline,
+            targets: None,
+        }
+    }
+
+    /// The format of the textures this renderer draws into.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
+    }
+
+    fn draw_resources(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        capacity: u64,
+    ) -> (wgpu::Buffer, wgpu::BindGroup) {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("draws"),
+            size: capacity * DRAW_STRIDE,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("draws"),
+            layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<DrawUniform>() as u64),
+                }),
+            }],
+        });
+        (buffer, group)
+    }
+
+    fn line_resources(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("segments"),
+            size: capacity * std::mem::size_of::<SegmentInstance>() as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    fn targets(&mut self, size: (u32, u32)) -> &Targets {
+        if self.targets.as_ref().map(|t| t.size) != Some(size) {
+            let texture = |label: &str, format: wgpu::TextureFormat| {
+                self.device
+                    .create_texture(&wgpu::TextureDescriptor {
+                        label: Some(label),
+                        size: wgpu::Extent3d {
+                            width: size.0,
+                            height: size.1,
+                            depth_or_array_layers: 1,
+                        },
+                        mip_level_count: 1,
+                        sample_count: SAMPLE_COUNT,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                        view_formats: &[],
+                    })
+                    .create_view(&Default::default())
+            };
+            self.targets = Some(Targets {
+                size,
+                color: texture("multisampled colour", self.format),
+                depth: texture("depth", DEPTH_FORMAT),
+            });
+        }
+        self.targets.as_ref().expect("just created")
+    }
+
+    /// The labels of a scene as screen-aligned strokes at their anchors' depth (for pictures
+    /// made without a user interface to draw text).
+    fn label_segments(scene: &Scene, width: u32, height: u32) -> Vec<Segment> {
+        let camera = &scene.camera;
+        let clip_from_world = camera.clip_from_world(width as f32 / height as f32);
+        let world_from_clip = clip_from_world.inverse();
+        let size = (height as f32 / 720.0).max(0.7);
+        let mut segments = Vec::new();
+        for label in &scene.labels {
+            let clip = clip_from_world * label.anchor.extend(1.0);
+            if clip.w <= 0.0 {
+                continue;
+            }
+            let ndc = clip.truncate() / clip.w;
+            let anchor = glam::Vec2::new(
+                (ndc.x + 1.0) * 0.5 * width as f32,
+                (1.0 - ndc.y) * 0.5 * height as f32,
+            );
+            let to_world = |pixel: glam::Vec2| {
+                let p = glam::Vec4::new(
+                    pixel.x / width as f32 * 2.0 - 1.0,
+                    1.0 - pixel.y / height as f32 * 2.0,
+                    ndc.z,
+                    1.0,
+                );
+                let w = world_from_clip * p;
+                w.truncate() / w.w
+            };
+            let offset = glam::Vec2::new(9.0, -9.0) * size;
+            for (a, b) in stroke_font::layout(&label.text, 15.0 * size, offset) {
+                let (a, b) = (to_world(anchor + a), to_world(anchor + b));
+                // A dark halo under each stroke keeps the text readable over lines.
+                segments.push(Segment {
+                    a,
+                    b,
+                    color: [0.02, 0.03, 0.05, 0.8],
+                    width: 4.5,
+                });
+            }
+            for (a, b) in stroke_font::layout(&label.text, 15.0 * size, offset) {
+                segments.push(Segment {
+                    a: to_world(anchor + a),
+                    b: to_world(anchor + b),
+                    color: label.color,
+                    width: 1.7,
+                });
+            }
+        }
+        segments
+    }
+
+    /// Draws `scene` into `target` (a view of a `width` × `height` texture of this renderer's
+    /// format, usable as a render attachment), and submits the work.
+    pub fn render(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) {
+        let (width, height) = (width.max(1), height.max(1));
+        let camera = &scene.camera;
+        let frame = FrameUniform {
+            clip_from_world: camera
+                .clip_from_world(width as f32 / height as f32)
+                .to_cols_array_2d(),
+            eye: camera.eye.extend(1.0).to_array(),
+            // Line widths are given for a 720-pixel-high picture; below ~500 pixels they stop
+            // shrinking, so small pictures keep visible lines.
+            viewport: [
+                width as f32,
+                height as f32,
+                (height as f32 / 720.0).max(0.7),
+                0.0,
+            ],
+        };
+        self.queue
+            .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&frame));
+
+        let draws: Vec<_> = scene
+            .opaque
+            .iter()
+            .chain(scene.translucent.iter())
+            .collect();
+        if draws.len() as u64 > self.draw_capacity {
+            self.draw_capacity = (draws.len() as u64).next_power_of_two();
+            let (buffer, group) =
+                Self::draw_resources(&self.device, &self.draw_layout, self.draw_capacity);
+            self.draw_buffer = buffer;
+            self.draw_group = group;
+        }
+        let mut bytes = vec![0u8; draws.len() * DRAW_STRIDE as usize];
+        for (k, d) in draws.iter().enumerate() {
+            let uniform = DrawUniform {
+                world_from_model: d.world_from_model.to_cols_array_2d(),
+                color: d.color,
+            };
+            let at = k * DRAW_STRIDE as usize;
+            bytes[at..at + std::mem::size_of::<DrawUniform>()]
+                .copy_from_slice(bytemuck::bytes_of(&uniform));
+        }
+        if !bytes.is_empty() {
+            self.queue.write_buffer(&self.draw_buffer, 0, &bytes);
+        }
+
+        let label_segments = if scene.draw_labels {
+            Self::label_segments(scene, width, height)
+        } else {
+            Vec::new()
+        };
+        let overlay: Vec<&Segment> = scene.overlay.iter().chain(label_segments.iter()).collect();
+        let instances: Vec<SegmentInstance> = scene
+            .lines
+            .iter()
+            .chain(overlay.iter().copied())
+            .map(SegmentInstance::from)
+            .collect();
+        if instances.len() as u64 > self.line_capacity {
+            self.line_capacity = (instances.len() as u64).next_power_of_two();
+            self.line_buffer = Self::line_resources(&self.device, self.line_capacity);
+        }
+        if !instances.is_empty() {
+            self.queue
+                .write_buffer(&self.line_buffer, 0, bytemuck::cast_slice(&instances));
+        }
+
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        {
+            let targets = self.targets((width, height));
+            let (color, depth) = (targets.color.clone(), targets.depth.clone());
+            let clear = scene.clear;
+            let linear = |c: f32| (c as f64).powf(2.2);
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &color,
+                    depth_slice: None,
+                    resolve_target: Some(target),
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: linear(clear[0]),
+                            g: linear(clear[1]),
+                            b: linear(clear[2]),
+                            a: clear[3] as f64,
+                        }),
+                        store: wgpu::StoreOp::Discard,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &self.frame_group, &[]);
+            let opaque_count = scene.opaque.len();
+            let draw_meshes = |pass: &mut wgpu::RenderPass, range: std::ops::Range<usize>| {
+                for k in range {
+                    let mesh = &self.meshes[&draws[k].kind];
+                    pass.set_bind_group(1, &self.draw_group, &[(k as u64 * DRAW_STRIDE) as u32]);
+                    pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                    pass.draw(0..mesh.count, 0..1);
+                }
+            };
+            pass.set_pipeline(&self.opaque_pipeline);
+            draw_meshes(&mut pass, 0..opaque_count);
+            pass.set_pipeline(&self.translucent_pipeline);
+            draw_meshes(&mut pass, opaque_count..draws.len());
+            let lines = scene.lines.len() as u32;
+            let overlay = overlay.len() as u32;
+            if lines > 0 {
+                pass.set_vertex_buffer(0, self.line_buffer.slice(..));
+                pass.set_pipeline(&self.hidden_line_pipeline);
+                pass.draw(0..6, 0..lines);
+                pass.set_pipeline(&self.line_pipeline);
+                pass.draw(0..6, 0..lines);
+            }
+            if overlay > 0 {
+                pass.set_pipeline(&self.overlay_pipeline);
+                pass.set_vertex_buffer(0, self.line_buffer.slice(..));
+                pass.draw(0..6, lines..lines + overlay);
+            }
+        }
+        self.queue.submit([encoder.finish()]);
+    }
+}

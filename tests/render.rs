@@ -1,0 +1,281 @@
+//! Offscreen rendering on whatever adapter exists (Mesa's lavapipe in CI): golden pictures made on
+//! that same software path, and geometric checks that need no golden.
+//!
+//! STEREOFLIGHT_UPDATE_GOLDEN=1 cargo test --release --test render   rewrites tests/golden/*.png
+#![cfg(feature = "app")]
+
+use std::path::PathBuf;
+use std::sync::{Mutex, OnceLock};
+
+use stereoflight::attitude::{Attitude, Chart, ChartSwitching, Euler, Scheme, SwitchingConfig};
+use stereoflight::render::{Renderer, offscreen};
+use stereoflight::scene::{self, Parts, SceneInput, View, ViewSettings, palette};
+use stereoflight::sphere::{Plane, Symbol};
+
+const WIDTH: u32 = 640;
+const HEIGHT: u32 = 360;
+
+/// One device for the whole test binary (lavapipe is slow to start).
+fn gpu() -> &'static Mutex<(offscreen::Gpu, Renderer)> {
+    static GPU: OnceLock<Mutex<(offscreen::Gpu, Renderer)>> = OnceLock::new();
+    GPU.get_or_init(|| {
+        let gpu = offscreen::Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
+        let renderer = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);
+        Mutex::new((gpu, renderer))
+    })
+}
+
+fn regime(euler: Euler) -> Chart {
+    ChartSwitching::new(Scheme::ThreeRegime, SwitchingConfig::default())
+        .regime_chart(Attitude::Euler(euler).theta())
+}
+
+fn picture(view: View, euler: Euler, parts: Parts) -> (image::RgbaImage, scene::Scene) {
+    let input = SceneInput {
+        earth_from_body: euler.earth_from_body(),
+        chart: regime(euler),
+        threshold: SwitchingConfig::default().threshold(),
+        trail_nadir: &[],
+        trail_zenith: &[],
+    };
+    let mut settings = ViewSettings::new(view);
+    settings.parts = parts;
+    let scene = scene::build(&input, &settings);
+    let mut guard = gpu().lock().unwrap();
+    let (gpu, renderer) = &mut *guard;
+    let picture = offscreen::render_picture(gpu, renderer, &scene, WIDTH, HEIGHT).unwrap();
+    (picture, scene)
+}
+
+/// Compares with `tests/golden/NAME.png`. The tolerance (a pixel differs when a channel moves
+/// by more than 40 of 255; at most 0.05% of the pixels may differ) absorbs rounding between
+/// builds of the same lavapipe; a line moved by one pixel changes ~0.3% and fails.
+fn assert_matches_golden(name: &str, actual: &image::RgbaImage) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/golden")
+        .join(format!("{name}.png"));
+    if std::env::var_os("STEREOFLIGHT_UPDATE_GOLDEN").is_some()
+        || !path.exists() && std::env::var_os("CI").is_none()
+    {
+        actual.save(&path).unwrap();
+        eprintln!("wrote {}", path.display());
+        return;
+    }
+    let golden = image::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8();
+    assert_eq!(golden.dimensions(), actual.dimensions(), "{name}");
+    let differing = golden
+        .pixels()
+        .zip(actual.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
+        .count();
+    let allowed = (WIDTH * HEIGHT) as usize / 2000;
+    if differing > allowed {
+        let failed = std::env::temp_dir().join(format!("{name}-actual.png"));
+        actual.save(&failed).ok();
+        panic!(
+            "{name}: {differing} pixels differ from the golden (allowed {allowed}); this render is at {}",
+            failed.display()
+        );
+    }
+}
+
+#[test]
+fn golden_fig1_sphere() {
+    let (p, _) = picture(
+        View::Sphere,
+        Euler::from_degrees(15.0, 0.0, 35.0),
+        Parts::ALL,
+    );
+    assert_matches_golden("fig1-sphere", &p);
+}
+
+#[test]
+fn golden_nose_up_80() {
+    let (p, _) = picture(
+        View::Sphere,
+        Euler::from_degrees(30.0, 80.0, 20.0),
+        Parts::ALL,
+    );
+    assert_matches_golden("nose-up-80-sphere", &p);
+    let (p, _) = picture(
+        View::Zenith,
+        Euler::from_degrees(30.0, 80.0, 20.0),
+        Parts::ALL,
+    );
+    assert_matches_golden("nose-up-80-zenith", &p);
+}
+
+#[test]
+fn golden_exact_nose_down() {
+    let (p, _) = picture(
+        View::Sphere,
+        Euler::from_degrees(0.0, -90.0, 40.0),
+        Parts::ALL,
+    );
+    assert_matches_golden("nose-down-sphere", &p);
+    let (p, _) = picture(
+        View::Nadir,
+        Euler::from_degrees(0.0, -90.0, 40.0),
+        Parts::ALL,
+    );
+    assert_matches_golden("nose-down-nadir", &p);
+}
+
+#[test]
+fn golden_overview_mid_hammerhead() {
+    // The Extra in the pivot of its hammerhead, flown by the autopilot, with the trails so far.
+    use stereoflight::scenario::FlightScenario;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/hammerhead.toml"
+    ))
+    .unwrap();
+    let mut scenario = FlightScenario::parse(&text, false).unwrap();
+    scenario.duration = Some(10.8);
+    let run = scenario.run().unwrap();
+    let last = run.rows.last().unwrap();
+    assert_eq!(last.phase, "pivot");
+    let matrix = |r: &stereoflight::scenario::TrajectoryRow| {
+        stereoflight::attitude::Quaternion::new(r.qw, r.qx, r.qy, r.qz).earth_from_body()
+    };
+    let trail = |plane: Plane| {
+        run.rows
+            .iter()
+            .filter_map(|r| plane.project(&Symbol::from_matrix(&matrix(r)).a))
+            .collect::<Vec<_>>()
+    };
+    let (tn, tz) = (trail(Plane::Nadir), trail(Plane::Zenith));
+    let input = SceneInput {
+        earth_from_body: matrix(last),
+        chart: Chart::Euler,
+        threshold: SwitchingConfig::default().threshold(),
+        trail_nadir: &tn,
+        trail_zenith: &tz,
+    };
+    let scene = scene::build(&input, &ViewSettings::new(View::Overview));
+    let mut guard = gpu().lock().unwrap();
+    let (gpu, renderer) = &mut *guard;
+    let p = offscreen::render_picture(gpu, renderer, &scene, WIDTH, HEIGHT).unwrap();
+    assert_matches_golden("overview-mid-hammerhead", &p);
+}
+
+fn srgb(c: [f32; 4]) -> [u8; 3] {
+    [c[0], c[1], c[2]].map(|v| (v * 255.0).round() as u8)
+}
+
+fn close(pixel: &image::Rgba<u8>, want: [u8; 3], tolerance: u8) -> bool {
+    pixel
+        .0
+        .iter()
+        .zip(want)
+        .all(|(a, b)| a.abs_diff(b) <= tolerance)
+}
+
+#[test]
+fn the_symbol_is_where_the_projection_puts_a_n() {
+    // On the nadir plane, the dot of the symbol is drawn at (λ_n, μ_n): project that 3-D point
+    // through the scene's own camera and find the dot's colour there.
+    for (psi, theta, phi) in [
+        (15.0, 0.0, 35.0),
+        (-120.0, -40.0, 10.0),
+        (200.0, 25.0, -60.0),
+    ] {
+        let e = Euler::from_degrees(psi, theta, phi);
+        let n = e.to_nadir().unwrap();
+        let (p, scene) = picture(View::Nadir, e, Parts::ALL);
+        let at = scene
+            .camera
+            .to_pixels(
+                glam::Vec3::new(n.lambda as f32, n.mu as f32, 0.5),
+                WIDTH,
+                HEIGHT,
+            )
+            .unwrap();
+        let pixel = p.get_pixel(at.x as u32, at.y as u32);
+        assert!(
+            close(pixel, srgb(palette::NOSE), 40),
+            "({psi}, {theta}, {phi}): pixel {pixel:?} at {at:?}"
+        );
+        // And nothing of that colour a symbol's width away from it.
+        let off = p.get_pixel((at.x + 30.0) as u32, at.y as u32);
+        assert!(!close(off, srgb(palette::NOSE), 40), "{off:?}");
+    }
+    // Same on the zenith plane, at (λ_z, μ_z).
+    let e = Euler::from_degrees(30.0, 70.0, 20.0);
+    let z = e.to_zenith().unwrap();
+    let (p, scene) = picture(View::Zenith, e, Parts::ALL);
+    let at = scene
+        .camera
+        .to_pixels(
+            glam::Vec3::new(z.lambda as f32, z.mu as f32, -0.5),
+            WIDTH,
+            HEIGHT,
+        )
+        .unwrap();
+    assert!(close(
+        p.get_pixel(at.x as u32, at.y as u32),
+        srgb(palette::NOSE),
+        40
+    ));
+}
+
+#[test]
+fn the_sphere_has_the_silhouette_the_camera_predicts() {
+    // The overview looks at S's centre from a known distance: S's outline is a circle of radius
+    // (H/2)·tan(asin(r/d))/tan(fov/2) pixels.
+    let only_sphere = Parts {
+        sphere: true,
+        ..Parts::NONE
+    };
+    let (p, scene) = picture(View::Overview, Euler::new(0.0, 0.0, 0.0), only_sphere);
+    let d = scene.camera.eye.length();
+    let scene::Projection::Perspective { fov_y } = scene.camera.projection else {
+        panic!()
+    };
+    let expected = (HEIGHT as f32 / 2.0) * (0.5 / d).asin().tan() / (fov_y / 2.0).tan();
+    let background = *p.get_pixel(2, 2);
+    let (cx, cy) = (WIDTH / 2, HEIGHT / 2);
+    for direction in [(1i32, 0i32), (-1, 0), (0, 1), (0, -1)] {
+        let mut edge = 0;
+        for k in 0..(HEIGHT / 2) as i32 {
+            let (x, y) = (cx as i32 + direction.0 * k, cy as i32 + direction.1 * k);
+            if p.get_pixel(x as u32, y as u32)
+                .0
+                .iter()
+                .zip(background.0.iter())
+                .any(|(a, b)| a.abs_diff(*b) > 3)
+            {
+                edge = k;
+            }
+        }
+        assert!(
+            (edge as f32 - expected).abs() <= 2.0,
+            "silhouette radius {edge} px toward {direction:?}, expected {expected:.1}"
+        );
+    }
+}
+
+#[test]
+fn nothing_is_drawn_when_every_part_is_off() {
+    for view in View::ALL {
+        let (p, scene) = picture(view, Euler::from_degrees(15.0, 0.0, 35.0), Parts::NONE);
+        assert!(
+            scene.lines.is_empty() && scene.overlay.is_empty() && scene.labels.is_empty(),
+            "{view:?}"
+        );
+        let first = *p.get_pixel(0, 0);
+        assert!(
+            p.pixels().all(|q| *q == first),
+            "{view:?}: something was drawn"
+        );
+        // ...and with every part on, plenty is.
+        let (full, _) = picture(view, Euler::from_degrees(15.0, 0.0, 35.0), Parts::ALL);
+        let changed = full.pixels().filter(|q| **q != first).count();
+        assert!(
+            changed > (WIDTH * HEIGHT / 50) as usize,
+            "{view:?}: only {changed} pixels drawn"
+        );
+    }
+}
