@@ -548,20 +548,21 @@ fn render(args: &RenderArgs) -> Result<String, CliError> {
                 .map_err(|e| CliError::Usage(format!("cannot read scenario '{shown}': {e}")))?;
             let mut scenario = FlightScenario::parse(&text, is_json)
                 .map_err(|e| CliError::Usage(format!("scenario '{shown}': {e}")))?;
-            if !(t >= 0.0
-                && t <= scenario
-                    .duration
-                    .unwrap_or(crate::scenario::flight::MAX_DURATION))
-            {
+            if t < 0.0 {
                 return Err(CliError::Usage(format!(
-                    "--t {t} is outside the scenario (0 to its duration)"
+                    "--t {t} must be a time in the scenario, at least 0 s"
                 )));
             }
-            scenario.duration = Some(t.max(scenario.config.dt));
             scenario.output_interval = 0.05;
             let run = scenario
-                .run()
+                .run_until(Some(t))
                 .map_err(|e| CliError::Usage(format!("scenario '{shown}': {e}")))?;
+            if run.end + scenario.config.dt < t {
+                return Err(CliError::Usage(format!(
+                    "--t {t} is after the end of scenario '{shown}' (it ends at {:.2} s)",
+                    run.end
+                )));
+            }
             let last = run
                 .rows
                 .last()

@@ -480,3 +480,106 @@ fn simulate_rejects_bad_scenarios_in_one_line() {
     rejects(&["simulate", &f], &["dt = -1"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[cfg(feature = "app")]
+#[test]
+fn render_writes_the_papers_figure_1_and_rejects_bad_input() {
+    let dir = std::env::temp_dir().join(format!("stereoflight-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("fig1.png");
+    let run = stereoflight(&[
+        "render",
+        "--view",
+        "sphere",
+        "--deg",
+        "15",
+        "0",
+        "35",
+        "--size",
+        "320x180",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let picture = image::open(&out).unwrap().to_rgba8();
+    assert_eq!(picture.dimensions(), (320, 180));
+    let first = *picture.get_pixel(0, 0);
+    assert!(
+        picture.pixels().filter(|p| **p != first).count() > 5000,
+        "the picture is not blank"
+    );
+    // Negative angles, another view, and a flight scenario at a time.
+    let run = stereoflight(&[
+        "render",
+        "--view",
+        "zenith",
+        "--deg",
+        "-30",
+        "89.9",
+        "-170",
+        "--size",
+        "200x200",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let run = stereoflight(&[
+        "render",
+        "--view",
+        "overview",
+        "--scenario",
+        "assets/scenarios/hammerhead.toml",
+        "--t",
+        "6",
+        "--size",
+        "200x120",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+
+    let png = out.to_str().unwrap();
+    rejects(
+        &["render", "--view", "side", "--out", png],
+        &["side", "sphere", "nadir", "zenith", "aircraft", "overview"],
+    );
+    rejects(&["render", "--deg", "1", "2", "--out", png], &["--deg"]);
+    rejects(
+        &["render", "--deg", "1", "nan", "3", "--out", png],
+        &["nan"],
+    );
+    rejects(
+        &["render", "--size", "12x9000", "--out", png],
+        &["12x9000", "WIDTHxHEIGHT"],
+    );
+    rejects(&["render", "--out", "picture.jpg"], &[".png"]);
+    rejects(
+        &["render", "--threshold-deg", "20", "--out", png],
+        &["20", "30°–75°"],
+    );
+    rejects(
+        &[
+            "render",
+            "--scenario",
+            "assets/scenarios/hammerhead.toml",
+            "--t",
+            "9999",
+            "--out",
+            png,
+        ],
+        &["9999"],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

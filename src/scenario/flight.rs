@@ -426,15 +426,25 @@ pub struct FlightRun {
     pub switches: Vec<crate::attitude::ChartSwitch>,
     /// Whether plain Euler angles left the finite numbers (the run stopped there).
     pub blew_up: bool,
+    /// The time the run ended, s.
+    pub end: f64,
 }
 
 impl FlightScenario {
     /// Flies the scenario: the figure until it is done (or `duration`), or the schedule for
     /// `duration`, recording a row every `output_interval`.
     pub fn run(&self) -> Result<FlightRun, FlightScenarioError> {
+        self.run_until(None)
+    }
+
+    /// [`FlightScenario::run`], stopping early at time `stop` if it comes first.
+    pub fn run_until(&self, stop: Option<f64>) -> Result<FlightRun, FlightScenarioError> {
         let mut sim = self.simulation()?;
         let dt = self.config.dt;
-        let limit = self.duration.unwrap_or(MAX_DURATION);
+        let limit = self
+            .duration
+            .unwrap_or(MAX_DURATION)
+            .min(stop.unwrap_or(f64::INFINITY));
         let mut rows = vec![super::TrajectoryRow::from_simulation(&sim)];
         let mut next_row = self.output_interval;
         while sim.t() + 0.5 * dt < limit {
@@ -453,10 +463,14 @@ impl FlightScenario {
                 break;
             }
         }
+        if rows.last().is_none_or(|r| r.t + 0.5 * dt < sim.t()) {
+            rows.push(super::TrajectoryRow::from_simulation(&sim));
+        }
         Ok(FlightRun {
             rows,
             switches: sim.switches().to_vec(),
             blew_up: sim.blew_up(),
+            end: sim.t(),
         })
     }
 }

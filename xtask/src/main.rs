@@ -91,8 +91,63 @@ fn ensure_components() -> Result<(), String> {
     Ok(())
 }
 
+/// Debian packages the tests need, with why, and a file that shows each is installed.
+const SYSTEM_PACKAGES: [(&str, &str, &str); 2] = [
+    (
+        "libvulkan1",
+        "the Vulkan loader, for the offscreen rendering tests",
+        "/usr/lib/x86_64-linux-gnu/libvulkan.so.1",
+    ),
+    (
+        "mesa-vulkan-drivers",
+        "Mesa's lavapipe, a software GPU for the offscreen rendering tests",
+        "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json",
+    ),
+];
+
+fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
+        .unwrap_or(false)
+}
+
+/// Installs the missing system packages when run as root (apt-get), else names them.
+fn ensure_system_packages() -> Result<(), String> {
+    let missing: Vec<_> = SYSTEM_PACKAGES
+        .iter()
+        .filter(|(_, _, probe)| !Path::new(probe).exists())
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    let names: Vec<&str> = missing.iter().map(|(name, _, _)| *name).collect();
+    if is_root() && succeeds("apt-get", &["--version"]) {
+        let mut update = Command::new("apt-get");
+        update.args(["update", "-qq"]);
+        run(update)?;
+        let mut install = Command::new("apt-get");
+        install
+            .args(["install", "-y", "-qq", "--no-install-recommends"])
+            .args(&names)
+            .env("DEBIAN_FRONTEND", "noninteractive");
+        return run(install);
+    }
+    let reasons: Vec<String> = missing
+        .iter()
+        .map(|(name, why, _)| format!("  {name}: {why}"))
+        .collect();
+    Err(format!(
+        "missing system packages:\n{}\ninstall them with: sudo apt-get install {}",
+        reasons.join("\n"),
+        names.join(" ")
+    ))
+}
+
 fn test() -> Result<(), String> {
     ensure_components()?;
+    ensure_system_packages()?;
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--", "--check"]);
     run(fmt)?;
@@ -154,7 +209,7 @@ fn count_before(text: &str, label: &str) -> u64 {
 }
 
 fn bench() -> Result<(), String> {
-    for name in ["attitude", "flight"] {
+    for name in ["attitude", "flight", "render"] {
         let mut benches = cargo();
         benches.args(["bench", "--bench", name]);
         run(benches)?;

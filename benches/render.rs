@@ -1,0 +1,83 @@
+//! Offscreen frame time at 1280×720 on whatever adapter exists (lavapipe without a GPU): scene
+//! building alone, and build + render + wait for the GPU, for the sphere and overview views.
+//!
+//! cargo bench --bench render        (or: cargo xtask bench)
+
+use std::hint::black_box;
+
+use criterion::Criterion;
+use stereoflight::attitude::{Chart, Euler, SwitchingConfig};
+use stereoflight::render::{Renderer, offscreen};
+use stereoflight::scene::{self, SceneInput, View, ViewSettings};
+
+fn main() {
+    let mut criterion = Criterion::default().configure_from_args().sample_size(20);
+    let gpu = match offscreen::Gpu::headless() {
+        Ok(gpu) => gpu,
+        Err(e) => {
+            eprintln!("render benchmark skipped: {e}");
+            return;
+        }
+    };
+    println!("adapter: {} ({:?})", gpu.adapter.name, gpu.adapter.backend);
+    let mut renderer = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);
+    let (width, height) = (1280, 720);
+    let target = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("bench target"),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: offscreen::FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = target.create_view(&Default::default());
+    let trail: Vec<_> = (0..600)
+        .map(|k| nalgebra::Vector2::new((k as f64 * 0.01).cos(), (k as f64 * 0.013).sin()) * 1.2)
+        .collect();
+    let mut group = criterion.benchmark_group("frame_1280x720");
+    for v in [View::Sphere, View::Overview, View::Nadir] {
+        let mut k = 0.0_f64;
+        let mut input = move || {
+            k += 0.01;
+            Euler::new(k, 0.6 * k.sin(), 0.3).earth_from_body()
+        };
+        group.bench_function(format!("{}_build_scene", v.name()), |b| {
+            b.iter(|| {
+                let m = input();
+                let scene_input = SceneInput {
+                    earth_from_body: m,
+                    chart: Chart::Euler,
+                    threshold: SwitchingConfig::default().threshold(),
+                    trail_nadir: &trail,
+                    trail_zenith: &trail,
+                };
+                black_box(scene::build(&scene_input, &ViewSettings::new(v)))
+            })
+        });
+        group.bench_function(format!("{}_build_render_wait", v.name()), |b| {
+            b.iter(|| {
+                let m = input();
+                let scene_input = SceneInput {
+                    earth_from_body: m,
+                    chart: Chart::Euler,
+                    threshold: SwitchingConfig::default().threshold(),
+                    trail_nadir: &trail,
+                    trail_zenith: &trail,
+                };
+                let s = scene::build(&scene_input, &ViewSettings::new(v));
+                renderer.render(&s, &view, width, height);
+                gpu.device
+                    .poll(wgpu::PollType::wait_indefinitely())
+                    .expect("the GPU finishes the frame");
+            })
+        });
+    }
+    group.finish();
+    criterion.final_summary();
+}
