@@ -56,6 +56,8 @@ fn main() {
                     threshold: SwitchingConfig::default().threshold(),
                     trail_nadir: &trail,
                     trail_zenith: &trail,
+                    position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
+                    flight_path: &[],
                 };
                 black_box(scene::build(&scene_input, &ViewSettings::new(v)))
             })
@@ -69,6 +71,8 @@ fn main() {
                     threshold: SwitchingConfig::default().threshold(),
                     trail_nadir: &trail,
                     trail_zenith: &trail,
+                    position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
+                    flight_path: &[],
                 };
                 let s = scene::build(&scene_input, &ViewSettings::new(v));
                 renderer.render(&s, &view, width, height);

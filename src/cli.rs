@@ -53,7 +53,7 @@ pub enum Command {
 #[cfg(feature = "app")]
 #[derive(Debug, Args)]
 pub struct RenderArgs {
-    /// sphere | nadir | zenith | aircraft | overview
+    /// sphere | nadir | zenith | aircraft | overview | flight
     #[arg(long, value_parser = parse_view, default_value = "sphere")]
     pub view: crate::scene::View,
     /// The attitude ψ θ φ in degrees [default: the paper's Fig. 1, 15 0 35]
@@ -540,67 +540,86 @@ fn render(args: &RenderArgs) -> Result<String, CliError> {
     }
     let config = SwitchingConfig::from_degrees(args.threshold_deg, 0.0)
         .map_err(|e| CliError::Usage(e.to_string()))?;
-    let (earth_from_body, chart, trail_nadir, trail_zenith) = match (&args.scenario, args.t) {
-        (Some(path), Some(t)) => {
-            let shown = path.display();
-            let is_json = path.extension().and_then(|e| e.to_str()) == Some("json");
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::Usage(format!("cannot read scenario '{shown}': {e}")))?;
-            let mut scenario = FlightScenario::parse(&text, is_json)
-                .map_err(|e| CliError::Usage(format!("scenario '{shown}': {e}")))?;
-            if t < 0.0 {
-                return Err(CliError::Usage(format!(
-                    "--t {t} must be a time in the scenario, at least 0 s"
-                )));
-            }
-            scenario.output_interval = 0.05;
-            let run = scenario
-                .run_until(Some(t))
-                .map_err(|e| CliError::Usage(format!("scenario '{shown}': {e}")))?;
-            if run.end + scenario.config.dt < t {
-                return Err(CliError::Usage(format!(
-                    "--t {t} is after the end of scenario '{shown}' (it ends at {:.2} s)",
-                    run.end
-                )));
-            }
-            let last = run
-                .rows
-                .last()
-                .ok_or_else(|| CliError::Failure("the scenario produced no state".into()))?;
-            let to_matrix = |r: &crate::scenario::TrajectoryRow| {
-                crate::attitude::Quaternion::new(r.qw, r.qx, r.qy, r.qz).earth_from_body()
-            };
-            let trail = |plane: Plane| -> Vec<nalgebra::Vector2<f64>> {
-                run.rows
+    let (earth_from_body, chart, trail_nadir, trail_zenith, position_ned, flight_path) =
+        match (&args.scenario, args.t) {
+            (Some(path), Some(t)) => {
+                let shown = path.display();
+                let is_json = path.extension().and_then(|e| e.to_str()) == Some("json");
+                let text = std::fs::read_to_string(path)
+                    .map_err(|e| CliError::Usage(format!("cannot read scenario '{shown}': {e}")))?;
+                let mut scenario = FlightScenario::parse(&text, is_json)
+                    .map_err(|e| CliError::Usage(format!("scenario '{shown}': {e}")))?;
+                if t < 0.0 {
+                    return Err(CliError::Usage(format!(
+                        "--t {t} must be a time in the scenario, at least 0 s"
+                    )));
+                }
+                scenario.output_interval = 0.05;
+                let run = scenario
+                    .run_until(Some(t))
+                    .map_err(|e| CliError::Usage(format!("scenario '{shown}': {e}")))?;
+                if run.end + scenario.config.dt < t {
+                    return Err(CliError::Usage(format!(
+                        "--t {t} is after the end of scenario '{shown}' (it ends at {:.2} s)",
+                        run.end
+                    )));
+                }
+                let last = run
+                    .rows
+                    .last()
+                    .ok_or_else(|| CliError::Failure("the scenario produced no state".into()))?;
+                let to_matrix = |r: &crate::scenario::TrajectoryRow| {
+                    crate::attitude::Quaternion::new(r.qw, r.qx, r.qy, r.qz).earth_from_body()
+                };
+                let trail = |plane: Plane| -> Vec<nalgebra::Vector2<f64>> {
+                    run.rows
+                        .iter()
+                        .filter_map(|r| plane.project(&Symbol::from_matrix(&to_matrix(r)).a))
+                        .collect()
+                };
+                let chart = crate::attitude::Chart::ALL
+                    .into_iter()
+                    .find(|c| c.name() == last.chart)
+                    .unwrap_or(crate::attitude::Chart::Euler);
+                let path: Vec<nalgebra::Vector3<f64>> = run
+                    .rows
                     .iter()
-                    .filter_map(|r| plane.project(&Symbol::from_matrix(&to_matrix(r)).a))
-                    .collect()
-            };
-            let chart = crate::attitude::Chart::ALL
-                .into_iter()
-                .find(|c| c.name() == last.chart)
-                .unwrap_or(crate::attitude::Chart::Euler);
-            (
-                to_matrix(last),
-                chart,
-                trail(Plane::Nadir),
-                trail(Plane::Zenith),
-            )
-        }
-        _ => {
-            let d = args.deg.clone().unwrap_or_else(|| vec![15.0, 0.0, 35.0]);
-            let euler = Euler::from_degrees(d[0], d[1], d[2]);
-            let switching = crate::attitude::ChartSwitching::new(Scheme::ThreeRegime, config);
-            let chart = switching.regime_chart(Attitude::Euler(euler).theta());
-            (euler.earth_from_body(), chart, vec![], vec![])
-        }
-    };
+                    .map(|r| nalgebra::Vector3::new(r.north_m, r.east_m, r.down_m))
+                    .collect();
+                let position = path.last().copied().unwrap_or_default();
+                (
+                    to_matrix(last),
+                    chart,
+                    trail(Plane::Nadir),
+                    trail(Plane::Zenith),
+                    position,
+                    path,
+                )
+            }
+            _ => {
+                let d = args.deg.clone().unwrap_or_else(|| vec![15.0, 0.0, 35.0]);
+                let euler = Euler::from_degrees(d[0], d[1], d[2]);
+                let switching = crate::attitude::ChartSwitching::new(Scheme::ThreeRegime, config);
+                let chart = switching.regime_chart(Attitude::Euler(euler).theta());
+                let position = nalgebra::Vector3::new(0.0, 0.0, -crate::sim::START_ALTITUDE);
+                (
+                    euler.earth_from_body(),
+                    chart,
+                    vec![],
+                    vec![],
+                    position,
+                    vec![],
+                )
+            }
+        };
     let input = SceneInput {
         earth_from_body,
         chart,
         threshold: config.threshold(),
         trail_nadir: &trail_nadir,
         trail_zenith: &trail_zenith,
+        position_ned,
+        flight_path: &flight_path,
     };
     let scene = crate::scene::build(&input, &ViewSettings::new(args.view));
     let gpu = offscreen::Gpu::headless().map_err(|e| CliError::Failure(e.to_string()))?;

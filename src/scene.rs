@@ -219,15 +219,19 @@ pub enum View {
     Aircraft,
     /// S, both planes, both rays and the aircraft at the centre.
     Overview,
+    /// The aircraft in the world: a chase camera, the ground grid, the horizon, the sky and
+    /// the flight path.
+    Flight,
 }
 
 impl View {
-    pub const ALL: [View; 5] = [
+    pub const ALL: [View; 6] = [
         View::Sphere,
         View::Nadir,
         View::Zenith,
         View::Aircraft,
         View::Overview,
+        View::Flight,
     ];
 
     pub const fn name(self) -> &'static str {
@@ -237,6 +241,7 @@ impl View {
             View::Zenith => "zenith",
             View::Aircraft => "aircraft",
             View::Overview => "overview",
+            View::Flight => "flight",
         }
     }
 }
@@ -340,6 +345,12 @@ impl ViewSettings {
                 elevation: 12f32.to_radians(),
                 zoom: 1.0,
             },
+            // Behind the aircraft and a little above (relative to its heading, added in `build`).
+            View::Flight => Orbit {
+                azimuth: 180f32.to_radians(),
+                elevation: 12f32.to_radians(),
+                zoom: 1.0,
+            },
             // Relative to the aircraft's heading (added in `build`).
             View::Aircraft => Orbit {
                 azimuth: 140f32.to_radians(),
@@ -367,6 +378,9 @@ pub struct SceneInput<'a> {
     pub trail_nadir: &'a [Vector2<f64>],
     /// Past positions of A_z on p_z.
     pub trail_zenith: &'a [Vector2<f64>],
+    /// The aircraft's position (NED, m) and the path it has flown, oldest first: the flight view.
+    pub position_ned: Vector3<f64>,
+    pub flight_path: &'a [Vector3<f64>],
 }
 
 fn v3(p: &Vector3<f64>) -> Vec3 {
@@ -417,7 +431,7 @@ fn plane_camera(plane: Plane, orbit: Orbit) -> Camera {
 pub fn build(input: &SceneInput, settings: &ViewSettings) -> Scene {
     let orbit = settings.orbit.unwrap_or_else(|| {
         let mut orbit = ViewSettings::default_orbit(settings.view);
-        if settings.view == View::Aircraft {
+        if matches!(settings.view, View::Aircraft | View::Flight) {
             // From ahead and to the right of the aircraft's heading, a little above.
             let nose = input.earth_from_body.column(0);
             orbit.azimuth += nose.y.atan2(nose.x) as f32;
@@ -443,6 +457,7 @@ pub fn build(input: &SceneInput, settings: &ViewSettings) -> Scene {
             }
             scene
         }
+        View::Flight => flight_view(input, parts, orbit),
         View::Nadir => plane_view(Plane::Nadir, &symbol, input, parts, orbit),
         View::Zenith => plane_view(Plane::Zenith, &symbol, input, parts, orbit),
         View::Aircraft => {
@@ -837,6 +852,91 @@ fn plane_view(
             }
             None => {}
         }
+    }
+    scene
+}
+
+/// Sky and ground colours of the flight view.
+const SKY: Color = [0.36, 0.55, 0.78, 1.0];
+const GROUND: Color = [0.22, 0.30, 0.20, 1.0];
+const GROUND_GRID: Color = [0.55, 0.62, 0.50, 0.45];
+
+/// The flight view. World coordinates are NED metres relative to the aircraft (so f32 keeps
+/// centimetres wherever it flies); the ground is z = 0 in NED.
+fn flight_view(input: &SceneInput, parts: Parts, orbit: Orbit) -> Scene {
+    let position = input.position_ned;
+    let relative = |p: &Vector3<f64>| v3(&(p - position));
+    let altitude = -position.z;
+    // A chase camera 22 m out (times the zoom), looking at the aircraft, world-up where it can.
+    let mut camera = orbit_camera(Vec3::ZERO, 22.0, orbit);
+    let view = (camera.target - camera.eye).normalize();
+    if view.dot(UP).abs() > 0.97 {
+        let m = input.earth_from_body.column(2);
+        camera.up = -Vec3::new(m.x as f32, m.y as f32, m.z as f32);
+    }
+    camera.far = 90_000.0;
+    camera.near = 0.5;
+    let mut scene = Scene::new(camera);
+    scene.clear = SKY;
+    if parts.grid {
+        let ground = altitude as f32;
+        // The ground: a square 60 km across under the aircraft (its far edge near eye level),
+        // and a 100 m grid 4 km across snapped to the world so it stays put as the aircraft
+        // flies.
+        scene.opaque.push(MeshDraw {
+            kind: MeshKind::Square,
+            world_from_model: Mat4::from_translation(Vec3::new(0.0, 0.0, ground))
+                * Mat4::from_scale(Vec3::new(30_000.0, 30_000.0, 1.0)),
+            color: GROUND,
+        });
+        let step = 100.0;
+        let half = 2000.0;
+        let (north0, east0) = (
+            (position.x / step).round() * step,
+            (position.y / step).round() * step,
+        );
+        let mut k = -half;
+        while k <= half {
+            for (a, b) in [
+                (
+                    Vector3::new(north0 + k, east0 - half, 0.0),
+                    Vector3::new(north0 + k, east0 + half, 0.0),
+                ),
+                (
+                    Vector3::new(north0 - half, east0 + k, 0.0),
+                    Vector3::new(north0 + half, east0 + k, 0.0),
+                ),
+            ] {
+                scene.lines.push(Segment {
+                    a: relative(&a),
+                    b: relative(&b),
+                    color: GROUND_GRID,
+                    width: 1.0,
+                });
+            }
+            k += step;
+        }
+        // The horizon: a circle far out on the ground, where ground and sky meet.
+        let horizon: Vec<Vec3> = sphere::plane_circle(29_000.0, 360)
+            .iter()
+            .map(|p| Vec3::new(p.x as f32, p.y as f32, ground - 1.0))
+            .collect();
+        scene.polyline(&horizon, with_alpha(palette::HORIZON, 0.6), 1.5);
+    }
+    if parts.trails && input.flight_path.len() > 1 {
+        let n = input.flight_path.len() as f32;
+        for (k, w) in input.flight_path.windows(2).enumerate() {
+            let age = 0.2 + 0.8 * (k as f32 / n);
+            scene.lines.push(Segment {
+                a: relative(&w[0]),
+                b: relative(&w[1]),
+                color: with_alpha(chart_color(input.chart), age),
+                width: 3.0,
+            });
+        }
+    }
+    if parts.aircraft {
+        add_aircraft(&mut scene, &input.earth_from_body, 1.0, parts.axes);
     }
     scene
 }

@@ -583,3 +583,21 @@ fn render_writes_the_papers_figure_1_and_rejects_bad_input() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[cfg(feature = "app")]
+#[test]
+fn render_without_an_adapter_says_how_to_get_one() {
+    // Asking for a backend this platform does not have leaves no adapter at all.
+    let out = Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+        .args(["render", "--out", "/tmp/never-written.png"])
+        .env("WGPU_BACKEND", "dx12")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("no GPU adapter") && stderr.contains("apt-get install mesa-vulkan-drivers"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"));
+}

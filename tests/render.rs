@@ -37,6 +37,8 @@ fn picture(view: View, euler: Euler, parts: Parts) -> (image::RgbaImage, scene::
         threshold: SwitchingConfig::default().threshold(),
         trail_nadir: &[],
         trail_zenith: &[],
+        position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
+        flight_path: &[],
     };
     let mut settings = ViewSettings::new(view);
     settings.parts = parts;
@@ -153,6 +155,8 @@ fn golden_overview_mid_hammerhead() {
         threshold: SwitchingConfig::default().threshold(),
         trail_nadir: &tn,
         trail_zenith: &tz,
+        position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
+        flight_path: &[],
     };
     let scene = scene::build(&input, &ViewSettings::new(View::Overview));
     let mut guard = gpu().lock().unwrap();
