@@ -5,35 +5,17 @@
 //! After criterion's own report it prints a summary with the ratio
 //! "three-regime step / quaternion step", both measured in this run.
 
-use std::collections::BTreeMap;
-use std::hint::black_box;
-use std::sync::Mutex;
-use std::time::{Duration, Instant};
+mod support;
 
-use criterion::{Bencher, Criterion};
+use std::hint::black_box;
+
+use criterion::Criterion;
 use nalgebra::Vector3;
 use stereoflight::attitude::{
     Attitude, AttitudeIntegrator, Euler, Nadir, Quaternion, Scheme, SwitchingConfig, Zenith,
     switching::rk4_chart_step,
 };
-
-/// Total iterations and time of each benchmark, as criterion ran it.
-static TIMINGS: Mutex<BTreeMap<&'static str, (u64, Duration)>> = Mutex::new(BTreeMap::new());
-
-fn timed(b: &mut Bencher, name: &'static str, mut body: impl FnMut()) {
-    b.iter_custom(|iters| {
-        let start = Instant::now();
-        for _ in 0..iters {
-            body();
-        }
-        let elapsed = start.elapsed();
-        let mut timings = TIMINGS.lock().unwrap();
-        let entry = timings.entry(name).or_default();
-        entry.0 += iters;
-        entry.1 += elapsed;
-        elapsed
-    });
-}
+use support::{mean_seconds, names, timed};
 
 const DT: f64 = 0.01;
 
@@ -157,20 +139,14 @@ fn bench_conversions(c: &mut Criterion) {
     group.finish();
 }
 
-fn mean_ns(timings: &BTreeMap<&str, (u64, Duration)>, name: &str) -> Option<f64> {
-    timings
-        .get(name)
-        .map(|(iters, total)| total.as_secs_f64() * 1e9 / *iters as f64)
-}
-
 fn print_summary() {
-    let timings = TIMINGS.lock().unwrap();
-    if timings.is_empty() {
+    let names = names();
+    if names.is_empty() {
         return;
     }
     println!("\nsummary (mean over every iteration criterion ran, this run):");
-    for name in timings.keys() {
-        let ns = mean_ns(&timings, name).unwrap_or(f64::NAN);
+    for name in names {
+        let ns = mean_seconds(name).unwrap_or(f64::NAN) * 1e9;
         if name.starts_with("10⁶") {
             println!("  {name:<32} {:>10.2} ms", ns / 1e6);
         } else {
@@ -178,8 +154,8 @@ fn print_summary() {
         }
     }
     if let (Some(three), Some(quat)) = (
-        mean_ns(&timings, "three-regime scheme"),
-        mean_ns(&timings, "quaternion scheme, same loop"),
+        mean_seconds("three-regime scheme"),
+        mean_seconds("quaternion scheme, same loop"),
     ) {
         println!(
             "  ratio three-regime step / quaternion step: {:.2}",

@@ -7,34 +7,17 @@
 //! After criterion's report it prints steps per second and the ratio
 //! "three-regime 6-DOF step / quaternion 6-DOF step", both measured in this run.
 
-use std::collections::BTreeMap;
-use std::hint::black_box;
-use std::sync::Mutex;
-use std::time::{Duration, Instant};
+mod support;
 
-use criterion::{Bencher, Criterion};
+use std::hint::black_box;
+
+use criterion::Criterion;
 use stereoflight::aircraft::Aircraft;
 use stereoflight::attitude::{Scheme, SwitchingConfig};
 use stereoflight::autopilot::Figure;
 use stereoflight::dynamics::RigidBodyIntegrator;
 use stereoflight::sim::{DEFAULT_DT, SimConfig, Simulation};
-
-static TIMINGS: Mutex<BTreeMap<&'static str, (u64, Duration)>> = Mutex::new(BTreeMap::new());
-
-fn timed(b: &mut Bencher, name: &'static str, mut body: impl FnMut()) {
-    b.iter_custom(|iters| {
-        let start = Instant::now();
-        for _ in 0..iters {
-            body();
-        }
-        let elapsed = start.elapsed();
-        let mut timings = TIMINGS.lock().unwrap();
-        let entry = timings.entry(name).or_default();
-        entry.0 += iters;
-        entry.1 += elapsed;
-        elapsed
-    });
-}
+use support::{mean_seconds, names, timed};
 
 /// A looping Extra: the integrator runs a 2-minute sequence of steps and restarts it, so both
 /// schemes see the same mixture of attitudes (and the three-regime one its switches).
@@ -87,25 +70,20 @@ fn bench_simulation(c: &mut Criterion) {
 }
 
 fn print_summary() {
-    let timings = TIMINGS.lock().unwrap();
-    if timings.is_empty() {
+    let names = names();
+    if names.is_empty() {
         return;
     }
     println!("\nsummary (mean over every iteration criterion ran, this run):");
-    let mean = |name: &str| {
-        timings
-            .get(name)
-            .map(|(iters, total)| total.as_secs_f64() / *iters as f64)
-    };
-    for name in timings.keys() {
-        let s = mean(name).unwrap_or(f64::NAN);
+    for name in names {
+        let s = mean_seconds(name).unwrap_or(f64::NAN);
         println!(
             "  {name:<40} {:>9.1} ns   {:>12.0} steps/s",
             s * 1e9,
             1.0 / s
         );
     }
-    if let (Some(three), Some(quat)) = (mean("three-regime"), mean("quaternion")) {
+    if let (Some(three), Some(quat)) = (mean_seconds("three-regime"), mean_seconds("quaternion")) {
         println!(
             "  ratio three-regime 6-DOF step / quaternion 6-DOF step: {:.2}",
             three / quat

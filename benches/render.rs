@@ -40,6 +40,18 @@ fn main() {
     let trail: Vec<_> = (0..600)
         .map(|k| nalgebra::Vector2::new((k as f64 * 0.01).cos(), (k as f64 * 0.013).sin()) * 1.2)
         .collect();
+    let scene_for = |m: nalgebra::Matrix3<f64>, v: View| {
+        let scene_input = SceneInput {
+            earth_from_body: m,
+            chart: Chart::Euler,
+            threshold: SwitchingConfig::default().threshold(),
+            trail_nadir: &trail,
+            trail_zenith: &trail,
+            position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
+            flight_path: &[],
+        };
+        scene::build(&scene_input, &ViewSettings::new(v))
+    };
     let mut group = criterion.benchmark_group("frame_1280x720");
     for v in [View::Sphere, View::Overview, View::Nadir] {
         let mut k = 0.0_f64;
@@ -50,31 +62,13 @@ fn main() {
         group.bench_function(format!("{}_build_scene", v.name()), |b| {
             b.iter(|| {
                 let m = input();
-                let scene_input = SceneInput {
-                    earth_from_body: m,
-                    chart: Chart::Euler,
-                    threshold: SwitchingConfig::default().threshold(),
-                    trail_nadir: &trail,
-                    trail_zenith: &trail,
-                    position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
-                    flight_path: &[],
-                };
-                black_box(scene::build(&scene_input, &ViewSettings::new(v)))
+                black_box(scene_for(m, v))
             })
         });
         group.bench_function(format!("{}_build_render_wait", v.name()), |b| {
             b.iter(|| {
                 let m = input();
-                let scene_input = SceneInput {
-                    earth_from_body: m,
-                    chart: Chart::Euler,
-                    threshold: SwitchingConfig::default().threshold(),
-                    trail_nadir: &trail,
-                    trail_zenith: &trail,
-                    position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
-                    flight_path: &[],
-                };
-                let s = scene::build(&scene_input, &ViewSettings::new(v));
+                let s = scene_for(m, v);
                 renderer.render(&s, &view, width, height);
                 gpu.device
                     .poll(wgpu::PollType::wait_indefinitely())

@@ -68,6 +68,91 @@ pub struct Phase {
     pub step: Step,
 }
 
+impl Phase {
+    pub const fn line(name: &'static str, until: Until, throttle: f64) -> Self {
+        Self {
+            name,
+            step: Step::Line { until, throttle },
+        }
+    }
+
+    pub const fn level(name: &'static str, until: Until, throttle: f64) -> Self {
+        Self {
+            name,
+            step: Step::Level { until, throttle },
+        }
+    }
+
+    pub const fn pull(name: &'static str, turn_deg: f64, load_g: f64, throttle: f64) -> Self {
+        Self {
+            name,
+            step: Step::Pull {
+                turn_deg,
+                load_g,
+                to_entry_altitude: false,
+                throttle,
+            },
+        }
+    }
+
+    /// A pull that ends level at the entry altitude (a loop's back half).
+    pub const fn pull_to_entry_altitude(
+        name: &'static str,
+        turn_deg: f64,
+        load_g: f64,
+        throttle: f64,
+    ) -> Self {
+        Self {
+            name,
+            step: Step::Pull {
+                turn_deg,
+                load_g,
+                to_entry_altitude: true,
+                throttle,
+            },
+        }
+    }
+
+    pub const fn roll(name: &'static str, angle_deg: f64, rate_deg_s: f64, throttle: f64) -> Self {
+        Self {
+            name,
+            step: Step::Roll {
+                angle_deg,
+                rate_deg_s,
+                throttle,
+            },
+        }
+    }
+
+    pub const fn pivot(name: &'static str, rate_deg_s: f64, throttle: f64) -> Self {
+        Self {
+            name,
+            step: Step::Pivot {
+                rate_deg_s,
+                throttle,
+            },
+        }
+    }
+
+    /// One second of the entry line at full power: every figure starts so.
+    pub const ENTRY: Phase = Phase::line("entry", Until::Seconds(1.0), 1.0);
+
+    /// The end of a figure: three seconds of level flight on the line it has reached.
+    pub const EXIT: Phase = Phase::line("exit", Until::Seconds(3.0), 0.6);
+}
+
+/// From an inverted 45° down line: a half roll upright on the line, and the pull-out to level
+/// (the back half of a Cuban eight).
+pub fn half_roll_and_pull_out(load_g: f64) -> [Phase; 5] {
+    [
+        Phase::line("down-line", Until::Seconds(0.6), 0.4),
+        Phase::roll("half-roll", 180.0, 180.0, 0.4),
+        Phase::line("down-line", Until::Seconds(0.6), 0.4),
+        Phase::pull("pull-out", 45.0, load_g, 0.6),
+        Phase::EXIT,
+    ]
+}
+
 /// The plane of the figure, fixed at entry (NED unit vectors).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Plane {

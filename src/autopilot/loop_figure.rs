@@ -4,7 +4,7 @@
 //! flies the arc that ends level at the entry altitude, as a pilot judges the pull-out; the exit
 //! line corrects what the pull-out could not (the wing's lift runs out at the bottom).
 
-use super::figure::{FigureFlight, Phase, Step, Until};
+use super::figure::{FigureFlight, Phase, Until};
 use super::pull_load;
 use crate::aircraft::Aircraft;
 
@@ -13,38 +13,10 @@ pub fn controller(aircraft: &Aircraft) -> FigureFlight {
     FigureFlight::new(
         "loop",
         vec![
-            Phase {
-                name: "entry",
-                step: Step::Line {
-                    until: Until::Seconds(1.0),
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "pull-up",
-                step: Step::Pull {
-                    turn_deg: 180.0,
-                    load_g: load,
-                    to_entry_altitude: false,
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "pull-down",
-                step: Step::Pull {
-                    turn_deg: 180.0,
-                    load_g: load,
-                    to_entry_altitude: true,
-                    throttle: 0.1,
-                },
-            },
-            Phase {
-                name: "exit",
-                step: Step::Level {
-                    until: Until::Seconds(6.0),
-                    throttle: 0.6,
-                },
-            },
+            Phase::ENTRY,
+            Phase::pull("pull-up", 180.0, load, 1.0),
+            Phase::pull_to_entry_altitude("pull-down", 180.0, load, 0.1),
+            Phase::level("exit", Until::Seconds(6.0), 0.6),
         ],
     )
 }

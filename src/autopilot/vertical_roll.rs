@@ -3,100 +3,20 @@
 //! (the back half of a Cuban eight, which gives back the speed the climb took).
 //! In zenith coordinates the roll is δ̇ = −p alone.
 
-use super::figure::{FigureFlight, Phase, Step, Until};
+use super::figure::{FigureFlight, Phase, Until, half_roll_and_pull_out};
 use super::pull_load;
 use crate::aircraft::Aircraft;
 
 pub fn controller(aircraft: &Aircraft) -> FigureFlight {
     let load = pull_load(aircraft, aircraft.speeds.vertical_roll);
-    FigureFlight::new(
-        "vertical-roll",
-        vec![
-            Phase {
-                name: "entry",
-                step: Step::Line {
-                    until: Until::Seconds(1.0),
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "pull-up",
-                step: Step::Pull {
-                    turn_deg: 90.0,
-                    load_g: load,
-                    to_entry_altitude: false,
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "up-line",
-                step: Step::Line {
-                    until: Until::Seconds(0.5),
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "roll",
-                step: Step::Roll {
-                    angle_deg: 360.0,
-                    rate_deg_s: 220.0,
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "up-line",
-                step: Step::Line {
-                    until: Until::Seconds(0.3),
-                    throttle: 1.0,
-                },
-            },
-            Phase {
-                name: "pull-over",
-                step: Step::Pull {
-                    turn_deg: 135.0,
-                    load_g: 2.5,
-                    to_entry_altitude: false,
-                    throttle: 0.5,
-                },
-            },
-            Phase {
-                name: "down-line",
-                step: Step::Line {
-                    until: Until::Seconds(0.6),
-                    throttle: 0.4,
-                },
-            },
-            Phase {
-                name: "half-roll",
-                step: Step::Roll {
-                    angle_deg: 180.0,
-                    rate_deg_s: 180.0,
-                    throttle: 0.4,
-                },
-            },
-            Phase {
-                name: "down-line",
-                step: Step::Line {
-                    until: Until::Seconds(0.6),
-                    throttle: 0.4,
-                },
-            },
-            Phase {
-                name: "pull-out",
-                step: Step::Pull {
-                    turn_deg: 45.0,
-                    load_g: load,
-                    to_entry_altitude: false,
-                    throttle: 0.6,
-                },
-            },
-            Phase {
-                name: "exit",
-                step: Step::Line {
-                    until: Until::Seconds(3.0),
-                    throttle: 0.6,
-                },
-            },
-        ],
-    )
+    let mut phases = vec![
+        Phase::ENTRY,
+        Phase::pull("pull-up", 90.0, load, 1.0),
+        Phase::line("up-line", Until::Seconds(0.5), 1.0),
+        Phase::roll("roll", 360.0, 220.0, 1.0),
+        Phase::line("up-line", Until::Seconds(0.3), 1.0),
+        Phase::pull("pull-over", 135.0, 2.5, 0.5),
+    ];
+    phases.extend(half_roll_and_pull_out(load));
+    FigureFlight::new("vertical-roll", phases)
 }
