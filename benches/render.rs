@@ -22,20 +22,7 @@ fn main() {
     println!("adapter: {} ({:?})", gpu.adapter.name, gpu.adapter.backend);
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);
     let (width, height) = (1280, 720);
-    let target = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("bench target"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: offscreen::FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
+    let target = offscreen::target_texture(&gpu, offscreen::FORMAT, width, height);
     let view = target.create_view(&Default::default());
     let trail: Vec<_> = (0..600)
         .map(|k| nalgebra::Vector2::new((k as f64 * 0.01).cos(), (k as f64 * 0.013).sin()) * 1.2)

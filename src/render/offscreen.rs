@@ -79,7 +79,24 @@ pub fn render_picture(
     if !(1..=8192).contains(&width) || !(1..=8192).contains(&height) {
         return Err(RenderError::Size(width, height));
     }
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+    let texture = target_texture(gpu, renderer.format(), width, height);
+    renderer.render(
+        scene,
+        &texture.create_view(&Default::default()),
+        width,
+        height,
+    );
+    read_texture(gpu, &texture, width, height)
+}
+
+/// A texture to render a `width` × `height` picture into and read it back from.
+pub fn target_texture(
+    gpu: &Gpu,
+    format: wgpu::TextureFormat,
+    width: u32,
+    height: u32,
+) -> wgpu::Texture {
+    gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some("offscreen"),
         size: wgpu::Extent3d {
             width,
@@ -89,17 +106,10 @@ pub fn render_picture(
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: renderer.format(),
+        format,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
-    });
-    renderer.render(
-        scene,
-        &texture.create_view(&Default::default()),
-        width,
-        height,
-    );
-    read_texture(gpu, &texture, width, height)
+    })
 }
 
 /// Copies a texture's pixels into a picture (rows padded to 256 bytes on the GPU side).
