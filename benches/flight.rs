@@ -19,29 +19,34 @@ use stereoflight::dynamics::RigidBodyIntegrator;
 use stereoflight::sim::{DEFAULT_DT, SimConfig, Simulation};
 use support::{mean_seconds, names, timed};
 
-/// A looping Extra: the integrator runs a 2-minute sequence of steps and restarts it, so both
-/// schemes see the same mixture of attitudes (and the three-regime one its switches).
+/// Steps of one benchmark iteration: 15 s of a steady pull, a whole loop of the Extra.
+const LOOP_STEPS: u32 = 3600;
+
+/// A looping Extra: each iteration flies the same whole loop from the same trimmed start, so both
+/// schemes see the same mixture of attitudes (and the three-regime one its four switches); the
+/// time is reported per step.
 fn bench_rigid_body(c: &mut Criterion) {
     let aircraft = Aircraft::builtin("extra300").unwrap();
     let trim = aircraft.trim(80.0, 1500.0, 0.0).unwrap();
     let mut surfaces = trim.surfaces;
     surfaces.elevator -= 0.12; // a steady pull: the aircraft loops
     surfaces.throttle = 1.0;
-    let mut group = c.benchmark_group("six_dof_rk4_step");
+    let mut group = c.benchmark_group("six_dof_rk4_loop");
+    group.sample_size(30);
     for (name, scheme) in [
         ("three-regime", Scheme::ThreeRegime),
         ("quaternion", Scheme::Quaternion),
     ] {
-        let fresh = || RigidBodyIntegrator::new(trim.state, scheme, SwitchingConfig::default());
-        let mut integrator = fresh();
         group.bench_function(name, |b| {
             timed(b, name, || {
-                if integrator.steps() >= 240 * 120 {
-                    integrator = fresh();
+                let mut integrator =
+                    RigidBodyIntegrator::new(trim.state, scheme, SwitchingConfig::default());
+                for _ in 0..LOOP_STEPS {
+                    integrator.step(&aircraft.mass, DEFAULT_DT, |motion| {
+                        aircraft.wrench(black_box(motion), &surfaces)
+                    });
                 }
-                integrator.step(&aircraft.mass, DEFAULT_DT, |motion| {
-                    aircraft.wrench(black_box(motion), &surfaces)
-                });
+                black_box(integrator.state());
             })
         });
     }
@@ -76,7 +81,12 @@ fn print_summary() {
     }
     println!("\nsummary (mean over every iteration criterion ran, this run):");
     for name in names {
-        let s = mean_seconds(name).unwrap_or(f64::NAN);
+        let per_iteration = if name.starts_with("simulation") {
+            1.0
+        } else {
+            f64::from(LOOP_STEPS)
+        };
+        let s = mean_seconds(name).unwrap_or(f64::NAN) / per_iteration;
         println!(
             "  {name:<40} {:>9.1} ns   {:>12.0} steps/s",
             s * 1e9,
