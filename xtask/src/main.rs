@@ -10,8 +10,9 @@ use std::process::{Command, ExitCode};
 const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
-  test    the whole test suite: cargo fmt --check, clippy -D warnings, every test, and a
-          build of the benchmarks (installs what it needs first)
+  test    the whole test suite: cargo fmt --check, clippy -D warnings, every test (and the
+          core's alone, without the renderer), and a build of the benchmarks (installs what
+          it needs first)
   bench   run the benchmarks (criterion) and print their figures";
 
 fn main() -> ExitCode {
@@ -163,7 +164,20 @@ fn test() -> Result<(), String> {
     run(clippy)?;
     let mut tests = cargo();
     tests.args(["test", "--workspace", "--release"]);
-    let (passed, failed) = run_counting_tests(tests)?;
+    let (mut passed, mut failed) = run_counting_tests(tests)?;
+    // The simulation core must build and pass on its own, without the renderer.
+    let mut core = cargo();
+    core.args([
+        "test",
+        "--release",
+        "--no-default-features",
+        "--lib",
+        "--test",
+        "vectors",
+    ]);
+    let (core_passed, core_failed) = run_counting_tests(core)?;
+    passed += core_passed;
+    failed += core_failed;
     // The benchmarks must keep compiling; running them is `cargo xtask bench`.
     let mut benches = cargo();
     benches.args(["bench", "--no-run"]);
