@@ -40,6 +40,26 @@ pub fn wrap_half_turn(angle: f64, half_turn: f64) -> f64 {
 /// 1e-8 rad from the vertical (f ≈ 1e8) is still represented.
 pub const POLE_TOLERANCE: f64 = 8.0 * f64::EPSILON;
 
+/// sin and cos of `angle` from those of a nearby `base`, by angle addition with short series
+/// for the difference d = angle − base: sin d and cos d to d⁷ and d⁸, whose first neglected
+/// terms are below 1e-17 for |d| ≤ 0.05 rad. Within a few ulps of `angle.sin_cos()`, at a
+/// fraction of its cost; farther from `base` it is `angle.sin_cos()`. The RK4 stages of one
+/// step differ from the step's start by h·rate, which is how the charts use it.
+#[inline]
+pub fn sin_cos_near(angle: f64, base: f64, (sin_base, cos_base): (f64, f64)) -> (f64, f64) {
+    let d = angle - base;
+    if d.abs() > 0.05 {
+        return angle.sin_cos();
+    }
+    let d2 = d * d;
+    let sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+    let cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+    (
+        sin_base * cos_d + cos_base * sin_d,
+        cos_base * cos_d - sin_base * sin_d,
+    )
+}
+
 /// Difference of two angles reduced to (−π, π]: the way to compare angles "modulo 2π".
 #[inline]
 pub fn angle_difference(a: f64, b: f64) -> f64 {
@@ -49,6 +69,23 @@ pub fn angle_difference(a: f64, b: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sin_cos_near_agrees_with_sin_cos() {
+        let mut base: f64 = -7.0;
+        while base < 7.0 {
+            let trig = base.sin_cos();
+            for d in [0.0, 1e-9, -3e-5, 0.004, -0.02, 0.049, -0.05, 0.2] {
+                let (s, c) = sin_cos_near(base + d, base, trig);
+                let (s0, c0) = (base + d).sin_cos();
+                assert!(
+                    (s - s0).abs() <= 4.0 * f64::EPSILON && (c - c0).abs() <= 4.0 * f64::EPSILON,
+                    "{base} {d}"
+                );
+            }
+            base += 0.173;
+        }
+    }
 
     #[test]
     fn wraps_into_half_open_interval() {

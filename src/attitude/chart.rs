@@ -83,11 +83,27 @@ pub trait ChartCoordinates: OdeState {
     /// R, mapping body components to Earth (NED) components.
     fn earth_from_body(&self) -> Matrix3<f64>;
 
-    /// The kinematic rate and R together, sharing the trigonometry the two need: what one stage
-    /// of the 6-DOF step asks of the chart.
+    /// The sines and cosines of the chart's angles (ψ, θ, φ; σ; δ; none for the quaternion).
+    type Trig: Copy;
+
+    fn trig(&self) -> Self::Trig;
+
+    /// [`ChartCoordinates::trig`] of a state near `base` (an RK4 stage of the step that starts
+    /// at `base`), from `base`'s by angle addition ([`sin_cos_near`](super::angle::sin_cos_near)).
+    fn trig_near(&self, base: &Self, base_trig: &Self::Trig) -> Self::Trig;
+
+    /// The kinematic rate and R together, from the chart's trigonometry: what one stage of the
+    /// 6-DOF step asks of the chart.
+    fn rate_and_earth_from_body_with(
+        &self,
+        omega_body: &Vector3<f64>,
+        trig: &Self::Trig,
+    ) -> (Self, Matrix3<f64>);
+
+    /// [`ChartCoordinates::rate_and_earth_from_body_with`] with the trigonometry computed here.
     #[inline]
     fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
-        (self.rate(omega_body), self.earth_from_body())
+        self.rate_and_earth_from_body_with(omega_body, &self.trig())
     }
 
     /// The Earth's down axis in body components, (a31, a32, a33): gravity in body axes is

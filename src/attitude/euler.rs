@@ -8,7 +8,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::angle::{POLE_TOLERANCE, wrap_half_turn, wrap_pi};
+use super::angle::{POLE_TOLERANCE, sin_cos_near, wrap_half_turn, wrap_pi};
 use super::chart::{Chart, ChartCoordinates, ChartSingular};
 use super::nadir::Nadir;
 use super::ode::OdeState;
@@ -68,28 +68,7 @@ impl Euler {
 
     /// Rotation matrix `earth_from_body`, Eq. (1).
     pub fn earth_from_body(&self) -> Matrix3<f64> {
-        self.earth_from_body_with(self.theta.sin_cos(), self.phi.sin_cos())
-    }
-
-    /// Eq. (1) with (sin θ, cos θ) and (sin φ, cos φ) already computed.
-    #[inline]
-    fn earth_from_body_with(
-        &self,
-        (s_theta, c_theta): (f64, f64),
-        (s_phi, c_phi): (f64, f64),
-    ) -> Matrix3<f64> {
-        let (s_psi, c_psi) = self.psi.sin_cos();
-        Matrix3::new(
-            c_psi * c_theta,
-            -s_psi * c_phi + c_psi * s_theta * s_phi,
-            s_psi * s_phi + c_psi * s_theta * c_phi,
-            s_psi * c_theta,
-            c_psi * c_phi + s_psi * s_theta * s_phi,
-            -c_psi * s_phi + s_psi * s_theta * c_phi,
-            -s_theta,
-            c_theta * s_phi,
-            c_theta * c_phi,
-        )
+        earth_from_body_with(&[self.psi.sin_cos(), self.theta.sin_cos(), self.phi.sin_cos()])
     }
 
     /// Robust inverse of Eq. (1) (FORMULAS.md §3).
@@ -192,6 +171,24 @@ fn canonical_in([psi, theta, phi]: [f64; 3], half_turn: f64) -> [f64; 3] {
     ]
 }
 
+/// Eq. (1) from the sines and cosines of ψ, θ, φ.
+#[inline]
+fn earth_from_body_with(
+    &[(s_psi, c_psi), (s_theta, c_theta), (s_phi, c_phi)]: &[(f64, f64); 3],
+) -> Matrix3<f64> {
+    Matrix3::new(
+        c_psi * c_theta,
+        -s_psi * c_phi + c_psi * s_theta * s_phi,
+        s_psi * s_phi + c_psi * s_theta * c_phi,
+        s_psi * c_theta,
+        c_psi * c_phi + s_psi * s_theta * s_phi,
+        -c_psi * s_phi + s_psi * s_theta * c_phi,
+        -s_theta,
+        c_theta * s_phi,
+        c_theta * c_phi,
+    )
+}
+
 /// Eqs. (3)–(5) with the sines and cosines of θ and φ already computed.
 #[inline]
 fn euler_rate(
@@ -237,12 +234,32 @@ impl ChartCoordinates for Euler {
         euler_rate(omega_body, self.theta.sin_cos(), self.phi.sin_cos())
     }
 
+    /// (sin, cos) of ψ, θ, φ.
+    type Trig = [(f64, f64); 3];
+
     #[inline]
-    fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
-        let (theta, phi) = (self.theta.sin_cos(), self.phi.sin_cos());
+    fn trig(&self) -> Self::Trig {
+        [self.psi.sin_cos(), self.theta.sin_cos(), self.phi.sin_cos()]
+    }
+
+    #[inline]
+    fn trig_near(&self, base: &Self, [psi, theta, phi]: &Self::Trig) -> Self::Trig {
+        [
+            sin_cos_near(self.psi, base.psi, *psi),
+            sin_cos_near(self.theta, base.theta, *theta),
+            sin_cos_near(self.phi, base.phi, *phi),
+        ]
+    }
+
+    #[inline]
+    fn rate_and_earth_from_body_with(
+        &self,
+        omega_body: &Vector3<f64>,
+        trig: &Self::Trig,
+    ) -> (Self, Matrix3<f64>) {
         (
-            euler_rate(omega_body, theta, phi),
-            self.earth_from_body_with(theta, phi),
+            euler_rate(omega_body, trig[1], trig[2]),
+            earth_from_body_with(trig),
         )
     }
 

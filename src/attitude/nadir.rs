@@ -9,7 +9,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::angle::{POLE_TOLERANCE, wrap_pi};
+use super::angle::{POLE_TOLERANCE, sin_cos_near, wrap_pi};
 use super::chart::{Chart, ChartCoordinates, ChartSingular};
 use super::euler::{Euler, nadir_sigma_from_matrix};
 use super::ode::OdeState;
@@ -157,12 +157,28 @@ impl ChartCoordinates for Nadir {
         self.rate_with(omega_body, self.sigma.sin_cos())
     }
 
+    /// (sin, cos) of σ.
+    type Trig = (f64, f64);
+
     #[inline]
-    fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {
-        let trig = self.sigma.sin_cos();
+    fn trig(&self) -> Self::Trig {
+        self.sigma.sin_cos()
+    }
+
+    #[inline]
+    fn trig_near(&self, base: &Self, base_trig: &Self::Trig) -> Self::Trig {
+        sin_cos_near(self.sigma, base.sigma, *base_trig)
+    }
+
+    #[inline]
+    fn rate_and_earth_from_body_with(
+        &self,
+        omega_body: &Vector3<f64>,
+        trig: &Self::Trig,
+    ) -> (Self, Matrix3<f64>) {
         (
-            self.rate_with(omega_body, trig),
-            self.earth_from_body_with(trig),
+            self.rate_with(omega_body, *trig),
+            self.earth_from_body_with(*trig),
         )
     }
 

@@ -228,6 +228,24 @@ impl ChartCoordinates for Quaternion {
         Quaternion::earth_from_body(self)
     }
 
+    /// The quaternion needs no trigonometry.
+    type Trig = ();
+
+    #[inline]
+    fn trig(&self) -> Self::Trig {}
+
+    #[inline]
+    fn trig_near(&self, _base: &Self, _base_trig: &Self::Trig) -> Self::Trig {}
+
+    #[inline]
+    fn rate_and_earth_from_body_with(
+        &self,
+        omega_body: &Vector3<f64>,
+        _trig: &Self::Trig,
+    ) -> (Self, Matrix3<f64>) {
+        (self.rate(omega_body), Quaternion::earth_from_body(self))
+    }
+
     /// Third row of the rotation matrix.
     #[inline]
     fn down_in_body(&self) -> Vector3<f64> {

@@ -171,9 +171,12 @@ impl RigidBodyIntegrator {
         with_shadow: bool,
         wrench: &mut impl FnMut(&Motion) -> Wrench,
     ) -> BodyState<A> {
+        // The chart's sines and cosines once a step; the stages get theirs by angle addition.
+        let base_trig = y.attitude.trig();
         rk4_step(y, dt, |x| {
             let w = wrench(&x.motion());
-            x.derivative(body, &w, g, with_shadow)
+            let trig = x.attitude.trig_near(&y.attitude, &base_trig);
+            x.derivative_with(body, &w, g, with_shadow, &trig)
         })
     }
 

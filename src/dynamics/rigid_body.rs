@@ -137,8 +137,23 @@ impl<A: ChartCoordinates> BodyState<A> {
         g: f64,
         with_shadow: bool,
     ) -> Self {
+        self.derivative_with(body, wrench, g, with_shadow, &self.attitude.trig())
+    }
+
+    /// [`BodyState::derivative`] with the chart's trigonometry given (from the step's start by
+    /// angle addition, in the RK4 stages).
+    #[inline]
+    pub fn derivative_with(
+        &self,
+        body: &MassProperties,
+        wrench: &Wrench,
+        g: f64,
+        with_shadow: bool,
+        trig: &A::Trig,
+    ) -> Self {
         let omega = &self.omega_body;
-        let (attitude_rate, earth_from_body) = self.attitude.rate_and_earth_from_body(omega);
+        let (attitude_rate, earth_from_body) =
+            self.attitude.rate_and_earth_from_body_with(omega, trig);
         // The third row of R is the Earth's down axis in body components (the chart's a3j).
         let down_body = Vector3::new(
             earth_from_body[(2, 0)],
