@@ -100,9 +100,6 @@ pub trait ChartCoordinates: OdeState {
         trig: &Self::Trig,
     ) -> (Self, Matrix3<f64>);
 
-    /// The kinematic rate alone from the chart's trigonometry.
-    fn rate_with(&self, omega_body: &Vector3<f64>, trig: &Self::Trig) -> Self;
-
     /// [`ChartCoordinates::rate_and_earth_from_body_with`] with the trigonometry computed here.
     #[inline]
     fn rate_and_earth_from_body(&self, omega_body: &Vector3<f64>) -> (Self, Matrix3<f64>) {

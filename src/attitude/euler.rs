@@ -252,11 +252,6 @@ impl ChartCoordinates for Euler {
     }
 
     #[inline]
-    fn rate_with(&self, omega_body: &Vector3<f64>, trig: &Self::Trig) -> Self {
-        euler_rate(omega_body, trig[1], trig[2])
-    }
-
-    #[inline]
     fn rate_and_earth_from_body_with(
         &self,
         omega_body: &Vector3<f64>,

@@ -70,7 +70,7 @@ impl Nadir {
 
     /// Eqs. (12)–(13) with (sin σ, cos σ) already computed.
     #[inline]
-    fn rate_from_trig(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
+    fn rate_with(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
         let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
         let half_d = 0.5 * self.d();
         let eta = self.lambda * s - self.mu * c;
@@ -154,7 +154,7 @@ impl ChartCoordinates for Nadir {
     /// is defined, including the nadir itself.
     #[inline]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
-        self.rate_from_trig(omega_body, self.sigma.sin_cos())
+        self.rate_with(omega_body, self.sigma.sin_cos())
     }
 
     /// (sin, cos) of σ.
@@ -171,18 +171,13 @@ impl ChartCoordinates for Nadir {
     }
 
     #[inline]
-    fn rate_with(&self, omega_body: &Vector3<f64>, trig: &Self::Trig) -> Self {
-        self.rate_from_trig(omega_body, *trig)
-    }
-
-    #[inline]
     fn rate_and_earth_from_body_with(
         &self,
         omega_body: &Vector3<f64>,
         trig: &Self::Trig,
     ) -> (Self, Matrix3<f64>) {
         (
-            self.rate_from_trig(omega_body, *trig),
+            self.rate_with(omega_body, *trig),
             self.earth_from_body_with(*trig),
         )
     }

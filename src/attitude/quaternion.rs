@@ -238,11 +238,6 @@ impl ChartCoordinates for Quaternion {
     fn trig_near(&self, _base: &Self, _base_trig: &Self::Trig) -> Self::Trig {}
 
     #[inline]
-    fn rate_with(&self, omega_body: &Vector3<f64>, _trig: &Self::Trig) -> Self {
-        self.rate(omega_body)
-    }
-
-    #[inline]
     fn rate_and_earth_from_body_with(
         &self,
         omega_body: &Vector3<f64>,

@@ -291,12 +291,8 @@ fn convert_away_from_pole(attitude: &Attitude, chart: Chart) -> Attitude {
     attitude.in_chart(chart).unwrap_or(*attitude)
 }
 
-/// Advances any chart by one RK4 step at constant body rates. The chart's sines and cosines are
-/// computed once; the stages get theirs by angle addition from them.
+/// Advances any chart by one RK4 step at constant body rates.
 #[inline]
 pub fn rk4_chart_step<C: ChartCoordinates>(state: &C, omega_body: &Vector3<f64>, dt: f64) -> C {
-    let base_trig = state.trig();
-    rk4_step(state, dt, |s| {
-        s.rate_with(omega_body, &s.trig_near(state, &base_trig))
-    })
+    rk4_step(state, dt, |s| s.rate(omega_body))
 }

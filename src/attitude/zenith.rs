@@ -69,7 +69,7 @@ impl Zenith {
 
     /// Eqs. (18)–(19) with (sin δ, cos δ) already computed.
     #[inline]
-    fn rate_from_trig(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
+    fn rate_with(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
         let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
         let half_d = 0.5 * self.d();
         let eta = -self.lambda * s + self.mu * c;
@@ -152,7 +152,7 @@ impl ChartCoordinates for Zenith {
     /// In a vertical roll (q = r = 0) only δ̇ = −p is left, which RK4 integrates exactly.
     #[inline]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
-        self.rate_from_trig(omega_body, self.delta.sin_cos())
+        self.rate_with(omega_body, self.delta.sin_cos())
     }
 
     /// (sin, cos) of δ.
@@ -169,18 +169,13 @@ impl ChartCoordinates for Zenith {
     }
 
     #[inline]
-    fn rate_with(&self, omega_body: &Vector3<f64>, trig: &Self::Trig) -> Self {
-        self.rate_from_trig(omega_body, *trig)
-    }
-
-    #[inline]
     fn rate_and_earth_from_body_with(
         &self,
         omega_body: &Vector3<f64>,
         trig: &Self::Trig,
     ) -> (Self, Matrix3<f64>) {
         (
-            self.rate_from_trig(omega_body, *trig),
+            self.rate_with(omega_body, *trig),
             self.earth_from_body_with(*trig),
         )
     }
