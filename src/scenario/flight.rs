@@ -147,10 +147,7 @@ impl FlightScenario {
     pub fn parse(text: &str, is_json: bool) -> Result<Self, FlightScenarioError> {
         let file: File = if is_json {
             serde_json::from_str(text).map_err(|e| {
-                let message = e.to_string();
-                let message = message
-                    .rfind(" at line ")
-                    .map_or(message.clone(), |i| message[..i].to_string());
+                let message = super::kinematic::strip_position(&e.to_string());
                 FlightScenarioError::Syntax(format!(
                     "line {}, column {}: {message}",
                     e.line(),

@@ -133,7 +133,7 @@ impl KinematicScenario {
 }
 
 /// serde_json appends " at line L column C"; we report the position in our own words.
-fn strip_position(message: &str) -> String {
+pub(crate) fn strip_position(message: &str) -> String {
     match message.rfind(" at line ") {
         Some(i) => message[..i].to_string(),
         None => message.to_string(),
