@@ -393,3 +393,31 @@ fn plain_euler_angles_lose_digits_in_the_hammerhead_that_the_charts_fly() {
         "plain Euler {euler:e} vs three-regime {charts:e}"
     );
 }
+
+#[test]
+fn teach_mode_puts_the_aircraft_at_any_attitude_in_the_right_chart() {
+    use stereoflight::attitude::{Attitude, Euler, exact::geodesic_distance};
+    let aircraft = Aircraft::builtin("extra300").unwrap();
+    let mut sim = Simulation::trimmed(aircraft, 70.0, SimConfig::default()).unwrap();
+    sim.pause();
+    for (theta, chart) in [
+        (89.9, Chart::Zenith),
+        (-89.9, Chart::Nadir),
+        (10.0, Chart::Euler),
+    ] {
+        let e = Euler::from_degrees(30.0, theta, -20.0);
+        sim.set_attitude(Attitude::Euler(e));
+        let s = sim.state();
+        assert_eq!(s.attitude.chart(), chart, "θ = {theta}°");
+        assert!(geodesic_distance(&s.attitude.earth_from_body(), &e.earth_from_body()) < 1e-14);
+        assert!(
+            s.shadow_error() < 1e-15,
+            "the shadow restarts from the new attitude"
+        );
+        assert_eq!(sim.advance(1.0), 0, "paused");
+    }
+    // Single steps from a teach-mode attitude fly on from it.
+    let t = sim.t();
+    sim.step();
+    assert!(sim.t() > t && sim.state().is_finite());
+}
