@@ -3,18 +3,21 @@
 //! Aircraft": Euler angles in normal flight, zenith coordinates nose-up, nadir coordinates
 //! nose-down, switched so that no singularity is ever met.
 //!
-//! The simulation core ([`attitude`], [`scenario`]) is pure f64 `nalgebra` and knows nothing of
-//! rendering or the browser.
+//! The simulation core ([`attitude`], [`dynamics`], [`aircraft`], [`autopilot`], [`sim`],
+//! [`scenario`], [`sphere`], [`options`]) is pure f64 `nalgebra` and knows nothing of rendering
+//! or the browser; [`scene`] and [`render`] sit behind the default `app` feature.
 
 pub mod aircraft;
 pub mod attitude;
 pub mod autopilot;
 pub mod cli;
 pub mod dynamics;
-#[cfg(feature = "app")]
-pub mod render;
+pub mod options;
 pub mod scenario;
-#[cfg(feature = "app")]
-pub mod scene;
 pub mod sim;
 pub mod sphere;
+
+#[cfg(feature = "app")]
+pub mod render;
+#[cfg(feature = "app")]
+pub mod scene;

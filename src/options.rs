@@ -1,0 +1,333 @@
+//! The options a page gives the app: the keys of the URL query (`index.html?maneuver=…`), of the
+//! embed element's attributes and of the JS API's option object (DESIGN.md "Interfaces").
+//!
+//! Parsing never fails: a bad value becomes a [`Notice`] that names it and the valid values, and
+//! the option keeps its default, so the app always starts.
+
+use std::fmt;
+
+use crate::aircraft::builtin_names;
+use crate::attitude::{Euler, SwitchingConfig};
+use crate::autopilot::Figure;
+
+/// The configurations a page can open (TEACHING.md: one per idea worth embedding).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AppView {
+    /// The whole app: flight view, sphere, planes and panels.
+    Full,
+    Sphere,
+    Nadir,
+    Zenith,
+    Overview,
+    Flight,
+    /// Plain Euler angles and the extended Euler angles side by side.
+    Compare,
+    /// The error against Θ.
+    Threshold,
+}
+
+impl AppView {
+    pub const ALL: [AppView; 8] = [
+        AppView::Full,
+        AppView::Sphere,
+        AppView::Nadir,
+        AppView::Zenith,
+        AppView::Overview,
+        AppView::Flight,
+        AppView::Compare,
+        AppView::Threshold,
+    ];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            AppView::Full => "full",
+            AppView::Sphere => "sphere",
+            AppView::Nadir => "nadir",
+            AppView::Zenith => "zenith",
+            AppView::Overview => "overview",
+            AppView::Flight => "flight",
+            AppView::Compare => "compare",
+            AppView::Threshold => "threshold",
+        }
+    }
+}
+
+/// How much user interface surrounds the view.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum UiMode {
+    Full,
+    Minimal,
+    None,
+}
+
+impl UiMode {
+    pub const ALL: [UiMode; 3] = [UiMode::Full, UiMode::Minimal, UiMode::None];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            UiMode::Full => "full",
+            UiMode::Minimal => "minimal",
+            UiMode::None => "none",
+        }
+    }
+}
+
+/// A value that could not be used, and what was used instead.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Notice {
+    pub key: String,
+    pub message: String,
+}
+
+impl fmt::Display for Notice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.key, self.message)
+    }
+}
+
+/// Everything a page may set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AppOptions {
+    pub maneuver: Option<Figure>,
+    pub view: AppView,
+    /// Θ, degrees.
+    pub threshold_deg: f64,
+    /// A starting attitude (ψ, θ, φ in degrees), instead of trimmed level flight.
+    pub attitude: Option<Euler>,
+    pub ui: UiMode,
+    pub autoplay: bool,
+    pub aircraft: String,
+}
+
+impl Default for AppOptions {
+    fn default() -> Self {
+        Self {
+            maneuver: None,
+            view: AppView::Full,
+            threshold_deg: SwitchingConfig::THRESHOLD_DEFAULT_DEG,
+            attitude: None,
+            ui: UiMode::Full,
+            autoplay: true,
+            aircraft: "extra300".into(),
+        }
+    }
+}
+
+/// The keys, in the order the documentation lists them.
+pub const KEYS: [&str; 7] = [
+    "maneuver",
+    "view",
+    "threshold",
+    "attitude",
+    "ui",
+    "autoplay",
+    "aircraft",
+];
+
+fn one_of<T: Copy>(
+    key: &str,
+    value: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T, Notice> {
+    all.iter()
+        .copied()
+        .find(|v| name(*v) == value)
+        .ok_or_else(|| Notice {
+            key: key.into(),
+            message: format!(
+                "unknown value '{value}' (valid: {}); using the default",
+                all.iter().map(|v| name(*v)).collect::<Vec<_>>().join(", ")
+            ),
+        })
+}
+
+impl AppOptions {
+    /// From `key=value` pairs (already percent-decoded), later keys winning; returns the options
+    /// and one notice per value that could not be used.
+    pub fn from_pairs<'a>(
+        pairs: impl IntoIterator<Item = (&'a str, &'a str)>,
+    ) -> (Self, Vec<Notice>) {
+        let mut options = Self::default();
+        let mut notices = Vec::new();
+        for (key, value) in pairs {
+            let value = value.trim();
+            if let Err(notice) = options.set(key, value) {
+                notices.push(notice);
+            }
+        }
+        (options, notices)
+    }
+
+    /// From a URL query string (`?a=1&b=2` or `a=1&b=2`), with `%XX` and `+` decoded.
+    pub fn from_query(query: &str) -> (Self, Vec<Notice>) {
+        let query = query.strip_prefix('?').unwrap_or(query);
+        let pairs: Vec<(String, String)> = query
+            .split('&')
+            .filter(|p| !p.is_empty())
+            .map(|p| {
+                let (k, v) = p.split_once('=').unwrap_or((p, ""));
+                (percent_decode(k), percent_decode(v))
+            })
+            .collect();
+        Self::from_pairs(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())))
+    }
+
+    /// Sets one option; a bad key or value leaves the options as they were.
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), Notice> {
+        let notice = |message: String| Notice {
+            key: key.into(),
+            message,
+        };
+        match key {
+            "maneuver" => {
+                self.maneuver = if value.is_empty() || value == "none" {
+                    None
+                } else {
+                    Some(one_of(key, value, &Figure::ALL, Figure::name)?)
+                };
+            }
+            "view" => self.view = one_of(key, value, &AppView::ALL, AppView::name)?,
+            "ui" => self.ui = one_of(key, value, &UiMode::ALL, UiMode::name)?,
+            "threshold" => {
+                let deg: f64 = value.parse().map_err(|_| {
+                    notice(format!(
+                        "'{value}' is not a number (valid: 30 to 75 degrees); using the default"
+                    ))
+                })?;
+                SwitchingConfig::from_degrees(deg, 0.0)
+                    .map_err(|e| notice(format!("{e}; using the default")))?;
+                self.threshold_deg = deg;
+            }
+            "attitude" => {
+                let numbers: Vec<f64> = value
+                    .split(',')
+                    .map(|v| v.trim().parse::<f64>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| notice(format!("'{value}' is not ψ,θ,φ in degrees (e.g. 15,0,35); using trimmed level flight")))?;
+                if numbers.len() != 3 || numbers.iter().any(|v| !v.is_finite()) {
+                    return Err(notice(format!(
+                        "'{value}' must be three finite numbers ψ,θ,φ in degrees (e.g. 15,0,35); using trimmed level flight"
+                    )));
+                }
+                self.attitude = Some(Euler::from_degrees(numbers[0], numbers[1], numbers[2]));
+            }
+            "autoplay" => {
+                self.autoplay = match value {
+                    "1" | "true" | "yes" | "" => true,
+                    "0" | "false" | "no" => false,
+                    _ => {
+                        return Err(notice(format!(
+                            "unknown value '{value}' (valid: 1, 0, true, false); using the default"
+                        )));
+                    }
+                }
+            }
+            "aircraft" => {
+                let names = builtin_names();
+                if !names.contains(&value) {
+                    return Err(notice(format!(
+                        "unknown aircraft '{value}' (valid: {}); using the default",
+                        names.join(", ")
+                    )));
+                }
+                self.aircraft = value.into();
+            }
+            // Sizes belong to the page, not to the app.
+            "width" | "height" => {}
+            _ => {
+                return Err(notice(format!(
+                    "unknown option (valid: {}); ignored",
+                    KEYS.join(", ")
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `%XX` escapes and `+` (space) of a URL query component; invalid escapes are kept as typed.
+fn percent_decode(s: &str) -> String {
+    fn hex(b: u8) -> Option<u8> {
+        (b as char).to_digit(16).map(|d| d as u8)
+    }
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let escape = (bytes[i] == b'%')
+            .then(|| Some((hex(*bytes.get(i + 1)?)?, hex(*bytes.get(i + 2)?)?)))
+            .flatten();
+        match (bytes[i], escape) {
+            (b'%', Some((high, low))) => {
+                out.push(high * 16 + low);
+                i += 3;
+                continue;
+            }
+            (b'+', _) => out.push(b' '),
+            (b, _) => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn good_queries_set_every_option() {
+        let (o, notices) = AppOptions::from_query(
+            "?maneuver=hammerhead&view=sphere&threshold=45&attitude=15%2C0%2C35&ui=minimal&autoplay=0&aircraft=aerosonde",
+        );
+        assert!(notices.is_empty(), "{notices:?}");
+        assert_eq!(o.maneuver, Some(Figure::Hammerhead));
+        assert_eq!(o.view, AppView::Sphere);
+        assert_eq!(o.threshold_deg, 45.0);
+        assert_eq!(o.attitude, Some(Euler::from_degrees(15.0, 0.0, 35.0)));
+        assert_eq!(o.ui, UiMode::Minimal);
+        assert!(!o.autoplay);
+        assert_eq!(o.aircraft, "aerosonde");
+        let (o, notices) = AppOptions::from_query("");
+        assert!(notices.is_empty());
+        assert_eq!(o, AppOptions::default());
+    }
+
+    #[test]
+    fn bad_values_give_notices_naming_the_valid_ones_and_keep_defaults() {
+        let (o, notices) = AppOptions::from_query(
+            "maneuver=barrel&view=side&threshold=85&attitude=1,2&ui=huge&autoplay=maybe&aircraft=cessna&colour=red&threshold=abc",
+        );
+        assert_eq!(o, AppOptions::default());
+        let text: Vec<String> = notices.iter().map(Notice::to_string).collect();
+        assert_eq!(text.len(), 9, "{text:#?}");
+        assert!(
+            text[0].contains("barrel")
+                && text[0].contains("hammerhead")
+                && text[0].contains("cuban-eight")
+        );
+        assert!(
+            text[1].contains("side")
+                && text[1].contains("compare")
+                && text[1].contains("threshold")
+        );
+        assert!(text[2].contains("85") && text[2].contains("30°–75°"));
+        assert!(text[3].contains("1,2") && text[3].contains("ψ,θ,φ"));
+        assert!(text[4].contains("huge") && text[4].contains("minimal"));
+        assert!(text[5].contains("maybe"));
+        assert!(text[6].contains("cessna") && text[6].contains("extra300"));
+        assert!(text[7].starts_with("colour:") && text[7].contains("maneuver"));
+        assert!(text[8].contains("abc"));
+        let (_, notices) = AppOptions::from_query("attitude=1,NaN,3");
+        assert_eq!(notices.len(), 1);
+    }
+
+    #[test]
+    fn percent_decoding_is_forgiving() {
+        assert_eq!(percent_decode("15%2C0%2C35"), "15,0,35");
+        assert_eq!(percent_decode("a+b"), "a b");
+        assert_eq!(percent_decode("100%"), "100%");
+        assert_eq!(percent_decode("%zz"), "%zz");
+    }
+}
