@@ -4,7 +4,7 @@
 //! World coordinates are Earth NED with the origin at the centre of S (the c.g.), lengths in
 //! diameters of S; cameras use −z (up) as their up vector, so Z is at the top of the picture.
 
-use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
+use glam::{Mat3, Mat4, Vec2, Vec3};
 use nalgebra::{Matrix3, Vector2, Vector3};
 
 use crate::attitude::Chart;
@@ -980,9 +980,4 @@ pub fn chart_color(chart: Chart) -> Color {
         Chart::Zenith => palette::ZENITH,
         Chart::Euler | Chart::Quaternion => palette::EULER,
     }
-}
-
-/// A colour as a glam vector.
-pub fn color_vec(c: Color) -> Vec4 {
-    Vec4::from_array(c)
 }

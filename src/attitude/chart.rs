@@ -224,6 +224,19 @@ impl Attitude {
         }
     }
 
+    /// Whether every coordinate is a finite number (plain Euler angles can leave them); no
+    /// allocation, so the simulation can ask every step.
+    pub fn is_finite(&self) -> bool {
+        match self {
+            Attitude::Euler(e) => e.psi.is_finite() && e.theta.is_finite() && e.phi.is_finite(),
+            Attitude::Nadir(n) => n.lambda.is_finite() && n.mu.is_finite() && n.sigma.is_finite(),
+            Attitude::Zenith(z) => z.lambda.is_finite() && z.mu.is_finite() && z.delta.is_finite(),
+            Attitude::Quaternion(q) => {
+                q.w.is_finite() && q.x.is_finite() && q.y.is_finite() && q.z.is_finite()
+            }
+        }
+    }
+
     /// Every representation of this attitude at once, each by its most exact path.
     pub fn representations(&self) -> Representations {
         Representations {

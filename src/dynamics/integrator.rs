@@ -61,7 +61,7 @@ impl FlightState {
         self.position_ned.iter().all(|v| v.is_finite())
             && self.velocity_body.iter().all(|v| v.is_finite())
             && self.omega_body.iter().all(|v| v.is_finite())
-            && self.attitude.coordinates().iter().all(|v| v.is_finite())
+            && self.attitude.is_finite()
     }
 
     fn with_chart<A: ChartCoordinates>(&self, attitude: A) -> BodyState<A> {

@@ -308,7 +308,7 @@ impl KinematicScenario {
                 integrator.step(&segment.omega_body, h);
             }
             let attitude = integrator.attitude();
-            if attitude.coordinates().iter().any(|c| !c.is_finite()) {
+            if !attitude.is_finite() {
                 return Err(IntegrationBlewUp {
                     chart: attitude.chart(),
                     t: integrator.t(),
