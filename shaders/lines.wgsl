@@ -8,7 +8,8 @@
 struct Frame {
     clip_from_world: mat4x4<f32>,
     eye: vec4<f32>,
-    // viewport width, height (pixels), line scale (pixels per 720-line pixel), unused
+    // viewport width, height (pixels), line scale (pixels per 720-line pixel), and 1 where the
+    // target is not an sRGB texture (the UI's images), so the shader must encode gamma itself
     viewport: vec4<f32>,
 };
 
@@ -88,6 +89,8 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     if (coverage <= 0.0) {
         discard;
     }
-    // Colours are given in sRGB; the target is an sRGB texture, so blend in linear light.
-    return vec4<f32>(pow(in.color.rgb, vec3<f32>(2.2)), in.color.a * coverage * visibility);
+    // Colours are given in sRGB. On an sRGB target, blend in linear light; on a plain one
+    // (shown by the UI as an image of gamma-encoded values) write the sRGB values as given.
+    let rgb = select(pow(in.color.rgb, vec3<f32>(2.2)), in.color.rgb, frame.viewport.w > 0.5);
+    return vec4<f32>(rgb, in.color.a * coverage * visibility);
 }

@@ -52,5 +52,7 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let lit = base * (0.22 + 0.78 * diffuse) + vec3<f32>(0.08) * pow(1.0 - facing, 3.0);
     let rim = 0.55 + 1.6 * pow(1.0 - facing, 2.0);
     let alpha = select(clamp(draw.color.a * rim, 0.0, 1.0), 1.0, draw.color.a >= 1.0);
-    return vec4<f32>(lit, alpha);
+    // A plain (non-sRGB) target gets gamma-encoded values (see lines.wgsl).
+    let out_rgb = select(lit, pow(lit, vec3<f32>(1.0 / 2.2)), frame.viewport.w > 0.5);
+    return vec4<f32>(out_rgb, alpha);
 }

@@ -22,11 +22,12 @@ use crate::scenario::{
     name = "stereoflight",
     version,
     about = "Attitude in the extended Euler angles: Euler, nadir and zenith charts with switching",
-    arg_required_else_help = true
+    long_about = "Attitude in the extended Euler angles: Euler, nadir and zenith charts with \
+                  switching.\n\nWithout a subcommand it opens the interactive app in a window."
 )]
 pub struct Cli {
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -48,6 +49,21 @@ pub enum Command {
     /// Example (the paper's Fig. 1): stereoflight render --view sphere --deg 15 0 35 --out fig1.png
     #[cfg(feature = "app")]
     Render(RenderArgs),
+    /// Open the interactive app in a window (what plain `stereoflight` does), with the page's
+    /// options.
+    ///
+    /// Example: stereoflight app "maneuver=hammerhead&view=overview"
+    #[cfg(feature = "app")]
+    App(AppArgs),
+}
+
+#[cfg(feature = "app")]
+#[derive(Debug, Args)]
+pub struct AppArgs {
+    /// The web page's URL options: maneuver, view, threshold, attitude, ui, autoplay, aircraft
+    /// (e.g. "view=sphere&attitude=15,0,35"). A bad value is reported and its default used.
+    #[arg(default_value = "")]
+    pub options: String,
 }
 
 #[cfg(feature = "app")]
@@ -173,7 +189,18 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Ok(cli) => cli,
         Err(e) => return report_clap_error(e),
     };
-    let result = match cli.command {
+    let Some(command) = cli.command else {
+        #[cfg(feature = "app")]
+        return open_app("");
+        #[cfg(not(feature = "app"))]
+        {
+            let _ = <Cli as clap::CommandFactory>::command().print_help();
+            return ExitCode::from(2);
+        }
+    };
+    let result = match command {
+        #[cfg(feature = "app")]
+        Command::App(args) => return open_app(&args.options),
         Command::Convert(args) => convert(&args),
         Command::Integrate(args) => integrate(&args),
         Command::Simulate(args) => simulate(&args),
@@ -192,6 +219,19 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
             ExitCode::from(2)
         }
         Err(CliError::Failure(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Opens the window; a bad option is reported on stderr and its default used.
+#[cfg(feature = "app")]
+fn open_app(query: &str) -> ExitCode {
+    let (options, notices) = crate::options::AppOptions::from_query(query);
+    match crate::app::run_native(options, notices) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
             eprintln!("error: {message}");
             ExitCode::from(1)
         }

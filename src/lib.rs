@@ -12,12 +12,19 @@ pub mod attitude;
 pub mod autopilot;
 pub mod cli;
 pub mod dynamics;
+pub mod lab;
 pub mod options;
 pub mod scenario;
 pub mod sim;
 pub mod sphere;
 
 #[cfg(feature = "app")]
+pub mod app;
+#[cfg(feature = "app")]
 pub mod render;
 #[cfg(feature = "app")]
 pub mod scene;
+#[cfg(feature = "app")]
+pub mod ui;
+#[cfg(all(feature = "app", target_arch = "wasm32"))]
+pub mod web;

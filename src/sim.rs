@@ -242,6 +242,49 @@ impl Simulation {
         self.record();
     }
 
+    /// Changes the scheme and switching threshold in flight: the state is kept and converted
+    /// into the new scheme's chart (the switch log starts again, the shadow restarts from it).
+    pub fn reconfigure(&mut self, scheme: Scheme, switching: SwitchingConfig) {
+        self.config.scheme = scheme;
+        self.config.switching = switching;
+        let (state, t) = (*self.state(), self.t());
+        self.integrator = RigidBodyIntegrator::new(state, scheme, switching);
+        self.integrator.reset(state, t);
+        self.record();
+    }
+
+    /// Flies on from `state` with `surfaces` (a figure's trimmed entry) without losing the
+    /// history or the clock; the switch log starts again.
+    pub fn restart_from(&mut self, state: FlightState, surfaces: Surfaces) {
+        let t = self.t();
+        self.integrator.reset(state, t);
+        self.surfaces = surfaces;
+        self.inputs = surfaces.to_inputs(&self.aircraft.controls);
+        self.pilot = Pilot::Manual;
+        self.accumulator = 0.0;
+        self.blew_up = false;
+        self.record();
+    }
+
+    /// Goes back to the recorded sample `index` of [`Self::history`] and forgets what came
+    /// after it. A figure's controller cannot be wound back, so the pilot becomes manual with
+    /// the inputs of that moment; the shadow quaternion restarts from the sample's attitude.
+    /// Returns false (and changes nothing) for an index past the history.
+    pub fn rewind(&mut self, index: usize) -> bool {
+        let Some(sample) = self.history.get(index).copied() else {
+            return false;
+        };
+        self.history.truncate(index);
+        self.integrator.reset(sample.state, sample.t);
+        self.surfaces = sample.surfaces;
+        self.inputs = sample.inputs;
+        self.pilot = Pilot::Manual;
+        self.accumulator = 0.0;
+        self.blew_up = false;
+        self.record();
+        true
+    }
+
     /// Advances by `real_dt` seconds of wall time (scaled by the time scale), in fixed steps,
     /// at most `max_steps_per_advance` of them; time beyond that is dropped, not owed. Returns
     /// the number of steps taken.

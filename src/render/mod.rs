@@ -90,8 +90,13 @@ pub struct Renderer {
     line_pipeline: wgpu::RenderPipeline,
     hidden_line_pipeline: wgpu::RenderPipeline,
     overlay_pipeline: wgpu::RenderPipeline,
-    targets: Option<Targets>,
+    /// Multisampled colour and depth per picture size, most recently used last: one renderer
+    /// draws several views of different sizes each frame without recreating them.
+    targets: Vec<Targets>,
 }
+
+/// Picture sizes whose targets are kept.
+const KEPT_TARGETS: usize = 6;
 
 impl Renderer {
     /// A renderer for targets of `format` (an sRGB format gives correct blending).
@@ -319,7 +324,7 @@ impl Renderer {
             line_pipeline,
             hidden_line_pipeline,
             overlay_pipeline,
-            targets: None,
+            targets: Vec::new(),
         }
     }
 
@@ -364,7 +369,10 @@ impl Renderer {
     }
 
     fn targets(&mut self, size: (u32, u32)) -> &Targets {
-        if self.targets.as_ref().map(|t| t.size) != Some(size) {
+        if let Some(i) = self.targets.iter().position(|t| t.size == size) {
+            let kept = self.targets.remove(i);
+            self.targets.push(kept);
+        } else {
             let texture = |label: &str, format: wgpu::TextureFormat| {
                 self.device
                     .create_texture(&wgpu::TextureDescriptor {
@@ -383,13 +391,17 @@ impl Renderer {
                     })
                     .create_view(&Default::default())
             };
-            self.targets = Some(Targets {
+            let targets = Targets {
                 size,
                 color: texture("multisampled colour", self.format),
                 depth: texture("depth", DEPTH_FORMAT),
-            });
+            };
+            if self.targets.len() >= KEPT_TARGETS {
+                self.targets.remove(0);
+            }
+            self.targets.push(targets);
         }
-        self.targets.as_ref().expect("just created")
+        self.targets.last().expect("just kept")
     }
 
     /// The labels of a scene as screen-aligned strokes at their anchors' depth (for pictures
@@ -459,7 +471,7 @@ impl Renderer {
                 width as f32,
                 height as f32,
                 (height as f32 / 720.0).max(0.7),
-                0.0,
+                if self.format.is_srgb() { 0.0 } else { 1.0 },
             ],
         };
         self.queue
@@ -521,7 +533,14 @@ impl Renderer {
             let targets = self.targets((width, height));
             let (color, depth) = (targets.color.clone(), targets.depth.clone());
             let clear = scene.clear;
-            let linear = |c: f32| (c as f64).powf(2.2);
+            let srgb_target = self.format.is_srgb();
+            let linear = |c: f32| {
+                if srgb_target {
+                    (c as f64).powf(2.2)
+                } else {
+                    c as f64
+                }
+            };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {

@@ -4,6 +4,8 @@
 //! the npm registry, and it installs what it can (rustup components; system packages when run
 //! as root) or says exactly what is missing.
 
+mod web;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -13,19 +15,33 @@ tasks:
   test    the whole test suite: cargo fmt --check, clippy -D warnings, every test (and the
           core's alone, without the renderer), and a build of the benchmarks (installs what
           it needs first)
-  bench   run the benchmarks (criterion) and print their figures";
+  bench   run the benchmarks (criterion) and print their figures
+  build-web [--release]
+          build the browser app into web/pkg (wasm-bindgen as a library; release adds LTO
+          and wasm-opt)
+  serve [--dev] [--port N]
+          build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("test") => test(),
         Some("bench") => bench(),
+        Some("build-web") => match &args[1..] {
+            [] => web::build_web(web::Profile::Dev).map(|_| ()),
+            [flag] if flag == "--release" => web::build_web(web::Profile::Release).map(|_| ()),
+            other => Err(format!(
+                "unknown option '{}' for build-web (valid: --release)",
+                other.join(" ")
+            )),
+        },
+        Some("serve") => web::serve(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
         }
         Some(other) => Err(format!(
-            "unknown task '{other}' (valid: test, bench)\n\n{USAGE}"
+            "unknown task '{other}' (valid: test, bench, build-web, serve)\n\n{USAGE}"
         )),
         None => Err(USAGE.to_string()),
     };

@@ -1,0 +1,152 @@
+//! The eframe app: a thin wrapper that owns the GPU views and hands each frame to the UI over
+//! the shared [`Lab`]. The same app runs in a native window ([`run_native`]) and in the browser
+//! (`web.rs`); the page keeps the [`Shared`] state outside the app, so a lost GPU context is
+//! rebuilt from it without losing the flight.
+
+use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::rc::Rc;
+
+use eframe::egui;
+
+use crate::lab::Lab;
+use crate::options::{AppOptions, Notice};
+use crate::ui::Workbench;
+use crate::ui::viewport::GpuViews;
+
+/// Frames whose CPU time is kept for the mean.
+const STATS_FRAMES: usize = 240;
+
+/// CPU time per frame (eframe's measure: the app, egui's layout, tessellation and the paint
+/// submission), seconds.
+#[derive(Debug, Default, Clone)]
+pub struct FrameStats {
+    cpu_s: VecDeque<f32>,
+    pub frames: u64,
+}
+
+impl FrameStats {
+    fn push(&mut self, cpu_s: Option<f32>) {
+        self.frames += 1;
+        if let Some(s) = cpu_s {
+            if self.cpu_s.len() == STATS_FRAMES {
+                self.cpu_s.pop_front();
+            }
+            self.cpu_s.push_back(s);
+        }
+    }
+
+    /// Mean CPU time of the last frames, ms.
+    pub fn mean_ms(&self) -> f64 {
+        if self.cpu_s.is_empty() {
+            return 0.0;
+        }
+        self.cpu_s.iter().map(|&s| s as f64).sum::<f64>() * 1000.0 / self.cpu_s.len() as f64
+    }
+
+    pub fn clear(&mut self) {
+        self.cpu_s.clear();
+    }
+}
+
+/// Everything that survives a rebuilt GPU context: the lab and the UI state.
+pub struct Shared {
+    pub lab: Lab,
+    pub bench: Workbench,
+    pub stats: FrameStats,
+    /// The GPU device was lost; the page rebuilds the app on a new context.
+    pub gpu_lost: bool,
+    /// "WebGPU", "WebGL2", or the native backend and adapter.
+    pub backend: String,
+    /// The running app's context, to ask for a frame after a change from outside (the page).
+    pub egui_ctx: Option<egui::Context>,
+}
+
+impl Shared {
+    /// The lab and UI for `options`, with every notice from parsing them and from the lab.
+    pub fn new(options: &AppOptions, mut notices: Vec<Notice>) -> Self {
+        let (mut lab, lab_notices) = Lab::new(options);
+        notices.extend(lab_notices);
+        Workbench::prepare(&mut lab, options.view);
+        Self {
+            lab,
+            bench: Workbench::new(options, notices),
+            stats: FrameStats::default(),
+            gpu_lost: false,
+            backend: String::new(),
+            egui_ctx: None,
+        }
+    }
+}
+
+pub struct StereoflightApp {
+    shared: Rc<RefCell<Shared>>,
+    gpu: Option<GpuViews>,
+}
+
+impl StereoflightApp {
+    pub fn new(cc: &eframe::CreationContext<'_>, shared: Rc<RefCell<Shared>>) -> Self {
+        cc.egui_ctx.set_visuals(egui::Visuals::dark());
+        let gpu = cc.wgpu_render_state.as_ref().map(GpuViews::new);
+        {
+            let mut s = shared.borrow_mut();
+            if let Some(gpu) = &gpu {
+                s.backend = gpu.backend.clone();
+            }
+            s.egui_ctx = Some(cc.egui_ctx.clone());
+        }
+        Self { shared, gpu }
+    }
+}
+
+impl eframe::App for StereoflightApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        if let Some(state) = frame.wgpu_render_state() {
+            if self.gpu.as_ref().is_some_and(GpuViews::is_lost) {
+                self.shared.borrow_mut().gpu_lost = true;
+            }
+            if !self.gpu.as_ref().is_some_and(|g| g.is_current(state)) {
+                self.gpu = Some(GpuViews::new(state));
+            }
+        }
+        // The frame's real time, bounded: a hidden tab or a slow frame does not pile up steps
+        // (the simulation also caps the steps of one advance).
+        let dt = ui.input(|i| i.unstable_dt).clamp(0.0, 0.1) as f64;
+        let mut shared = self.shared.borrow_mut();
+        let Shared {
+            lab, bench, stats, ..
+        } = &mut *shared;
+        bench.ui(ui, lab, self.gpu.as_mut(), dt);
+        stats.push(frame.info().cpu_usage);
+        if !lab.paused() {
+            ui.ctx().request_repaint();
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}
+
+/// Opens the app in a native window (`cargo run --release`).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_native(options: AppOptions, notices: Vec<Notice>) -> Result<(), String> {
+    for n in &notices {
+        eprintln!("stereoflight: {n}");
+    }
+    let shared = Rc::new(RefCell::new(Shared::new(&options, notices)));
+    let native = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("stereoflight — extended Euler angles")
+            .with_inner_size([1280.0, 760.0])
+            .with_min_inner_size([360.0, 480.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "stereoflight",
+        native,
+        Box::new(move |cc| Ok(Box::new(StereoflightApp::new(cc, shared)))),
+    )
+    .map_err(|e| format!("cannot open the window: {e}"))
+}

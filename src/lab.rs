@@ -1,0 +1,689 @@
+//! The lab an app instance drives: the live [`Simulation`], its settings (aircraft, trim speed,
+//! scheme, Θ, hysteresis), the Euler-only twin of compare mode, the scrub position in the
+//! history, and what the views and readouts read off it each frame.
+//!
+//! It is the one model behind the native window, the web page and (later) every embedded
+//! instance, so it stays pure: no egui, no wgpu, no browser. The UI turns keys and clicks into
+//! calls here; the scene and the readouts are computed from here.
+
+use nalgebra::{Vector2, Vector3};
+use serde::Serialize;
+
+use crate::aircraft::{Aircraft, ControlInputs, builtin_names};
+use crate::attitude::{
+    Attitude, Chart, ChartSwitch, Euler, EulerConditioning, Representations, Scheme,
+    SwitchingConfig,
+};
+use crate::autopilot::Figure;
+use crate::options::{AppOptions, Notice};
+use crate::sim::{START_ALTITUDE, Sample, SimConfig, Simulation};
+use crate::sphere::{Plane, Symbol};
+
+/// Seconds of trail shown on the nadir and zenith planes.
+pub const TRAIL_SECONDS: f64 = 30.0;
+/// At most this many points in a trail or a plotted series (the rest are skipped evenly).
+pub const MAX_POINTS: usize = 1200;
+/// The steps compare mode offers, s: the app's own 1/240 s and coarser ones, where plain Euler
+/// integration through the vertical visibly fails.
+pub const COMPARE_STEPS: [f64; 4] = [1.0 / 240.0, 1.0 / 60.0, 1.0 / 30.0, 1.0 / 15.0];
+
+/// What the user may change.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LabSettings {
+    pub aircraft: String,
+    /// Speed of the trimmed start, m/s.
+    pub trim_speed: f64,
+    pub scheme: Scheme,
+    pub threshold_deg: f64,
+    pub hysteresis_deg: f64,
+    /// Fly an Euler-only twin beside the extended-Euler run.
+    pub compare: bool,
+    /// Step of both runs in compare mode, s.
+    pub compare_dt: f64,
+}
+
+impl LabSettings {
+    fn switching(&self) -> Result<SwitchingConfig, Notice> {
+        SwitchingConfig::from_degrees(self.threshold_deg, self.hysteresis_deg).map_err(|e| Notice {
+            key: "threshold".into(),
+            message: format!("{e}; using the default"),
+        })
+    }
+}
+
+/// A settings change that could not be applied (the old settings stay).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct SettingsError(pub String);
+
+/// The attitude of one moment in every chart, for readouts, the JS API and tests.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Readout {
+    pub t: f64,
+    /// The chart the state is held in.
+    pub chart: &'static str,
+    /// ψ θ φ, degrees.
+    pub euler_deg: [f64; 3],
+    /// λ_n, μ_n, σ (σ in degrees); `None` nose-up.
+    pub nadir: Option<[f64; 3]>,
+    /// λ_z, μ_z, δ (δ in degrees); `None` nose-down.
+    pub zenith: Option<[f64; 3]>,
+    /// w x y z
+    pub quaternion: [f64; 4],
+    pub phase: &'static str,
+    pub maneuver: Option<&'static str>,
+    pub paused: bool,
+    /// Distance of the chart attitude from the shadow quaternion, rad.
+    pub shadow_error: f64,
+    /// sec²θ and tan θ sec θ: how much the Euler chart amplifies errors here (Eqs. (3), (5)).
+    pub amplification: f64,
+    pub digits_lost: f64,
+    pub airspeed: f64,
+    pub altitude: f64,
+}
+
+/// One point of a plotted series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlotPoint {
+    pub t: f64,
+    pub euler_deg: [f64; 3],
+    /// The coordinates of the chart in use at that moment (angles in degrees).
+    pub chart_coordinates: [f64; 3],
+    pub chart: Chart,
+    /// log₁₀ of the distance from the quaternion reference, rad (floored at 1e-17).
+    pub log_error: f64,
+}
+
+/// The lab.
+#[derive(Debug)]
+pub struct Lab {
+    settings: LabSettings,
+    sim: Simulation,
+    /// Compare mode: the same aircraft and pilot inputs, integrated in plain Euler angles.
+    twin: Option<Simulation>,
+    /// Looking back: an index into the history (the simulation is paused meanwhile).
+    scrub: Option<usize>,
+    /// Inputs the keyboard pilot flies about (the trim of the moment the keys took over).
+    manual_base: ControlInputs,
+    throttle: f64,
+}
+
+fn notice(key: &str, message: String) -> Notice {
+    Notice {
+        key: key.into(),
+        message,
+    }
+}
+
+impl Lab {
+    /// A lab from page options. Every notice names what was wrong; the lab falls back to the
+    /// defaults and always starts.
+    pub fn new(options: &AppOptions) -> (Self, Vec<Notice>) {
+        let mut notices = Vec::new();
+        let aircraft = match Aircraft::builtin(&options.aircraft) {
+            Ok(a) => a,
+            Err(_) => {
+                notices.push(notice(
+                    "aircraft",
+                    format!(
+                        "unknown aircraft '{}' (valid: {}); using extra300",
+                        options.aircraft,
+                        builtin_names().join(", ")
+                    ),
+                ));
+                Aircraft::builtin("extra300").expect("the built-in Extra 300 loads")
+            }
+        };
+        let mut settings = LabSettings {
+            aircraft: aircraft.name.clone(),
+            trim_speed: aircraft.speeds.trim,
+            scheme: Scheme::ThreeRegime,
+            threshold_deg: options.threshold_deg,
+            hysteresis_deg: 0.0,
+            compare: false,
+            compare_dt: COMPARE_STEPS[0],
+        };
+        if let Err(n) = settings.switching() {
+            notices.push(n);
+            settings.threshold_deg = SwitchingConfig::THRESHOLD_DEFAULT_DEG;
+        }
+        let sim = Self::fresh(
+            &aircraft,
+            &settings,
+            settings.scheme,
+            crate::sim::DEFAULT_DT,
+        );
+        let throttle = sim.inputs().throttle;
+        let mut lab = Self {
+            manual_base: *sim.inputs(),
+            settings,
+            sim,
+            twin: None,
+            scrub: None,
+            throttle,
+        };
+        if let Some(euler) = options.attitude {
+            lab.set_attitude(euler);
+            if !options.autoplay {
+                lab.pause();
+            }
+        }
+        if let Some(figure) = options.maneuver {
+            lab.start_figure(figure);
+        }
+        if !options.autoplay {
+            lab.pause();
+        }
+        (lab, notices)
+    }
+
+    fn fresh(aircraft: &Aircraft, settings: &LabSettings, scheme: Scheme, dt: f64) -> Simulation {
+        let config = SimConfig {
+            dt,
+            scheme,
+            switching: settings.switching().unwrap_or_default(),
+            ..SimConfig::default()
+        };
+        Simulation::trimmed(aircraft.clone(), settings.trim_speed, config).unwrap_or_else(|_| {
+            // The speed was checked against the aircraft before; its own trim speed always trims.
+            Simulation::trimmed(aircraft.clone(), aircraft.speeds.trim, config)
+                .expect("a built-in aircraft trims at its own trim speed")
+        })
+    }
+
+    pub fn settings(&self) -> &LabSettings {
+        &self.settings
+    }
+
+    pub fn sim(&self) -> &Simulation {
+        &self.sim
+    }
+
+    pub fn twin(&self) -> Option<&Simulation> {
+        self.twin.as_ref()
+    }
+
+    /// The speeds the trim-speed control offers for this aircraft, m/s.
+    pub fn trim_speed_range(&self) -> (f64, f64) {
+        let s = &self.sim.aircraft().speeds;
+        (0.6 * s.trim, 1.4 * s.trim.max(s.loop_))
+    }
+
+    /// Applies new settings. Aircraft, trim speed, compare mode or its step start the flight
+    /// again; scheme, Θ and hysteresis change in flight.
+    pub fn apply(&mut self, new: LabSettings) -> Result<(), SettingsError> {
+        let switching = new
+            .switching()
+            .map_err(|n| SettingsError(n.message.replace("; using the default", "")))?;
+        let aircraft = Aircraft::builtin(&new.aircraft).map_err(|_| {
+            SettingsError(format!(
+                "unknown aircraft '{}' (valid: {})",
+                new.aircraft,
+                builtin_names().join(", ")
+            ))
+        })?;
+        if !new.trim_speed.is_finite()
+            || aircraft.trim(new.trim_speed, START_ALTITUDE, 0.0).is_err()
+        {
+            return Err(SettingsError(format!(
+                "the {} does not trim at {} m/s",
+                aircraft.title, new.trim_speed
+            )));
+        }
+        if !COMPARE_STEPS.contains(&new.compare_dt) {
+            return Err(SettingsError(format!(
+                "compare step {} s is not one of {:?}",
+                new.compare_dt, COMPARE_STEPS
+            )));
+        }
+        let restart = new.aircraft != self.settings.aircraft
+            || new.trim_speed != self.settings.trim_speed
+            || new.compare != self.settings.compare
+            || (new.compare && new.compare_dt != self.settings.compare_dt);
+        let reconfigure =
+            new.scheme != self.settings.scheme || switching != self.sim.config().switching;
+        self.settings = new;
+        if restart {
+            let dt = if self.settings.compare {
+                self.settings.compare_dt
+            } else {
+                crate::sim::DEFAULT_DT
+            };
+            let paused = self.sim.paused();
+            let scheme = if self.settings.compare && self.settings.scheme == Scheme::EulerOnly {
+                // Compare mode sets the extended scheme against plain Euler.
+                self.settings.scheme = Scheme::ThreeRegime;
+                Scheme::ThreeRegime
+            } else {
+                self.settings.scheme
+            };
+            self.sim = Self::fresh(&aircraft, &self.settings, scheme, dt);
+            self.twin = self
+                .settings
+                .compare
+                .then(|| Self::fresh(&aircraft, &self.settings, Scheme::EulerOnly, dt));
+            self.after_restart();
+            if paused {
+                self.pause();
+            }
+        } else if reconfigure {
+            self.sim.reconfigure(self.settings.scheme, switching);
+            if let Some(twin) = &mut self.twin {
+                twin.reconfigure(Scheme::EulerOnly, switching);
+            }
+        }
+        Ok(())
+    }
+
+    fn after_restart(&mut self) {
+        self.scrub = None;
+        self.manual_base = *self.sim.inputs();
+        self.throttle = self.manual_base.throttle;
+    }
+
+    fn each_sim(&mut self, mut f: impl FnMut(&mut Simulation)) {
+        f(&mut self.sim);
+        if let Some(twin) = &mut self.twin {
+            f(twin);
+        }
+    }
+
+    /// Advances by `real_dt` s of wall time (nothing while paused or scrubbing). Returns the
+    /// steps taken by the main run.
+    pub fn advance(&mut self, real_dt: f64) -> u32 {
+        if self.scrub.is_some() {
+            return 0;
+        }
+        if let Some(twin) = &mut self.twin {
+            twin.advance(real_dt);
+        }
+        self.sim.advance(real_dt)
+    }
+
+    /// One step of both runs (the single-step button), from wherever the scrub stands.
+    pub fn single_step(&mut self) {
+        self.resume_here();
+        self.pause();
+        self.each_sim(Simulation::step);
+    }
+
+    pub fn pause(&mut self) {
+        self.each_sim(Simulation::pause);
+    }
+
+    /// Resumes (from the scrubbed moment, if looking back).
+    pub fn play(&mut self) {
+        self.resume_here();
+        self.each_sim(Simulation::resume);
+    }
+
+    pub fn paused(&self) -> bool {
+        self.sim.paused()
+    }
+
+    pub fn set_time_scale(&mut self, scale: f64) -> Result<(), SettingsError> {
+        self.sim
+            .set_time_scale(scale)
+            .map_err(|e| SettingsError(e.to_string()))?;
+        if let Some(twin) = &mut self.twin {
+            twin.set_time_scale(scale)
+                .map_err(|e| SettingsError(e.to_string()))?;
+        }
+        Ok(())
+    }
+
+    /// Back to the trimmed start.
+    pub fn reset(&mut self) {
+        self.each_sim(Simulation::reset);
+        self.after_restart();
+    }
+
+    /// Starts a figure from trimmed level flight at its entry speed, where the aircraft is and
+    /// on its heading (a figure entered from an arbitrary attitude would not be that figure).
+    pub fn start_figure(&mut self, figure: Figure) {
+        self.resume_here();
+        let restart = |sim: &mut Simulation| {
+            let aircraft = sim.aircraft().clone();
+            let state = *sim.state();
+            let nose = state.attitude.earth_from_body().column(0).into_owned();
+            let heading = if nose.x.hypot(nose.y) > 1e-6 {
+                nose.y.atan2(nose.x)
+            } else {
+                state.attitude.to_euler().psi
+            };
+            let altitude = if (200.0..6000.0).contains(&state.altitude()) {
+                state.altitude()
+            } else {
+                START_ALTITUDE
+            };
+            if let Ok(trim) = aircraft.trim(figure.entry_speed(&aircraft), altitude, heading) {
+                let mut entry = trim.state;
+                entry.position_ned.x = state.position_ned.x;
+                entry.position_ned.y = state.position_ned.y;
+                sim.restart_from(entry, trim.surfaces);
+            }
+            sim.start_figure(figure);
+        };
+        self.each_sim(restart);
+    }
+
+    /// Keyboard flying: `stick` is the keys' deflection about the trim of the moment they took
+    /// over (pitch, roll, yaw in −1…1); `throttle_delta` moves the throttle.
+    pub fn fly_manual(&mut self, stick: ControlInputs, throttle_delta: f64) {
+        if self.sim.maneuver().is_some() {
+            self.manual_base = *self.sim.inputs();
+            self.throttle = self.manual_base.throttle;
+        }
+        self.throttle = (self.throttle + throttle_delta).clamp(0.0, 1.0);
+        let inputs = ControlInputs {
+            pitch: self.manual_base.pitch + stick.pitch,
+            roll: self.manual_base.roll + stick.roll,
+            yaw: self.manual_base.yaw + stick.yaw,
+            throttle: self.throttle,
+        };
+        self.each_sim(|sim| sim.set_manual_inputs(inputs));
+    }
+
+    /// Teach mode: puts the aircraft at `euler` (converted into the chart its θ calls for).
+    pub fn set_attitude(&mut self, euler: Euler) {
+        self.resume_here();
+        self.each_sim(|sim| {
+            let attitude = Attitude::Euler(euler);
+            sim.set_attitude(attitude);
+        });
+    }
+
+    /// Looks back at history sample `index` (pauses); `None` returns to the present.
+    pub fn scrub_to(&mut self, index: Option<usize>) {
+        match index {
+            Some(i) => {
+                self.pause();
+                self.scrub = Some(i.min(self.sim.history().len().saturating_sub(1)));
+            }
+            None => self.scrub = None,
+        }
+    }
+
+    pub fn scrub(&self) -> Option<usize> {
+        self.scrub
+    }
+
+    /// If looking back, flies on from the moment looked at (the later history is dropped).
+    fn resume_here(&mut self) {
+        if let Some(index) = self.scrub.take() {
+            let t = self.sim.history()[index].t;
+            self.sim.rewind(index);
+            if let Some(twin) = &mut self.twin {
+                let twin_index = twin.history().iter().position(|s| s.t >= t - 1e-9);
+                if let Some(i) = twin_index {
+                    twin.rewind(i);
+                }
+            }
+            self.manual_base = *self.sim.inputs();
+            self.throttle = self.manual_base.throttle;
+        }
+    }
+
+    /// The sample the views show: the scrubbed one, or the latest.
+    pub fn shown(&self) -> &Sample {
+        let history = self.sim.history();
+        let index = self
+            .scrub
+            .unwrap_or(history.len().saturating_sub(1))
+            .min(history.len().saturating_sub(1));
+        &history[index]
+    }
+
+    /// The twin's sample at the shown moment.
+    pub fn twin_shown(&self) -> Option<&Sample> {
+        let twin = self.twin.as_ref()?;
+        let t = self.shown().t;
+        let history = twin.history();
+        let i = history.partition_point(|s| s.t < t - 1e-9);
+        history.get(i.min(history.len().saturating_sub(1)))
+    }
+
+    fn shown_index(&self) -> usize {
+        self.scrub
+            .unwrap_or(self.sim.history().len().saturating_sub(1))
+    }
+
+    /// Switches up to the shown moment.
+    pub fn switches(&self) -> impl Iterator<Item = &ChartSwitch> {
+        let t = self.shown().t;
+        self.sim.switches().iter().filter(move |s| s.t <= t + 1e-12)
+    }
+
+    /// The shown attitude in every chart.
+    pub fn readout(&self) -> Readout {
+        readout_of(self.shown(), &self.sim)
+    }
+
+    /// Readout of the twin at the shown moment.
+    pub fn twin_readout(&self) -> Option<Readout> {
+        Some(readout_of(self.twin_shown()?, self.twin.as_ref()?))
+    }
+
+    fn recent(&self, seconds: f64) -> impl Iterator<Item = &Sample> {
+        let history = self.sim.history();
+        let end = self.shown_index() + 1;
+        let t_end = self.shown().t;
+        let start = history.partition_point(|s| s.t < t_end - seconds);
+        let count = end.saturating_sub(start);
+        let stride = count.div_ceil(MAX_POINTS).max(1);
+        history.range(start..end.min(history.len())).step_by(stride)
+    }
+
+    /// The last [`TRAIL_SECONDS`] of A's projection on `plane` (points where it is finite).
+    pub fn trail(&self, plane: Plane) -> Vec<Vector2<f64>> {
+        self.recent(TRAIL_SECONDS)
+            .filter_map(|s| {
+                plane.project(&Symbol::from_matrix(&s.state.attitude.earth_from_body()).a)
+            })
+            .filter(|p| p.norm() < 50.0)
+            .collect()
+    }
+
+    /// The path flown so far (NED, m), oldest first.
+    pub fn flight_path(&self) -> Vec<Vector3<f64>> {
+        self.recent(f64::INFINITY)
+            .map(|s| s.state.position_ned)
+            .collect()
+    }
+
+    /// The history as plot points, up to the shown moment.
+    pub fn plot_points(&self) -> Vec<PlotPoint> {
+        self.recent(f64::INFINITY).map(plot_point).collect()
+    }
+
+    /// The twin's history as plot points.
+    pub fn twin_plot_points(&self) -> Vec<PlotPoint> {
+        let Some(twin) = &self.twin else {
+            return Vec::new();
+        };
+        let t_end = self.shown().t;
+        let history = twin.history();
+        let end = history.partition_point(|s| s.t <= t_end + 1e-9);
+        let stride = end.div_ceil(MAX_POINTS).max(1);
+        history
+            .range(..end)
+            .step_by(stride)
+            .map(plot_point)
+            .collect()
+    }
+
+    /// Geodesic distance between the two runs' attitudes at the shown moment, rad.
+    pub fn divergence(&self) -> Option<f64> {
+        let twin = self.twin_shown()?;
+        let a = self.shown().state.attitude.to_quaternion();
+        let b = twin.state.attitude.to_quaternion();
+        let dot = (a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z)
+            .abs()
+            .min(1.0);
+        Some(2.0 * dot.acos())
+    }
+}
+
+fn plot_point(s: &Sample) -> PlotPoint {
+    let euler = s.state.attitude.to_euler().to_degrees();
+    let chart_coordinates = match s.state.attitude {
+        Attitude::Euler(_) => euler,
+        Attitude::Nadir(n) => [n.lambda, n.mu, n.sigma.to_degrees()],
+        Attitude::Zenith(z) => [z.lambda, z.mu, z.delta.to_degrees()],
+        Attitude::Quaternion(q) => [q.x, q.y, q.z],
+    };
+    PlotPoint {
+        t: s.t,
+        euler_deg: euler,
+        chart_coordinates,
+        chart: s.chart,
+        log_error: s.shadow_error.max(1e-17).log10(),
+    }
+}
+
+fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
+    let r: Representations = sample.state.attitude.representations();
+    let q = r.quaternion.canonical_sign();
+    let conditioning = EulerConditioning::at(sample.state.attitude.theta());
+    Readout {
+        t: sample.t,
+        chart: sample.chart.name(),
+        euler_deg: r.euler.to_degrees(),
+        nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma.to_degrees()]),
+        zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta.to_degrees()]),
+        quaternion: [q.w, q.x, q.y, q.z],
+        phase: sample.phase,
+        maneuver: sim.maneuver().map(|(name, _)| name),
+        paused: sim.paused(),
+        shadow_error: sample.shadow_error,
+        amplification: conditioning.amplification(),
+        digits_lost: conditioning.digits_lost,
+        airspeed: sample.state.velocity_body.norm(),
+        altitude: sample.state.altitude(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lab() -> Lab {
+        Lab::new(&AppOptions::default()).0
+    }
+
+    #[test]
+    fn starts_trimmed_in_the_euler_chart() {
+        let lab = lab();
+        let r = lab.readout();
+        assert_eq!(r.chart, "euler");
+        assert!(r.euler_deg[1].abs() < 10.0);
+        assert!(r.nadir.is_some() && r.zenith.is_some());
+    }
+
+    #[test]
+    fn an_unknown_aircraft_is_a_notice_and_the_default_flies() {
+        let mut options = AppOptions::default();
+        options.aircraft = "concorde".into();
+        let (lab, notices) = Lab::new(&options);
+        assert_eq!(notices.len(), 1);
+        assert!(notices[0].message.contains("concorde"));
+        assert!(notices[0].message.contains("extra300"));
+        assert_eq!(lab.settings().aircraft, "extra300");
+    }
+
+    #[test]
+    fn the_hammerhead_passes_zenith_then_nadir() {
+        let mut lab = lab();
+        lab.start_figure(Figure::Hammerhead);
+        let mut charts = vec![];
+        for _ in 0..(40 * 60) {
+            lab.advance(1.0 / 60.0);
+            let c = lab.readout().chart;
+            if charts.last() != Some(&c) {
+                charts.push(c);
+            }
+        }
+        assert_eq!(charts, ["euler", "zenith", "euler", "nadir", "euler"]);
+        assert!(lab.switches().count() >= 4);
+    }
+
+    #[test]
+    fn scrubbing_shows_the_past_and_resuming_flies_on_from_it() {
+        let mut lab = lab();
+        lab.start_figure(Figure::Loop);
+        for _ in 0..240 {
+            lab.advance(1.0 / 60.0);
+        }
+        let now = lab.readout().t;
+        lab.scrub_to(Some(240));
+        assert!(lab.paused());
+        let then = lab.readout().t;
+        assert!((then - 1.0).abs() < 0.01 && then < now, "{then} {now}");
+        lab.play();
+        lab.advance(0.1);
+        assert!(lab.readout().t < then + 0.2);
+        assert!(lab.sim().history().back().map(|s| s.t).unwrap() < now);
+    }
+
+    #[test]
+    fn keys_move_the_attitude() {
+        let mut lab = lab();
+        let before = lab.readout().euler_deg;
+        for _ in 0..60 {
+            lab.fly_manual(
+                ControlInputs {
+                    roll: 0.8,
+                    ..Default::default()
+                },
+                0.0,
+            );
+            lab.advance(1.0 / 60.0);
+        }
+        let after = lab.readout().euler_deg;
+        assert!((after[2] - before[2]).abs() > 20.0, "{before:?} {after:?}");
+    }
+
+    #[test]
+    fn compare_mode_flies_an_euler_twin_from_the_same_inputs() {
+        let mut lab = lab();
+        let mut settings = lab.settings().clone();
+        settings.compare = true;
+        settings.compare_dt = COMPARE_STEPS[2];
+        lab.apply(settings).unwrap();
+        lab.start_figure(Figure::Hammerhead);
+        for _ in 0..(30 * 60) {
+            lab.advance(1.0 / 60.0);
+        }
+        let twin = lab.twin_readout().unwrap();
+        assert_eq!(twin.chart, "euler");
+        assert!(lab.divergence().unwrap() > 0.0);
+        assert!(!lab.twin_plot_points().is_empty());
+    }
+
+    #[test]
+    fn bad_settings_are_refused_and_the_old_ones_kept() {
+        let mut lab = lab();
+        let before = lab.settings().clone();
+        let mut bad = before.clone();
+        bad.threshold_deg = 85.0;
+        let e = lab.apply(bad).unwrap_err();
+        assert!(e.0.contains("85"), "{e}");
+        let mut bad = before.clone();
+        bad.trim_speed = f64::NAN;
+        assert!(lab.apply(bad).is_err());
+        assert_eq!(lab.settings(), &before);
+    }
+
+    #[test]
+    fn changing_theta_in_flight_keeps_the_attitude() {
+        let mut lab = lab();
+        lab.set_attitude(Euler::from_degrees(10.0, 65.0, 20.0));
+        assert_eq!(lab.readout().chart, "zenith");
+        let mut s = lab.settings().clone();
+        s.threshold_deg = 70.0;
+        lab.apply(s).unwrap();
+        let r = lab.readout();
+        assert_eq!(r.chart, "euler");
+        assert!((r.euler_deg[1] - 65.0).abs() < 1e-9, "{:?}", r.euler_deg);
+    }
+}

@@ -1,0 +1,172 @@
+//! The live attitude readouts: the same moment in every chart, with the chart in use
+//! highlighted, the Euler chart's error amplification, and the switch log.
+
+use eframe::egui::{self, Color32, RichText};
+
+use crate::attitude::Chart;
+use crate::lab::{Lab, Readout};
+use crate::scene::chart_color;
+
+pub fn color(chart: Chart) -> Color32 {
+    let c = chart_color(chart);
+    Color32::from_rgb(
+        (c[0] * 255.0) as u8,
+        (c[1] * 255.0) as u8,
+        (c[2] * 255.0) as u8,
+    )
+}
+
+fn chart_of(name: &str) -> Chart {
+    Chart::ALL
+        .into_iter()
+        .find(|c| c.name() == name)
+        .unwrap_or(Chart::Euler)
+}
+
+/// EULER · ZENITH · NADIR, the active one lit.
+pub fn chart_indicator(ui: &mut egui::Ui, active: &str) {
+    for chart in [Chart::Euler, Chart::Zenith, Chart::Nadir, Chart::Quaternion] {
+        if chart == Chart::Quaternion && active != "quaternion" {
+            continue;
+        }
+        let on = chart.name() == active;
+        let text = RichText::new(chart.name().to_uppercase())
+            .strong()
+            .monospace();
+        let (fill, text) = if on {
+            (color(chart), text.color(Color32::BLACK))
+        } else {
+            (Color32::from_gray(40), text.color(Color32::from_gray(120)))
+        };
+        egui::Frame::new()
+            .fill(fill)
+            .corner_radius(4.0)
+            .inner_margin(egui::Margin::symmetric(6, 2))
+            .show(ui, |ui| ui.label(text));
+    }
+}
+
+fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<[String; 3]>) {
+    let label = RichText::new(name).monospace();
+    ui.label(if on {
+        label.color(color(chart)).strong()
+    } else {
+        label
+    });
+    match values {
+        Some(v) => {
+            for value in v {
+                let text = RichText::new(value).monospace();
+                ui.label(if on { text.color(color(chart)) } else { text });
+            }
+        }
+        None => {
+            ui.label(RichText::new("singular").weak());
+            ui.label("");
+            ui.label("");
+        }
+    }
+    ui.end_row();
+}
+
+/// The grid of ψθφ, λμσ, λμδ and the quaternion.
+pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
+    let active = chart_of(r.chart);
+    egui::Grid::new(id)
+        .num_columns(4)
+        .striped(true)
+        .show(ui, |ui| {
+            let e = r.euler_deg;
+            row(
+                ui,
+                active == Chart::Euler,
+                Chart::Euler,
+                "ψ θ φ °",
+                Some([
+                    format!("{:+9.4}", e[0]),
+                    format!("{:+9.4}", e[1]),
+                    format!("{:+9.4}", e[2]),
+                ]),
+            );
+            row(
+                ui,
+                active == Chart::Nadir,
+                Chart::Nadir,
+                "λn μn σ",
+                r.nadir.map(|n| {
+                    [
+                        format!("{:+9.5}", n[0]),
+                        format!("{:+9.5}", n[1]),
+                        format!("{:+8.3}°", n[2]),
+                    ]
+                }),
+            );
+            row(
+                ui,
+                active == Chart::Zenith,
+                Chart::Zenith,
+                "λz μz δ",
+                r.zenith.map(|z| {
+                    [
+                        format!("{:+9.5}", z[0]),
+                        format!("{:+9.5}", z[1]),
+                        format!("{:+8.3}°", z[2]),
+                    ]
+                }),
+            );
+            let q = r.quaternion;
+            let on = active == Chart::Quaternion;
+            let label = RichText::new("q w x y z").monospace();
+            ui.label(if on { label.strong() } else { label });
+            ui.label(RichText::new(format!("{:+.5} {:+.5}", q[0], q[1])).monospace());
+            ui.label(RichText::new(format!("{:+.5} {:+.5}", q[2], q[3])).monospace());
+            ui.label("");
+            ui.end_row();
+        });
+}
+
+pub fn attitude_panel(ui: &mut egui::Ui, lab: &Lab) {
+    let r = lab.readout();
+    readout_grid(ui, &r, "readouts");
+    ui.add_space(4.0);
+    let amp = if r.amplification.is_finite() {
+        format!("{:.3e}", r.amplification)
+    } else {
+        "∞".into()
+    };
+    ui.label(format!(
+        "Euler error amplification max(sec²θ, |tan θ sec θ|) = {amp}: {:.2} digits lost (Eqs. (3), (5))",
+        r.digits_lost
+    ))
+    .on_hover_text(
+        "In the Euler chart an error in θ is multiplied by these factors on its way into ψ̇ and φ̇: \
+         one decimal digit is lost at |θ| ≈ 72°, two at ≈ 84°, all of them at 90°.",
+    );
+    ui.label(format!(
+        "distance from the quaternion reference: {:.2e} rad",
+        r.shadow_error
+    ));
+}
+
+pub fn switch_log(ui: &mut egui::Ui, lab: &Lab) {
+    let switches: Vec<_> = lab.switches().collect();
+    if switches.is_empty() {
+        ui.label(RichText::new("no switch yet: fly through ±Θ").weak());
+        return;
+    }
+    egui::ScrollArea::vertical()
+        .max_height(140.0)
+        .stick_to_bottom(true)
+        .show(ui, |ui| {
+            egui::Grid::new("switch log").striped(true).show(ui, |ui| {
+                for s in switches {
+                    ui.label(RichText::new(format!("{:7.3} s", s.t)).monospace());
+                    ui.label(RichText::new(s.from.name()).color(color(s.from)));
+                    ui.label("to");
+                    ui.label(RichText::new(s.to.name()).color(color(s.to)));
+                    ui.label(RichText::new(format!("θ {:+.2}°", s.theta.to_degrees())).monospace());
+                    ui.end_row();
+                }
+            });
+        });
+}

@@ -1,0 +1,62 @@
+//! The clock: pause, single step, time scale, and the scrubber back through the history.
+
+use eframe::egui;
+
+use super::Workbench;
+use crate::lab::Lab;
+
+pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
+    let paused = lab.paused();
+    let r = ui
+        .button(if paused { "Play" } else { "Pause" })
+        .on_hover_text("Space");
+    bench.record_rect("play", r.rect);
+    if r.clicked() {
+        if paused {
+            lab.play();
+        } else {
+            lab.pause();
+        }
+    }
+    if ui
+        .add_enabled(paused, egui::Button::new("Step"))
+        .on_hover_text("One step of 1/240 s (N)")
+        .clicked()
+    {
+        lab.single_step();
+    }
+    let mut scale = lab.sim().time_scale();
+    if ui
+        .add(
+            egui::Slider::new(&mut scale, 0.1..=4.0)
+                .logarithmic(true)
+                .text("× time")
+                .fixed_decimals(1),
+        )
+        .changed()
+    {
+        // The slider's range is the simulation's, so this cannot be refused.
+        let _ = lab.set_time_scale(scale);
+    }
+    let len = lab.sim().history().len();
+    if len > 1 {
+        let mut index = lab.scrub().unwrap_or(len - 1);
+        let first = lab.sim().history().front().map_or(0.0, |s| s.t);
+        let r = ui
+            .add(
+                egui::Slider::new(&mut index, 0..=len - 1)
+                    .show_value(false)
+                    .text(format!("t = {:.2} s", lab.readout().t)),
+            )
+            .on_hover_text(format!(
+                "Scrub back through the last {:.0} s; Play flies on from the moment shown",
+                lab.readout().t - first
+            ));
+        if r.changed() {
+            lab.scrub_to((index < len - 1).then_some(index));
+        }
+        if lab.scrub().is_some() && ui.button("Now").clicked() {
+            lab.scrub_to(None);
+        }
+    }
+}

@@ -1,0 +1,197 @@
+//! The browser entry point: [`WebHandle`] starts the app on a canvas with the page's URL
+//! options and is the page's (and the tests') handle on the running lab.
+//!
+//! One build draws through WebGPU where the browser has an adapter and through WebGL2
+//! otherwise (eframe's wgpu setup asks for WebGPU first). The lab lives in the handle, outside
+//! the eframe app, so a lost GPU device is rebuilt from it ([`WebHandle::restart`]).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+
+use crate::app::{Shared, StereoflightApp};
+use crate::attitude::Euler;
+use crate::autopilot::Figure;
+use crate::options::AppOptions;
+
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+    shared: Rc<RefCell<Shared>>,
+    canvas: Option<web_sys::HtmlCanvasElement>,
+}
+
+fn web_options() -> eframe::WebOptions {
+    eframe::WebOptions::default()
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// A handle for the app with `query` (a URL query string, `?` optional). Bad values become
+    /// notices shown in the app; nothing here fails.
+    #[wasm_bindgen(constructor)]
+    pub fn new(query: &str) -> Self {
+        let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+        let (options, notices) = AppOptions::from_query(query);
+        Self {
+            runner: eframe::WebRunner::new(),
+            shared: Rc::new(RefCell::new(Shared::new(&options, notices))),
+            canvas: None,
+        }
+    }
+
+    /// Starts drawing on `canvas`. Fails (with a readable message) when the browser has
+    /// neither WebGPU nor WebGL2.
+    pub async fn start(&mut self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+        self.canvas = Some(canvas.clone());
+        let shared = self.shared.clone();
+        self.runner
+            .start(
+                canvas,
+                web_options(),
+                Box::new(move |cc| Ok(Box::new(StereoflightApp::new(cc, shared)))),
+            )
+            .await
+    }
+
+    /// Rebuilds the app (and its GPU context) on the same canvas from the CPU state: after a
+    /// lost device or context.
+    pub async fn restart(&mut self) -> Result<(), JsValue> {
+        self.runner.destroy();
+        self.runner = eframe::WebRunner::new();
+        self.shared.borrow_mut().gpu_lost = false;
+        let canvas = self
+            .canvas
+            .clone()
+            .ok_or_else(|| JsValue::from_str("restart before start"))?;
+        self.start(canvas).await
+    }
+
+    /// Whether the GPU device was lost (the page then calls [`Self::restart`]).
+    #[wasm_bindgen(js_name = gpuLost)]
+    pub fn gpu_lost(&self) -> bool {
+        self.shared.borrow().gpu_lost
+    }
+
+    /// The shown attitude in every chart, the phase and the clock (JSON of `lab::Readout`).
+    pub fn state(&self) -> String {
+        serde_json::to_string(&self.shared.borrow().lab.readout()).unwrap_or_default()
+    }
+
+    /// The switch log: `[{"t", "from", "to", "theta_deg"}]`.
+    pub fn switches(&self) -> String {
+        let shared = self.shared.borrow();
+        let log: Vec<_> = shared
+            .lab
+            .switches()
+            .map(|s| {
+                serde_json::json!({
+                    "t": s.t, "from": s.from.name(), "to": s.to.name(),
+                    "theta_deg": s.theta.to_degrees()
+                })
+            })
+            .collect();
+        serde_json::to_string(&log).unwrap_or_default()
+    }
+
+    /// The notices about bad options, `[{"key", "message"}]` (also shown in the app).
+    pub fn notices(&self) -> String {
+        let shared = self.shared.borrow();
+        let list: Vec<_> = shared
+            .bench
+            .notices
+            .iter()
+            .map(|n| serde_json::json!({"key": n.key, "message": n.message}))
+            .collect();
+        serde_json::to_string(&list).unwrap_or_default()
+    }
+
+    /// Where a named widget was drawn last frame, `[x, y, w, h]` in CSS pixels of the canvas
+    /// ("figure:hammerhead", "play", "threshold", "chart-indicator").
+    #[wasm_bindgen(js_name = widgetRect)]
+    pub fn widget_rect(&self, name: &str) -> Option<Vec<f32>> {
+        let shared = self.shared.borrow();
+        let r = shared.bench.rects.get(name)?;
+        Some(vec![r.min.x, r.min.y, r.width(), r.height()])
+    }
+
+    /// "WebGPU" or "WebGL2" once running.
+    pub fn backend(&self) -> String {
+        self.shared.borrow().backend.clone()
+    }
+
+    /// `{"mean_ms", "frames"}`: eframe's CPU time per frame over the last frames.
+    #[wasm_bindgen(js_name = frameStats)]
+    pub fn frame_stats(&self) -> String {
+        let shared = self.shared.borrow();
+        serde_json::json!({"mean_ms": shared.stats.mean_ms(), "frames": shared.stats.frames})
+            .to_string()
+    }
+
+    #[wasm_bindgen(js_name = resetFrameStats)]
+    pub fn reset_frame_stats(&self) {
+        self.shared.borrow_mut().stats.clear();
+    }
+
+    pub fn play(&self) {
+        self.shared.borrow_mut().lab.play();
+        self.repaint();
+    }
+
+    pub fn pause(&self) {
+        self.shared.borrow_mut().lab.pause();
+    }
+
+    /// Starts a figure by name; an unknown name is an error naming the valid ones.
+    #[wasm_bindgen(js_name = runManeuver)]
+    pub fn run_maneuver(&self, name: &str) -> Result<(), JsValue> {
+        let figure: Figure = name.parse().map_err(|e: String| JsValue::from_str(&e))?;
+        {
+            let mut shared = self.shared.borrow_mut();
+            shared.lab.start_figure(figure);
+            shared.lab.play();
+        }
+        self.repaint();
+        Ok(())
+    }
+
+    /// Teach mode from the page: puts the aircraft at ψ θ φ (degrees).
+    #[wasm_bindgen(js_name = setAttitude)]
+    pub fn set_attitude(&self, psi_deg: f64, theta_deg: f64, phi_deg: f64) -> Result<(), JsValue> {
+        if ![psi_deg, theta_deg, phi_deg].iter().all(|v| v.is_finite()) {
+            return Err(JsValue::from_str(&format!(
+                "attitude ({psi_deg}, {theta_deg}, {phi_deg}) must be three finite angles in degrees"
+            )));
+        }
+        self.shared
+            .borrow_mut()
+            .lab
+            .set_attitude(Euler::from_degrees(psi_deg, theta_deg, phi_deg));
+        self.repaint();
+        Ok(())
+    }
+
+    /// Θ in degrees (30–75); out of range is an error naming the range.
+    #[wasm_bindgen(js_name = setThreshold)]
+    pub fn set_threshold(&self, deg: f64) -> Result<(), JsValue> {
+        let mut shared = self.shared.borrow_mut();
+        let mut settings = shared.lab.settings().clone();
+        settings.threshold_deg = deg;
+        shared
+            .lab
+            .apply(settings)
+            .map_err(|e| JsValue::from_str(&e.to_string()))
+    }
+
+    /// Stops drawing and frees the canvas's resources.
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+
+    fn repaint(&self) {
+        if let Some(ctx) = &self.shared.borrow().egui_ctx {
+            ctx.request_repaint();
+        }
+    }
+}

@@ -1,0 +1,185 @@
+// Browser end-to-end tests of the app, on one path: `node app.test.mjs BASE_URL webgpu|webgl SHOTS`.
+// Run by `cargo xtask test` against its own server. Every step saves a screenshot in SHOTS.
+//
+// What it checks (issue 5): the page loads without console errors on the expected backend; the
+// canvas is not blank and the sphere view is drawn; keys change the attitude; the hammerhead
+// button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
+// notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
+// resize in a loop; and (WebGL2) a lost context is rebuilt without losing the flight.
+import fs from 'node:fs';
+import { launch, openPage, waitForApp, state, widget, pixelStats, countColour,
+  EXPECTED_BACKEND } from './lib.mjs';
+
+const [base, variant, shots = 'shots'] = process.argv.slice(2);
+if (!base || !EXPECTED_BACKEND[variant]) {
+  console.error('usage: node app.test.mjs BASE_URL webgpu|webgl [SHOTS_DIR]');
+  process.exit(2);
+}
+fs.mkdirSync(shots, { recursive: true });
+
+const results = [];
+async function check(name, body) {
+  const t0 = Date.now();
+  try {
+    await body();
+    results.push({ name, ok: true });
+    console.log(`ok   ${variant}: ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`FAIL ${variant}: ${name}: ${e && e.stack ? e.stack : e}`);
+  }
+}
+
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+async function shot(page, name) {
+  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png` });
+  return buffer;
+}
+
+/// Polls the app's state until `predicate(state)` holds; returns that state.
+async function until(page, predicate, what, timeout = 60_000) {
+  const t0 = Date.now();
+  let last = null;
+  while (Date.now() - t0 < timeout) {
+    last = await state(page);
+    if (predicate(last)) return last;
+    await page.waitForTimeout(50);
+  }
+  throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}; last state ${JSON.stringify(last)}`);
+}
+
+const browser = await launch(variant);
+try {
+  const page = await openPage(browser, `${base}/index.html`);
+
+  await check('loads on the expected backend without console errors', async () => {
+    const backend = await waitForApp(page);
+    assert(backend === EXPECTED_BACKEND[variant],
+      `backend is '${backend}', expected '${EXPECTED_BACKEND[variant]}'`);
+    await page.waitForTimeout(1500);
+    assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+  });
+
+  await check('the canvas is not blank and shows the sphere', async () => {
+    const buffer = await shot(page, '1-loaded');
+    const all = pixelStats(buffer);
+    assert(all.variance > 200 && all.colours > 80, `canvas looks blank: ${JSON.stringify(all)}`);
+    const sphere = await widget(page, 'view:sphere');
+    const inSphere = pixelStats(buffer, sphere);
+    assert(inSphere.variance > 100 && inSphere.colours > 25,
+      `the sphere view looks empty: ${JSON.stringify(inSphere)}`);
+    // The view's own background colour (palette::BACKGROUND) fills most of the sphere view.
+    const png = buffer;
+    assert(countColour(png, [11, 16, 24], 6) > 1000, 'no pixel of the views\' background colour');
+  });
+
+  await check('keys change the attitude', async () => {
+    const main = await widget(page, 'view:main');
+    await page.mouse.click(main.x + main.w / 2, main.y + main.h / 2);
+    const before = await state(page);
+    await page.keyboard.down('ArrowRight');
+    const rolled = await until(page, (s) => Math.abs(s.euler_deg[2] - before.euler_deg[2]) > 15,
+      'a roll of more than 15° while → is held', 30_000);
+    await page.keyboard.up('ArrowRight');
+    await shot(page, '2-rolled');
+    assert(rolled.phase === 'manual', `the keyboard should fly manually, phase is ${rolled.phase}`);
+    await page.keyboard.down('ArrowDown');
+    const pitched = await until(page, (s) => Math.abs(s.euler_deg[1] - rolled.euler_deg[1]) > 5
+      || Math.abs(s.euler_deg[0] - rolled.euler_deg[0]) > 5, 'the nose to move while ↓ is held', 30_000);
+    await page.keyboard.up('ArrowDown');
+    assert(pitched.t > rolled.t, 'the clock should run');
+  });
+
+  await check('the hammerhead button flies the figure: zenith, then nadir', async () => {
+    const button = await widget(page, 'figure:hammerhead');
+    await page.mouse.click(button.x + button.w / 2, button.y + button.h / 2);
+    const started = await until(page, (s) => s.maneuver === 'hammerhead', 'the hammerhead to start', 10_000);
+    assert(started.chart === 'euler', `the figure starts level, chart ${started.chart}`);
+    const up = await until(page, (s) => s.chart === 'zenith', 'the zenith chart (the up line)', 120_000);
+    assert(up.euler_deg[1] > 60, `zenith chart below Θ: θ = ${up.euler_deg[1]}`);
+    await page.waitForTimeout(700);
+    await shot(page, '3-zenith');
+    const down = await until(page, (s) => s.chart === 'nadir', 'the nadir chart (the down line)', 120_000);
+    assert(down.euler_deg[1] < -60, `nadir chart above −Θ: θ = ${down.euler_deg[1]}`);
+    await page.waitForTimeout(300);
+    await shot(page, '4-nadir');
+    const switches = await page.evaluate(() => JSON.parse(window.stereoflight.switches()));
+    const path = switches.map((s) => s.to).join(' ');
+    assert(path.startsWith('zenith euler nadir'), `switch log ${path}`);
+    assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+  });
+
+  if (variant === 'webgl') {
+    await check('a lost WebGL context is rebuilt without losing the flight', async () => {
+      const before = await state(page);
+      await page.evaluate(() => {
+        const gl = document.getElementById('stereoflight').getContext('webgl2');
+        const ext = gl && gl.getExtension('WEBGL_lose_context');
+        if (!ext) throw new Error('no WEBGL_lose_context');
+        ext.loseContext();
+        setTimeout(() => ext.restoreContext(), 300);
+      });
+      await page.waitForTimeout(3000);
+      const after = await until(page, (s) => s.t > before.t + 0.5, 'the clock to run on after the rebuild', 30_000);
+      assert(after.t > before.t, 'the flight went on from where it was');
+      const buffer = await shot(page, '5-context-restored');
+      const stats = pixelStats(buffer);
+      assert(stats.variance > 200 && stats.colours > 80, `blank after the rebuild: ${JSON.stringify(stats)}`);
+    });
+  }
+  await page.context().close();
+
+  await check('a bad URL parameter shows its notice and the app runs on defaults', async () => {
+    const bad = await openPage(browser, `${base}/index.html?view=bogus&threshold=99&maneuver=loop`);
+    await waitForApp(bad);
+    await bad.waitForTimeout(1000);
+    const notices = await bad.evaluate(() => JSON.parse(window.stereoflight.notices()));
+    const keys = notices.map((n) => n.key).sort().join(',');
+    assert(keys === 'threshold,view', `notices ${JSON.stringify(notices)}`);
+    const view = notices.find((n) => n.key === 'view').message;
+    assert(view.includes('bogus') && view.includes('sphere') && view.includes('compare'),
+      `the view notice should name the bad value and the valid ones: ${view}`);
+    const buffer = await shot(bad, '6-bad-parameter');
+    // The notice is drawn in the app in its own colour (ui::Workbench::notices_overlay).
+    assert(countColour(buffer, [90, 50, 20], 8) > 2000, 'the notice is not visible in the canvas');
+    const s = await state(bad);
+    assert(s.maneuver === 'loop', 'the valid parameters are still applied');
+    await bad.context().close();
+  });
+
+  await check('a 390-px phone at DPR 3 lays out without a resize loop', async () => {
+    const phone = await openPage(browser, `${base}/index.html`, {
+      viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true,
+    });
+    await waitForApp(phone);
+    await phone.waitForTimeout(1500);
+    const size = () => phone.evaluate(() => {
+      const c = document.getElementById('stereoflight');
+      return [c.width, c.height, c.clientWidth, c.clientHeight, window.devicePixelRatio];
+    });
+    const a = await size();
+    await phone.waitForTimeout(1000);
+    const b = await size();
+    assert(JSON.stringify(a) === JSON.stringify(b), `the canvas keeps resizing: ${a} then ${b}`);
+    assert(Math.abs(a[0] - a[2] * a[4]) <= a[4] + 1, `canvas width ${a[0]} is not CSS ${a[2]} × DPR ${a[4]}`);
+    const buffer = await shot(phone, '7-phone');
+    const stats = pixelStats(buffer);
+    assert(stats.variance > 200 && stats.colours > 60, `the phone page looks blank: ${JSON.stringify(stats)}`);
+    await phone.setViewportSize({ width: 844, height: 390 });
+    await phone.waitForTimeout(1500);
+    const c = await size();
+    assert(c[2] === 844, `the canvas did not follow the rotation: ${c}`);
+    await shot(phone, '8-phone-landscape');
+    assert(phone.errors.length === 0, `console errors: ${phone.errors.join(' | ')}`);
+    await phone.context().close();
+  });
+} finally {
+  await browser.close();
+}
+
+const failed = results.filter((r) => !r.ok).length;
+console.log(`e2e ${variant}: ${results.length - failed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

@@ -1,0 +1,54 @@
+// Starts the app on the page's canvas with the URL's options (maneuver, view, threshold,
+// attitude, ui, autoplay, aircraft). A bad value shows a notice inside the app; a browser
+// with neither WebGPU nor WebGL2 gets a readable message here instead of a blank canvas.
+import init, { WebHandle } from './pkg/stereoflight.js';
+
+const status = document.getElementById('status');
+const canvas = document.getElementById('stereoflight');
+
+function fail(message) {
+  status.textContent = message;
+  status.className = 'failed';
+  canvas.style.display = 'none';
+}
+
+function hasWebGl2() {
+  try {
+    return !!document.createElement('canvas').getContext('webgl2');
+  } catch {
+    return false;
+  }
+}
+
+async function main() {
+  try {
+    await init();
+  } catch (e) {
+    fail(`stereoflight could not load its WebAssembly module: ${e}`);
+    return;
+  }
+  const handle = new WebHandle(window.location.search);
+  // For the page's own scripts and the browser tests: the running instance.
+  window.stereoflight = handle;
+  try {
+    await handle.start(canvas);
+  } catch (e) {
+    const gpu = 'gpu' in navigator ? 'WebGPU has no adapter here' : 'this browser has no WebGPU';
+    const gl = hasWebGl2() ? 'WebGL2 failed to start' : 'WebGL2 is not available';
+    fail(`stereoflight cannot draw in this browser: ${gpu}, and ${gl}. ` +
+      `Try a current Chrome, Edge, Firefox or Safari with hardware acceleration on. (${e})`);
+    return;
+  }
+  status.className = 'hidden';
+  canvas.focus();
+  // A lost GPU device or WebGL context is rebuilt from the simulation's CPU state.
+  canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
+  canvas.addEventListener('webglcontextrestored', () => handle.restart());
+  setInterval(() => {
+    if (handle.gpuLost()) {
+      handle.restart().catch((e) => fail(`the GPU was lost and could not be rebuilt: ${e}`));
+    }
+  }, 500);
+}
+
+main();

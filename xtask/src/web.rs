@@ -1,0 +1,235 @@
+//! `build-web` and `serve`: the wasm build of the app and a small static file server for `web/`.
+//!
+//! The wasm is built with `cargo rustc --lib --crate-type cdylib` (a `["cdylib", "rlib"]`
+//! crate type would silently skip LTO), bound with wasm-bindgen-cli-support used as a library at
+//! the version in Cargo.lock, and, for release, shrunk with npm's binaryen `wasm-opt` when it
+//! is installed in tests/e2e (Debian's binaryen 108 makes a wasm that Chromium rejects).
+
+use std::io::{BufRead, BufReader, Write};
+use std::net::{TcpListener, TcpStream};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::{cargo, root, run};
+
+/// Which build: a quick one for tests, or the optimised one users get.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Profile {
+    Dev,
+    Release,
+}
+
+impl Profile {
+    fn cargo_profile(self) -> &'static str {
+        match self {
+            Profile::Dev => "web-dev",
+            Profile::Release => "web-release",
+        }
+    }
+}
+
+pub fn web_dir() -> PathBuf {
+    root().join("web")
+}
+
+fn ensure_wasm_target() -> Result<(), String> {
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).contains("wasm32-unknown-unknown"))
+        .unwrap_or(false);
+    if installed {
+        return Ok(());
+    }
+    let mut add = Command::new("rustup");
+    add.args(["target", "add", "wasm32-unknown-unknown"]);
+    run(add).map_err(|e| {
+        format!("{e}\nthe web build needs the wasm32-unknown-unknown target of rustup")
+    })
+}
+
+/// Builds `web/pkg/` (stereoflight.js + stereoflight_bg.wasm).
+pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
+    ensure_wasm_target()?;
+    let mut build = cargo();
+    build.args([
+        "rustc",
+        "--lib",
+        "--crate-type",
+        "cdylib",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--profile",
+        profile.cargo_profile(),
+    ]);
+    run(build)?;
+    let wasm = root()
+        .join("target/wasm32-unknown-unknown")
+        .join(profile.cargo_profile())
+        .join("stereoflight.wasm");
+    let out = web_dir().join("pkg");
+    std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    eprintln!("xtask: wasm-bindgen {} → {}", wasm.display(), out.display());
+    wasm_bindgen_cli_support::Bindgen::new()
+        .input_path(&wasm)
+        .out_name("stereoflight")
+        .web(true)
+        .map_err(|e| format!("wasm-bindgen: {e}"))?
+        .omit_default_module_path(false)
+        .typescript(false)
+        .generate(&out)
+        .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
+    let bound = out.join("stereoflight_bg.wasm");
+    if profile == Profile::Release {
+        optimise(&bound)?;
+    }
+    let size = std::fs::metadata(&bound).map(|m| m.len()).unwrap_or(0);
+    eprintln!(
+        "xtask: built {} ({:.2} MB)",
+        bound.display(),
+        size as f64 / 1e6
+    );
+    Ok(bound)
+}
+
+/// `wasm-opt -Os` from npm's binaryen (installed by `npm ci` in tests/e2e), when present.
+fn optimise(wasm: &Path) -> Result<(), String> {
+    let wasm_opt = root().join("tests/e2e/node_modules/.bin/wasm-opt");
+    if !wasm_opt.exists() {
+        eprintln!(
+            "xtask: {} not found (run `npm ci` in tests/e2e); the wasm is not shrunk further",
+            wasm_opt.display()
+        );
+        return Ok(());
+    }
+    let optimised = wasm.with_extension("opt.wasm");
+    let mut opt = Command::new(&wasm_opt);
+    opt.arg(wasm)
+        .args([
+            "-Os",
+            "--enable-bulk-memory",
+            "--enable-nontrapping-float-to-int",
+            "--enable-sign-ext",
+            "--enable-mutable-globals",
+            "--enable-reference-types",
+            "--enable-multivalue",
+            "-o",
+        ])
+        .arg(&optimised);
+    run(opt)?;
+    std::fs::rename(&optimised, wasm).map_err(|e| format!("cannot replace {}: {e}", wasm.display()))
+}
+
+fn content_type(path: &Path) -> &'static str {
+    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
+        "html" => "text/html; charset=utf-8",
+        "js" | "mjs" => "text/javascript; charset=utf-8",
+        "wasm" => "application/wasm",
+        "css" => "text/css; charset=utf-8",
+        "json" => "application/json",
+        "png" => "image/png",
+        "svg" => "image/svg+xml",
+        "txt" | "md" => "text/plain; charset=utf-8",
+        _ => "application/octet-stream",
+    }
+}
+
+/// The file a request path names under `web/`, or `None` (outside it, or missing).
+fn resolve(root: &Path, request_path: &str) -> Option<PathBuf> {
+    let path = request_path.split(['?', '#']).next().unwrap_or("/");
+    let decoded = path.replace("%20", " ");
+    if decoded
+        .split('/')
+        .any(|part| part == ".." || part.contains('\\'))
+    {
+        return None;
+    }
+    let mut file = root.join(decoded.trim_start_matches('/'));
+    if file.is_dir() {
+        file = file.join("index.html");
+    }
+    file.is_file().then_some(file)
+}
+
+fn respond(mut stream: TcpStream, root: &Path) {
+    let mut reader = BufReader::new(match stream.try_clone() {
+        Ok(s) => s,
+        Err(_) => return,
+    });
+    let mut request_line = String::new();
+    if reader.read_line(&mut request_line).is_err() {
+        return;
+    }
+    // Read (and ignore) the headers.
+    let mut line = String::new();
+    while reader.read_line(&mut line).map(|n| n > 2).unwrap_or(false) {
+        line.clear();
+    }
+    let mut parts = request_line.split_whitespace();
+    let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
+    let (status, body, kind) = match (method, resolve(root, target)) {
+        ("GET" | "HEAD", Some(file)) => match std::fs::read(&file) {
+            Ok(bytes) => ("200 OK", bytes, content_type(&file)),
+            Err(_) => (
+                "500 Internal Server Error",
+                b"cannot read".to_vec(),
+                "text/plain",
+            ),
+        },
+        ("GET" | "HEAD", None) => ("404 Not Found", b"not found".to_vec(), "text/plain"),
+        _ => ("405 Method Not Allowed", b"GET only".to_vec(), "text/plain"),
+    };
+    let header = format!(
+        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    let _ = stream.write_all(header.as_bytes());
+    if method != "HEAD" {
+        let _ = stream.write_all(&body);
+    }
+}
+
+/// Serves `web/` on 127.0.0.1:`port` (0: any free port) in background threads; returns the
+/// bound port.
+pub fn serve_in_background(port: u16) -> Result<u16, String> {
+    let listener = TcpListener::bind(("127.0.0.1", port))
+        .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
+    let port = listener.local_addr().map_err(|e| e.to_string())?.port();
+    let root = web_dir();
+    std::thread::spawn(move || {
+        for stream in listener.incoming().flatten() {
+            let root = root.clone();
+            std::thread::spawn(move || respond(stream, &root));
+        }
+    });
+    Ok(port)
+}
+
+/// `cargo xtask serve [--dev] [--port N]`: builds, then serves until interrupted.
+pub fn serve(args: &[String]) -> Result<(), String> {
+    let mut profile = Profile::Release;
+    let mut port = 8080u16;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--dev" => profile = Profile::Dev,
+            "--port" => {
+                let value = it.next().ok_or("--port needs a number")?;
+                port = value
+                    .parse()
+                    .map_err(|_| format!("--port '{value}' is not a port number (0–65535)"))?;
+            }
+            other => {
+                return Err(format!(
+                    "unknown option '{other}' for serve (valid: --dev, --port N)"
+                ));
+            }
+        }
+    }
+    build_web(profile)?;
+    let port = serve_in_background(port)?;
+    println!("stereoflight is served at http://127.0.0.1:{port}/ (Ctrl-C stops)");
+    loop {
+        std::thread::park();
+    }
+}
