@@ -60,6 +60,10 @@ pub struct Shared {
     pub backend: String,
     /// The running app's context, to ask for a frame after a change from outside (the page).
     pub egui_ctx: Option<egui::Context>,
+    /// Canvas pixels per CSS pixel as the page measures them (web only). Where the browser's
+    /// devicePixelRatio and the canvas's real pixel size disagree (seen in emulated devices),
+    /// the UI is scaled to the real one, so one egui point is always one CSS pixel.
+    pub canvas_pixel_ratio: Option<Box<dyn Fn() -> Option<f32>>>,
 }
 
 impl Shared {
@@ -75,6 +79,7 @@ impl Shared {
             gpu_lost: false,
             backend: String::new(),
             egui_ctx: None,
+            canvas_pixel_ratio: None,
         }
     }
 }
@@ -86,7 +91,9 @@ pub struct StereoflightApp {
 
 impl StereoflightApp {
     pub fn new(cc: &eframe::CreationContext<'_>, shared: Rc<RefCell<Shared>>) -> Self {
-        cc.egui_ctx.set_visuals(egui::Visuals::dark());
+        // Dark whatever the system's theme: the views are dark, and the chart colours are
+        // chosen against a dark ground.
+        cc.egui_ctx.set_theme(egui::Theme::Dark);
         let gpu = cc.wgpu_render_state.as_ref().map(GpuViews::new);
         {
             let mut s = shared.borrow_mut();
@@ -113,6 +120,15 @@ impl eframe::App for StereoflightApp {
         // (the simulation also caps the steps of one advance).
         let dt = ui.input(|i| i.unstable_dt).clamp(0.0, 0.1) as f64;
         let mut shared = self.shared.borrow_mut();
+        if let Some(ratio) = shared.canvas_pixel_ratio.as_ref().and_then(|f| f()) {
+            let ctx = ui.ctx();
+            if let Some(native) = ctx.native_pixels_per_point() {
+                let zoom = ratio / native;
+                if (ctx.zoom_factor() - zoom).abs() > 1e-3 && zoom.is_finite() && zoom > 0.0 {
+                    ctx.set_zoom_factor(zoom);
+                }
+            }
+        }
         let Shared {
             lab, bench, stats, ..
         } = &mut *shared;

@@ -582,8 +582,10 @@ mod tests {
 
     #[test]
     fn an_unknown_aircraft_is_a_notice_and_the_default_flies() {
-        let mut options = AppOptions::default();
-        options.aircraft = "concorde".into();
+        let options = AppOptions {
+            aircraft: "concorde".into(),
+            ..Default::default()
+        };
         let (lab, notices) = Lab::new(&options);
         assert_eq!(notices.len(), 1);
         assert!(notices[0].message.contains("concorde"));

@@ -10,6 +10,8 @@
 pub mod aircraft;
 pub mod attitude;
 pub mod autopilot;
+/// The command line (not in the browser build).
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
 pub mod lab;

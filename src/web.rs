@@ -17,9 +17,11 @@ use crate::options::AppOptions;
 
 #[wasm_bindgen]
 pub struct WebHandle {
-    runner: eframe::WebRunner,
+    // Every method takes `&self` (an async `start` holding `&mut self` would make any other
+    // call meanwhile a borrow error), so what changes sits in cells.
+    runner: RefCell<eframe::WebRunner>,
     shared: Rc<RefCell<Shared>>,
-    canvas: Option<web_sys::HtmlCanvasElement>,
+    canvas: RefCell<Option<web_sys::HtmlCanvasElement>>,
 }
 
 fn web_options() -> eframe::WebOptions {
@@ -35,18 +37,24 @@ impl WebHandle {
         let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
         let (options, notices) = AppOptions::from_query(query);
         Self {
-            runner: eframe::WebRunner::new(),
+            runner: RefCell::new(eframe::WebRunner::new()),
             shared: Rc::new(RefCell::new(Shared::new(&options, notices))),
-            canvas: None,
+            canvas: RefCell::new(None),
         }
     }
 
     /// Starts drawing on `canvas`. Fails (with a readable message) when the browser has
     /// neither WebGPU nor WebGL2.
-    pub async fn start(&mut self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
-        self.canvas = Some(canvas.clone());
+    pub async fn start(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+        *self.canvas.borrow_mut() = Some(canvas.clone());
+        let measured = canvas.clone();
+        self.shared.borrow_mut().canvas_pixel_ratio = Some(Box::new(move || {
+            let css = measured.client_width();
+            (css > 0 && measured.width() > 0).then(|| measured.width() as f32 / css as f32)
+        }));
         let shared = self.shared.clone();
-        self.runner
+        let runner = self.runner.borrow().clone();
+        runner
             .start(
                 canvas,
                 web_options(),
@@ -57,12 +65,13 @@ impl WebHandle {
 
     /// Rebuilds the app (and its GPU context) on the same canvas from the CPU state: after a
     /// lost device or context.
-    pub async fn restart(&mut self) -> Result<(), JsValue> {
-        self.runner.destroy();
-        self.runner = eframe::WebRunner::new();
+    pub async fn restart(&self) -> Result<(), JsValue> {
+        self.runner.borrow().destroy();
+        *self.runner.borrow_mut() = eframe::WebRunner::new();
         self.shared.borrow_mut().gpu_lost = false;
         let canvas = self
             .canvas
+            .borrow()
             .clone()
             .ok_or_else(|| JsValue::from_str("restart before start"))?;
         self.start(canvas).await
@@ -186,7 +195,7 @@ impl WebHandle {
 
     /// Stops drawing and frees the canvas's resources.
     pub fn destroy(&self) {
-        self.runner.destroy();
+        self.runner.borrow().destroy();
     }
 
     fn repaint(&self) {

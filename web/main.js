@@ -4,7 +4,7 @@
 import init, { WebHandle } from './pkg/stereoflight.js';
 
 const status = document.getElementById('status');
-const canvas = document.getElementById('stereoflight');
+const canvas = document.getElementById('stereoflight-canvas');
 
 function fail(message) {
   status.textContent = message;

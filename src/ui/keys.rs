@@ -49,7 +49,9 @@ pub struct Shortcuts {
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Stick {
     value: ControlInputs,
-    /// Whether any flight key is held (the keyboard pilot has the controls).
+    /// Whether a flight key is held this frame (the keyboard pilot takes the controls).
+    pub held: bool,
+    /// Held, or springing back after a release.
     pub active: bool,
 }
 
@@ -85,6 +87,7 @@ impl Stick {
         self.value.roll = ramp(self.value.roll, target.roll);
         self.value.yaw = ramp(self.value.yaw, target.yaw);
         let settling = self.value.pitch != 0.0 || self.value.roll != 0.0 || self.value.yaw != 0.0;
+        self.held = any;
         self.active = any || (self.active && settling);
         (self.value, throttle * THROTTLE_RATE * dt)
     }

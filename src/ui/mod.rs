@@ -190,7 +190,7 @@ impl Workbench {
             UiMode::Minimal | UiMode::None => {
                 egui::CentralPanel::no_frame().show(ui, |ui| {
                     let rect = ui.max_rect();
-                    self.central(ui, lab, gpu.as_deref_mut(), narrow);
+                    self.central(ui, lab, gpu, narrow);
                     if self.mode == UiMode::Minimal {
                         let mut overlay =
                             ui.new_child(egui::UiBuilder::new().max_rect(rect.shrink(6.0)).layout(
@@ -231,7 +231,10 @@ impl Workbench {
         }
         let was_active = self.stick.active;
         let (stick, throttle) = self.stick.update(ctx, dt);
-        if self.stick.active || was_active || throttle != 0.0 {
+        // A held key takes the controls from a figure; the stick springing back after a
+        // release only moves the controls of a manual flight (not a figure just started).
+        let manual = lab.sim().maneuver().is_none();
+        if self.stick.held || ((self.stick.active || was_active) && manual) {
             lab.fly_manual(stick, throttle);
         }
     }
@@ -585,7 +588,7 @@ impl Workbench {
                             self.view(
                                 ui,
                                 lab,
-                                gpu.as_deref_mut(),
+                                gpu,
                                 "zenith",
                                 View::Zenith,
                                 &data,
@@ -637,7 +640,7 @@ impl Workbench {
                     self.view(
                         ui,
                         lab,
-                        gpu.as_deref_mut(),
+                        gpu,
                         "compare euler",
                         View::Sphere,
                         twin,

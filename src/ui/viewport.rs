@@ -191,25 +191,27 @@ pub fn show(
         .unwrap_or_else(|| ViewSettings::default_orbit(settings.view));
 
     let mut dragged_on_sphere = false;
-    if teach && on_sphere && response.dragged() {
-        if let Some(pointer) = response.interact_pointer_pos() {
-            // The camera before this frame's changes, to find where the pointer is on S.
-            let scene = build(settings);
-            let local = (pointer - rect.min) * ppp;
-            let (origin, direction) = ray(
-                &scene.camera,
-                Vec2::new(local.x, local.y),
-                px.0 as f32,
-                px.1 as f32,
-            );
-            if let Some(hit) = hit_sphere(origin, direction) {
-                let a = hit.normalize();
-                out.nose_to = Some((
-                    (a.y as f64).atan2(a.x as f64),
-                    (-a.z as f64).clamp(-1.0, 1.0).asin(),
-                ));
-                dragged_on_sphere = true;
-            }
+    if teach
+        && on_sphere
+        && response.dragged()
+        && let Some(pointer) = response.interact_pointer_pos()
+    {
+        // The camera before this frame's changes, to find where the pointer is on S.
+        let scene = build(settings);
+        let local = (pointer - rect.min) * ppp;
+        let (origin, direction) = ray(
+            &scene.camera,
+            Vec2::new(local.x, local.y),
+            px.0 as f32,
+            px.1 as f32,
+        );
+        if let Some(hit) = hit_sphere(origin, direction) {
+            let a = hit.normalize();
+            out.nose_to = Some((
+                (a.y as f64).atan2(a.x as f64),
+                (-a.z as f64).clamp(-1.0, 1.0).asin(),
+            ));
+            dragged_on_sphere = true;
         }
     }
     if response.dragged()

@@ -116,7 +116,7 @@ try {
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
       const before = await state(page);
       await page.evaluate(() => {
-        const gl = document.getElementById('stereoflight').getContext('webgl2');
+        const gl = document.getElementById('stereoflight-canvas').getContext('webgl2');
         const ext = gl && gl.getExtension('WEBGL_lose_context');
         if (!ext) throw new Error('no WEBGL_lose_context');
         ext.loseContext();
@@ -157,15 +157,19 @@ try {
     await waitForApp(phone);
     await phone.waitForTimeout(1500);
     const size = () => phone.evaluate(() => {
-      const c = document.getElementById('stereoflight');
+      const c = document.getElementById('stereoflight-canvas');
       return [c.width, c.height, c.clientWidth, c.clientHeight, window.devicePixelRatio];
     });
+    await shot(phone, '7-phone');
     const a = await size();
     await phone.waitForTimeout(1000);
     const b = await size();
     assert(JSON.stringify(a) === JSON.stringify(b), `the canvas keeps resizing: ${a} then ${b}`);
-    assert(Math.abs(a[0] - a[2] * a[4]) <= a[4] + 1, `canvas width ${a[0]} is not CSS ${a[2]} × DPR ${a[4]}`);
-    const buffer = await shot(phone, '7-phone');
+    // One egui point is one CSS pixel whatever the canvas's pixel ratio: the main view spans
+    // the page's width.
+    const main = await widget(phone, 'view:main');
+    assert(main.w > 370 && main.w <= 390, `the main view is ${main.w} points wide on a 390-px page`);
+    const buffer = await phone.screenshot();
     const stats = pixelStats(buffer);
     assert(stats.variance > 200 && stats.colours > 60, `the phone page looks blank: ${JSON.stringify(stats)}`);
     await phone.setViewportSize({ width: 844, height: 390 });

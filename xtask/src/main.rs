@@ -4,6 +4,7 @@
 //! the npm registry, and it installs what it can (rustup components; system packages when run
 //! as root) or says exactly what is missing.
 
+mod e2e;
 mod web;
 
 use std::path::{Path, PathBuf};
@@ -13,12 +14,15 @@ const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
   test    the whole test suite: cargo fmt --check, clippy -D warnings, every test (and the
-          core's alone, without the renderer), and a build of the benchmarks (installs what
-          it needs first)
+          core's alone, without the renderer), a build of the benchmarks, and the browser
+          tests on WebGPU and WebGL2 (installs what it needs first)
   bench   run the benchmarks (criterion) and print their figures
   build-web [--release]
           build the browser app into web/pkg (wasm-bindgen as a library; release adds LTO
           and wasm-opt)
+  bench-web
+          the web build's gzipped size, cold load to first frame and CPU time per frame
+          in headless Chromium
   serve [--dev] [--port N]
           build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080";
 
@@ -36,12 +40,13 @@ fn main() -> ExitCode {
             )),
         },
         Some("serve") => web::serve(&args[1..]),
+        Some("bench-web") => e2e::bench(),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
         }
         Some(other) => Err(format!(
-            "unknown task '{other}' (valid: test, bench, build-web, serve)\n\n{USAGE}"
+            "unknown task '{other}' (valid: test, bench, build-web, bench-web, serve)\n\n{USAGE}"
         )),
         None => Err(USAGE.to_string()),
     };
@@ -54,21 +59,21 @@ fn main() -> ExitCode {
     }
 }
 
-fn root() -> PathBuf {
+pub(crate) fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .expect("xtask lives one folder below the repository root")
         .to_path_buf()
 }
 
-fn cargo() -> Command {
+pub(crate) fn cargo() -> Command {
     let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     command.current_dir(root());
     command
 }
 
 /// Runs a command, echoing it, and fails with its exit status.
-fn run(mut command: Command) -> Result<(), String> {
+pub(crate) fn run(mut command: Command) -> Result<(), String> {
     let shown = format!("{command:?}");
     eprintln!("xtask: running {shown}");
     let status = command
@@ -81,7 +86,7 @@ fn run(mut command: Command) -> Result<(), String> {
     }
 }
 
-fn succeeds(program: &str, args: &[&str]) -> bool {
+pub(crate) fn succeeds(program: &str, args: &[&str]) -> bool {
     Command::new(program)
         .args(args)
         .output()
@@ -122,7 +127,7 @@ const SYSTEM_PACKAGES: [(&str, &str, &str); 2] = [
     ),
 ];
 
-fn is_root() -> bool {
+pub(crate) fn is_root() -> bool {
     Command::new("id")
         .arg("-u")
         .output()
@@ -198,6 +203,17 @@ fn test() -> Result<(), String> {
     let mut benches = cargo();
     benches.args(["bench", "--no-run"]);
     run(benches)?;
+    // The browser end-to-end tests, on WebGPU and on WebGL2.
+    match e2e::test() {
+        Ok((p, f)) => {
+            passed += p;
+            failed += f;
+        }
+        Err(e) => {
+            println!("xtask: {passed} passed, {failed} failed (before the browser tests)");
+            return Err(e);
+        }
+    }
     println!("xtask: {passed} passed, {failed} failed");
     Ok(())
 }
@@ -232,7 +248,7 @@ fn run_counting_tests(mut command: Command) -> Result<(u64, u64), String> {
 }
 
 /// The number just before `label` in "ok. 8 passed; 0 failed; …".
-fn count_before(text: &str, label: &str) -> u64 {
+pub(crate) fn count_before(text: &str, label: &str) -> u64 {
     text.find(label)
         .and_then(|end| text[..end].rsplit([' ', '.']).next()?.parse().ok())
         .unwrap_or(0)
