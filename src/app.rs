@@ -69,9 +69,8 @@ pub struct Shared {
 impl Shared {
     /// The lab and UI for `options`, with every notice from parsing them and from the lab.
     pub fn new(options: &AppOptions, mut notices: Vec<Notice>) -> Self {
-        let (mut lab, lab_notices) = Lab::new(options);
+        let (lab, lab_notices) = Lab::new(options);
         notices.extend(lab_notices);
-        Workbench::prepare(&mut lab, options.view);
         Self {
             lab,
             bench: Workbench::new(options, notices),

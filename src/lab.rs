@@ -15,7 +15,7 @@ use crate::attitude::{
     SwitchingConfig,
 };
 use crate::autopilot::Figure;
-use crate::options::{AppOptions, Notice};
+use crate::options::{AppOptions, AppView, Notice};
 use crate::sim::{START_ALTITUDE, Sample, SimConfig, Simulation};
 use crate::sphere::{Plane, Symbol};
 
@@ -140,25 +140,34 @@ impl Lab {
             scheme: Scheme::ThreeRegime,
             threshold_deg: options.threshold_deg,
             hysteresis_deg: 0.0,
-            compare: false,
-            compare_dt: COMPARE_STEPS[0],
+            // The compare view flies the plain-Euler twin from the start, at a step where the
+            // difference shows.
+            compare: options.view == AppView::Compare,
+            compare_dt: if options.view == AppView::Compare {
+                COMPARE_STEPS[2]
+            } else {
+                COMPARE_STEPS[0]
+            },
         };
         if let Err(n) = settings.switching() {
             notices.push(n);
             settings.threshold_deg = SwitchingConfig::THRESHOLD_DEFAULT_DEG;
         }
-        let sim = Self::fresh(
-            &aircraft,
-            &settings,
-            settings.scheme,
-            crate::sim::DEFAULT_DT,
-        );
+        let dt = if settings.compare {
+            settings.compare_dt
+        } else {
+            crate::sim::DEFAULT_DT
+        };
+        let sim = Self::fresh(&aircraft, &settings, settings.scheme, dt);
+        let twin = settings
+            .compare
+            .then(|| Self::fresh(&aircraft, &settings, Scheme::EulerOnly, dt));
         let throttle = sim.inputs().throttle;
         let mut lab = Self {
             manual_base: *sim.inputs(),
             settings,
             sim,
-            twin: None,
+            twin,
             scrub: None,
             throttle,
         };
@@ -660,6 +669,18 @@ mod tests {
         assert_eq!(twin.chart, "euler");
         assert!(lab.divergence().unwrap() > 0.0);
         assert!(!lab.twin_plot_points().is_empty());
+    }
+
+    #[test]
+    fn the_compare_view_starts_with_its_twin_and_keeps_the_figure() {
+        let (options, _) = AppOptions::from_query("view=compare&maneuver=hammerhead");
+        let (lab, _) = Lab::new(&options);
+        assert!(lab.twin().is_some());
+        assert_eq!(lab.sim().maneuver().map(|m| m.0), Some("hammerhead"));
+        assert_eq!(
+            lab.twin().unwrap().maneuver().map(|m| m.0),
+            Some("hammerhead")
+        );
     }
 
     #[test]

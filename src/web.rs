@@ -77,6 +77,20 @@ impl WebHandle {
         self.start(canvas).await
     }
 
+    /// Moves the app to a fresh `canvas` (after [`Self::park`]), from the CPU state.
+    pub async fn attach(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+        self.runner.borrow().destroy();
+        *self.runner.borrow_mut() = eframe::WebRunner::new();
+        self.start(canvas).await
+    }
+
+    /// Stops drawing and gives up the GPU context, keeping the flight, the settings and the
+    /// UI state (a page with more instances than the browser has live contexts parks some).
+    pub fn park(&self) {
+        self.runner.borrow().destroy();
+        self.shared.borrow_mut().lab.pause();
+    }
+
     /// Whether the GPU device was lost (the page then calls [`Self::restart`]).
     #[wasm_bindgen(js_name = gpuLost)]
     pub fn gpu_lost(&self) -> bool {
@@ -179,6 +193,17 @@ impl WebHandle {
             .set_attitude(Euler::from_degrees(psi_deg, theta_deg, phi_deg));
         self.repaint();
         Ok(())
+    }
+
+    /// Whether the simulation is paused.
+    pub fn paused(&self) -> bool {
+        self.shared.borrow().lab.paused()
+    }
+
+    /// The number of chart switches so far (cheap; the JS module polls it for its events).
+    #[wasm_bindgen(js_name = switchCount)]
+    pub fn switch_count(&self) -> usize {
+        self.shared.borrow().lab.switches().count()
     }
 
     /// Θ in degrees (30–75); out of range is an error naming the range.

@@ -20,7 +20,7 @@ use nalgebra::{Matrix3, Vector2, Vector3};
 
 use crate::attitude::{Chart, Euler};
 use crate::autopilot::Figure;
-use crate::lab::{COMPARE_STEPS, Lab, LabSettings};
+use crate::lab::{Lab, LabSettings};
 use crate::options::{AppOptions, AppView, Notice, UiMode};
 use crate::scene::{self, SceneInput, View, ViewSettings};
 use crate::sphere::Plane;
@@ -116,17 +116,6 @@ impl Workbench {
             views: HashMap::new(),
             stick: keys::Stick::default(),
             rects: HashMap::new(),
-        }
-    }
-
-    /// The lab settings a page's view needs (compare mode for `compare`).
-    pub fn prepare(lab: &mut Lab, view: AppView) {
-        if view == AppView::Compare {
-            let mut s = lab.settings().clone();
-            s.compare = true;
-            s.compare_dt = COMPARE_STEPS[2];
-            // Valid by construction: only compare mode and its step change.
-            let _ = lab.apply(s);
         }
     }
 
@@ -415,6 +404,15 @@ impl Workbench {
         self.record_rect(&format!("view:{slot}"), response.rect);
         if teach && response.hovered {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
+        }
+        if let Some(turn) = response.turn_u {
+            let [psi, theta, phi] = lab.readout().euler_deg.map(f64::to_radians);
+            lab.pause();
+            lab.set_attitude(Euler {
+                psi,
+                theta,
+                phi: phi + turn,
+            });
         }
         if let Some((psi, theta)) = response.nose_to {
             let phi = lab.readout().euler_deg[2].to_radians();

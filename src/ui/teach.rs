@@ -39,7 +39,10 @@ pub fn explanation(view: View) -> &'static str {
 
 /// Sliders for ψ θ φ; moving one pauses the simulation and puts the aircraft there.
 pub fn teach_panel(ui: &mut egui::Ui, lab: &mut Lab) {
-    ui.label("Set the attitude (the simulation pauses). Drag A on the sphere, too.");
+    ui.label(
+        "Set the attitude (the simulation pauses). On the sphere: drag A to move the nose, \
+         Shift-drag or right-drag to turn u.",
+    );
     let [mut psi, mut theta, mut phi] = lab.readout().euler_deg;
     let mut changed = false;
     changed |= ui

@@ -135,6 +135,8 @@ impl Drop for GpuViews {
 pub struct ViewResponse {
     /// Teach mode: the nose point was dragged to (ψ, θ), radians.
     pub nose_to: Option<(f64, f64)>,
+    /// Teach mode: turn the wing vector u (the bank φ) by this much, radians.
+    pub turn_u: Option<f64>,
     pub hovered: bool,
     /// Where the view was drawn.
     pub rect: egui::Rect,
@@ -177,6 +179,7 @@ pub fn show(
     );
     let mut out = ViewResponse {
         nose_to: None,
+        turn_u: None,
         hovered: response.hovered(),
         rect,
     };
@@ -191,7 +194,13 @@ pub fn show(
         .unwrap_or_else(|| ViewSettings::default_orbit(settings.view));
 
     let mut dragged_on_sphere = false;
-    if teach
+    // Shift-drag or a right-button drag on S turns u about A; a plain drag moves A.
+    let turning = response.dragged_by(egui::PointerButton::Secondary)
+        || (response.dragged() && ui.input(|i| i.modifiers.shift));
+    if teach && on_sphere && turning {
+        out.turn_u = Some(response.drag_delta().x as f64 * 0.01);
+        dragged_on_sphere = true;
+    } else if teach
         && on_sphere
         && response.dragged()
         && let Some(pointer) = response.interact_pointer_pos()

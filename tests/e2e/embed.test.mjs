@@ -1,0 +1,269 @@
+// Browser end-to-end tests of embedding (issue 6), on one path:
+// `node embed.test.mjs BASE_URL webgpu|webgl SHOTS`. Run by `cargo xtask test`.
+//
+// The docs page renders every instance; scrolling starts and pauses them; the JS API calls take
+// effect and events arrive; a page with 20 instances stays responsive and none crashes (at most
+// MAX_LIVE hold a context, the rest are parked); bad attributes show their notices; the iframe
+// path works; and the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds.
+import fs from 'node:fs';
+import { launch, openPage, pixelStats, EXPECTED_BACKEND } from './lib.mjs';
+
+const [base, variant, shots = 'shots'] = process.argv.slice(2);
+if (!base || !EXPECTED_BACKEND[variant]) {
+  console.error('usage: node embed.test.mjs BASE_URL webgpu|webgl [SHOTS_DIR]');
+  process.exit(2);
+}
+fs.mkdirSync(shots, { recursive: true });
+
+const results = [];
+async function check(name, body) {
+  const t0 = Date.now();
+  try {
+    await body();
+    results.push({ ok: true });
+    console.log(`ok   ${variant}: ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+  } catch (e) {
+    results.push({ ok: false });
+    console.log(`FAIL ${variant}: ${name}: ${e && e.stack ? e.stack : e}`);
+  }
+}
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+/// Waits until `fn()` in the page is truthy; returns its value.
+async function until(page, fn, arg, what, timeout = 60_000) {
+  try {
+    const handle = await page.waitForFunction(fn, arg, { timeout, polling: 100 });
+    return handle.jsonValue();
+  } catch (e) {
+    throw new Error(`timed out waiting for ${what}: ${e.message.split('\n')[0]}`);
+  }
+}
+
+const live = (id) => {
+  const el = document.getElementById(id);
+  return el && el.instance && el.instance.isLive && el.instance.handle.backend() !== '';
+};
+
+/// Screenshot statistics of one element.
+async function elementStats(page, selector, name) {
+  const box = await page.locator(selector).boundingBox();
+  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png` });
+  const viewport = page.viewportSize();
+  const rect = { x: box.x, y: box.y, w: Math.min(box.width, viewport.width), h: Math.min(box.height, viewport.height - box.y) };
+  return pixelStats(buffer, rect);
+}
+
+const browser = await launch(variant);
+try {
+  const page = await openPage(browser, `${base}/docs/index.html`);
+  const violations = [];
+  await page.exposeFunction('__cspViolation', (v) => violations.push(v));
+  await page.evaluate(() => document.addEventListener('securitypolicyviolation',
+    (e) => window.__cspViolation(`${e.violatedDirective}: ${e.blockedURI}`)));
+
+  await check('the docs page renders every instance as it is scrolled into view', async () => {
+    for (const id of ['fig1', 'nadir-loop', 'hammerhead', 'compare']) {
+      await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+      await until(page, live, id, `#${id} to draw`);
+      await page.waitForTimeout(1200);
+      const stats = await elementStats(page, `#${id}`, `docs-${id}`);
+      assert(stats.variance > 100 && stats.colours > 30, `#${id} looks blank: ${JSON.stringify(stats)}`);
+      const backend = await page.evaluate((i) => document.getElementById(i).instance.handle.backend(), id);
+      assert(backend === EXPECTED_BACKEND[variant], `#${id} drew on ${backend}`);
+    }
+  });
+
+  await check('scrolling away pauses an instance and scrolling back resumes it', async () => {
+    await page.locator('#hammerhead').scrollIntoViewIfNeeded();
+    const t0 = await page.evaluate(() => document.getElementById('hammerhead').instance.state().t);
+    await until(page, (t) => document.getElementById('hammerhead').instance.state().t > t + 0.3, t0,
+      'the hammerhead to run while in view');
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await until(page, () => document.getElementById('hammerhead').instance.handle.paused(), null,
+      'the hammerhead to pause out of view', 10_000);
+    const tPaused = await page.evaluate(() => document.getElementById('hammerhead').instance.state().t);
+    await page.waitForTimeout(800);
+    const tLater = await page.evaluate(() => document.getElementById('hammerhead').instance.state().t);
+    assert(tLater === tPaused, `the clock ran out of view: ${tPaused} → ${tLater}`);
+    await page.locator('#hammerhead').scrollIntoViewIfNeeded();
+    await until(page, (t) => document.getElementById('hammerhead').instance.state().t > t + 0.2, tPaused,
+      'the hammerhead to run again in view', 20_000);
+  });
+
+  await check('the JS API calls take effect and events arrive', async () => {
+    await page.locator('#fig1').scrollIntoViewIfNeeded();
+    await until(page, live, 'fig1', '#fig1 to draw');
+    const euler = await page.evaluate(() => {
+      const v = document.getElementById('fig1').instance;
+      v.setAttitude({ psi_deg: 30, theta_deg: 89.9, phi_deg: -20 });
+      return v.state();
+    });
+    assert(Math.abs(euler.euler_deg[1] - 89.9) < 1e-6 && euler.chart === 'zenith',
+      `setAttitude: ${JSON.stringify(euler)}`);
+    const threshold = await page.evaluate(() => {
+      const v = document.getElementById('fig1').instance;
+      v.setThreshold(75);
+      let error = null;
+      try { v.setThreshold(99); } catch (e) { error = String(e); }
+      return error;
+    });
+    assert(threshold && threshold.includes('99') && threshold.includes('30'), `setThreshold(99): ${threshold}`);
+    const events = await page.evaluate(() => new Promise((resolve) => {
+      const v = document.getElementById('fig1').instance;
+      const got = { state: 0, switches: [] };
+      v.on('state', () => { got.state += 1; });
+      v.on('switch', (s) => got.switches.push(s.to));
+      v.runManeuver('hammerhead');
+      setTimeout(() => resolve(got), 9000);
+    }));
+    assert(events.state > 5, `state events: ${events.state}`);
+    assert(events.switches[0] === 'zenith', `switch events: ${JSON.stringify(events.switches)}`);
+    const badName = await page.evaluate(() => {
+      try { document.getElementById('fig1').instance.runManeuver('barrel-roll'); return null; } catch (e) { return String(e); }
+    });
+    assert(badName && badName.includes('barrel-roll') && badName.includes('hammerhead'), `runManeuver('barrel-roll'): ${badName}`);
+    const paused = await page.evaluate(() => {
+      const v = document.getElementById('fig1').instance;
+      v.pause();
+      return v.handle.paused();
+    });
+    assert(paused, 'pause()');
+  });
+
+  await check('the iframe answers validated messages and ignores others', async () => {
+    await page.locator('#iframe-demo').scrollIntoViewIfNeeded();
+    const got = await page.evaluate(() => new Promise((resolve) => {
+      const frame = document.getElementById('iframe-demo');
+      const seen = { replies: [], states: 0 };
+      window.addEventListener('message', (e) => {
+        if (e.source !== frame.contentWindow || !e.data || e.data.stereoflight !== 1) return;
+        if (e.data.id !== undefined) seen.replies.push(e.data);
+        if (e.data.event === 'state') seen.states += 1;
+      });
+      const send = (m) => frame.contentWindow.postMessage(m, '*');
+      const start = () => {
+        send({ stereoflight: 1, id: 'bad-shape', call: 'setThreshold', deg: 'sixty' });
+        send({ stereoflight: 1, id: 'unknown', call: 'eval', code: '1' });
+        send({ hello: 'world', id: 'foreign' });
+        send({ stereoflight: 1, id: 'fly', call: 'runManeuver', name: 'hammerhead' });
+        send({ stereoflight: 1, id: 'bad-name', call: 'runManeuver', name: 'barrel-roll' });
+        setTimeout(() => send({ stereoflight: 1, id: 'state', call: 'state' }), 3000);
+        setTimeout(() => resolve(seen), 4500);
+      };
+      // The frame may still be loading its module.
+      setTimeout(start, 2500);
+    }));
+    const ids = got.replies.map((r) => r.id).sort().join(',');
+    assert(ids === 'bad-name,fly,state', `replies ${JSON.stringify(got.replies)}`);
+    const fly = got.replies.find((r) => r.id === 'fly');
+    assert(fly.ok === true, `runManeuver reply ${JSON.stringify(fly)}`);
+    const bad = got.replies.find((r) => r.id === 'bad-name');
+    assert(bad.ok === false && bad.error.includes('barrel-roll'), `bad name reply ${JSON.stringify(bad)}`);
+    const state = got.replies.find((r) => r.id === 'state');
+    assert(state.result.maneuver === 'hammerhead', `state reply ${JSON.stringify(state)}`);
+    assert(got.states > 3, `state events from the frame: ${got.states}`);
+    await elementStats(page, '#iframe-demo', 'docs-iframe');
+  });
+
+  await check('the page\'s CSP holds and nothing logged an error', async () => {
+    assert(violations.length === 0, `CSP violations: ${violations.join(' | ')}`);
+    assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+    const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]').content);
+    assert(csp.includes("script-src 'self' 'wasm-unsafe-eval'"), `the docs page's CSP is ${csp}`);
+  });
+  await page.context().close();
+
+  await check('bad attributes show notices and the instance runs on defaults', async () => {
+    const p = await openPage(browser, `${base}/docs/index.html`);
+    await p.evaluate(() => {
+      const main = document.querySelector('main');
+      main.insertAdjacentHTML('afterbegin',
+        '<stereo-flight id="bad" view="bogus" threshold="99" maneuvre="loop" ui="minimal"></stereo-flight>'
+        + '<stereo-flight id="good" view="sphere" ui="minimal" style="height: 200px"></stereo-flight>');
+    });
+    await until(p, live, 'bad', 'the bad instance to draw');
+    await until(p, live, 'good', 'its neighbour to draw');
+    const text = await p.evaluate(() => document.getElementById('bad').shadowRoot.querySelector('.notice').textContent);
+    for (const want of ['bogus', 'sphere', 'threshold', '99', 'maneuvre']) {
+      assert(text.includes(want), `the notice lacks '${want}': ${text}`);
+    }
+    await p.waitForTimeout(1000);
+    await elementStats(p, '#bad', 'bad-attributes');
+    const good = await p.evaluate(() => document.getElementById('good').shadowRoot.querySelector('.notice'));
+    assert(good === null, 'the neighbour shows a notice it should not');
+    // A live change to a bad value shows a notice too, and the instance keeps running.
+    const after = await p.evaluate(() => {
+      const el = document.getElementById('good');
+      el.setAttribute('threshold', '12');
+      return el.shadowRoot.querySelector('.notice')?.textContent ?? '';
+    });
+    assert(after.includes('12'), `live bad threshold: ${after}`);
+    assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+    await p.context().close();
+  });
+
+  await check('20 instances on one page stay responsive and none crashes', async () => {
+    const p = await openPage(browser, `${base}/docs/index.html`);
+    await p.evaluate(() => {
+      const main = document.querySelector('main');
+      const views = ['sphere', 'nadir', 'zenith', 'overview', 'flight'];
+      const figures = ['loop', 'hammerhead', 'vertical-roll', 'immelmann', 'split-s'];
+      let html = '<div id="many">';
+      for (let i = 0; i < 20; i++) {
+        html += `<stereo-flight id="m${i}" view="${views[i % 5]}" maneuver="${figures[(i * 2) % 5]}" ui="minimal" style="height: 220px; margin: 8px 0"></stereo-flight>`;
+      }
+      main.insertAdjacentHTML('afterbegin', `${html}</div>`);
+    });
+    for (let i = 0; i < 20; i += 1) {
+      await p.locator(`#m${i}`).scrollIntoViewIfNeeded();
+      await until(p, live, `m${i}`, `#m${i} to draw`, 60_000);
+    }
+    await p.waitForTimeout(500);
+    const report = await p.evaluate(async () => {
+      const els = [...document.querySelectorAll('#many stereo-flight')];
+      const liveCount = els.filter((e) => e.instance.isLive).length;
+      const states = els.map((e) => e.instance.state());
+      // Responsiveness: how long the page takes to run a task and a frame.
+      const t0 = performance.now();
+      await new Promise((r) => setTimeout(r, 0));
+      const task = performance.now() - t0;
+      const frames = [];
+      let last = performance.now();
+      await new Promise((resolve) => {
+        const f = () => {
+          const now = performance.now();
+          frames.push(now - last);
+          last = now;
+          if (frames.length < 20) requestAnimationFrame(f); else resolve();
+        };
+        requestAnimationFrame(f);
+      });
+      return { liveCount, finite: states.every((s) => Number.isFinite(s.t) && s.euler_deg.every(Number.isFinite)), task, worstFrame: Math.max(...frames) };
+    });
+    assert(report.finite, 'an instance has a broken state');
+    assert(report.liveCount <= 8, `${report.liveCount} instances hold a context (limit 8)`);
+    assert(report.task < 1000, `a task waited ${report.task} ms`);
+    assert(report.worstFrame < 3000, `a frame took ${report.worstFrame} ms`);
+    // A parked instance wakes when it is seen again, with its flight kept.
+    const first = await p.evaluate(() => {
+      const v = document.getElementById('m0').instance;
+      return { live: v.isLive, t: v.state().t };
+    });
+    assert(!first.live, 'the first instance should have been parked by now');
+    await p.locator('#m0').scrollIntoViewIfNeeded();
+    await until(p, live, 'm0', 'the parked instance to wake');
+    const woke = await p.evaluate(() => document.getElementById('m0').instance.state().t);
+    assert(woke >= first.t, `the parked flight was lost: t ${first.t} → ${woke}`);
+    await elementStats(p, '#m0', 'many-woken');
+    assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+    await p.context().close();
+  });
+} finally {
+  await browser.close();
+}
+
+const failed = results.filter((r) => !r.ok).length;
+console.log(`e2e embed ${variant}: ${results.length - failed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

@@ -1,0 +1,27 @@
+// The lesson's own script: the Fig. 1 sliders drive their instance through the JS API, and the
+// hammerhead's caption lists its chart switches as they happen.
+const fig1 = document.getElementById('fig1');
+const controls = document.getElementById('fig1-controls');
+
+function setFromSliders() {
+  const v = (name) => Number(controls.elements[name].value);
+  for (const input of controls.querySelectorAll('input')) {
+    input.nextElementSibling.textContent = `${input.value}°`;
+  }
+  fig1.instance?.setAttitude({ psi_deg: v('psi'), theta_deg: v('theta'), phi_deg: v('phi') });
+}
+controls.addEventListener('input', setFromSliders);
+
+function whenMounted(element, then) {
+  const poll = () => (element.instance ? then(element.instance) : setTimeout(poll, 100));
+  poll();
+}
+
+whenMounted(document.getElementById('hammerhead'), (instance) => {
+  const log = document.getElementById('switch-log');
+  const seen = [];
+  instance.on('switch', (s) => {
+    seen.push(`${s.from} → ${s.to} at θ = ${s.theta_deg.toFixed(1)}°`);
+    log.textContent = seen.slice(-4).join('; ');
+  });
+});

@@ -1,0 +1,346 @@
+// stereoflight.js — live stereoflight instances in any page, without a build step.
+//
+//   import { mount } from './stereoflight.js';
+//   const v = await mount(document.querySelector('#here'), { maneuver: 'hammerhead', view: 'sphere' });
+//   v.on('switch', (s) => console.log(s.from, '→', s.to));
+//
+// or, with no script of your own: <script type="module" src="stereoflight.js"></script> and
+//   <stereo-flight maneuver="hammerhead" view="sphere" ui="minimal"></stereo-flight>
+//
+// The WebAssembly module loads once per page; every instance is independent. Options are the
+// app's URL keys — maneuver, view, ui, threshold, attitude, aircraft, autoplay — plus width and
+// height (CSS lengths; otherwise the element's own CSS size). A bad option shows a small notice
+// inside that instance, naming the valid values, and it runs on the default.
+//
+// Instances start when scrolled into view and pause when they leave it. At most MAX_LIVE hold a
+// GPU context at once (browsers cap live WebGL contexts at about 16); the others are parked —
+// flight and settings kept, context released — and wake when they are seen again. No instance
+// takes the page's scrolling or keyboard until it is clicked.
+import init, { WebHandle } from './pkg/stereoflight.js';
+
+/// Instances holding a GPU context at once.
+export const MAX_LIVE = 8;
+
+const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
+  'width', 'height'];
+const EVENTS = ['state', 'switch', 'error'];
+const GLOBAL_ATTRIBUTES = new Set(['id', 'class', 'style', 'title', 'lang', 'dir', 'hidden',
+  'tabindex', 'slot', 'part', 'role', 'translate', 'inert']);
+
+let wasm = null;
+/// Loads the WebAssembly module once per page.
+export function load() {
+  wasm ??= init();
+  return wasm;
+}
+
+const STYLE = `
+  :host { display: block; position: relative; width: 100%; height: 360px; overflow: hidden;
+          background: #0b1018; border-radius: 6px; contain: layout paint; }
+  .frame { position: absolute; inset: 0; }
+  canvas { display: block; width: 100%; height: 100%; touch-action: none; outline: none; }
+  .shield { position: absolute; inset: 0; cursor: pointer; background: transparent; }
+  .shield span { position: absolute; right: 8px; bottom: 8px; padding: 2px 8px; border-radius: 4px;
+          font: 12px system-ui, sans-serif; color: #dde3ea; background: rgba(0,0,0,0.55); }
+  .parked { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center;
+          font: 14px system-ui, sans-serif; color: #9fb0c4; }
+  .notice { position: absolute; left: 6px; right: 6px; top: 6px; padding: 6px 8px; border-radius: 4px;
+          font: 12px/1.4 system-ui, sans-serif; color: #ffe3d0; background: rgba(90,50,20,0.92); }
+  .notice button { float: right; font: inherit; color: inherit; background: none; border: 1px solid
+          currentColor; border-radius: 3px; cursor: pointer; }
+  .failed { position: absolute; inset: 0; display: flex; align-items: center; padding: 1em;
+          font: 14px/1.5 system-ui, sans-serif; color: #ffe3d0; background: #4a2418; }
+`;
+
+const live = new Set();
+const all = new Set();
+
+function queryOf(options) {
+  const params = new URLSearchParams();
+  for (const [key, value] of Object.entries(options)) {
+    if (value === undefined || value === null) continue;
+    params.set(key, key === 'attitude' && typeof value === 'object' ? attitudeString(value) : String(value));
+  }
+  return params.toString();
+}
+
+function attitudeString(a) {
+  if (Array.isArray(a)) return a.join(',');
+  return [a.psi_deg, a.theta_deg, a.phi_deg].join(',');
+}
+
+/// One embedded instance. Create with `mount`.
+export class Instance {
+  constructor(host, options) {
+    this.host = host;
+    this.options = { ...options };
+    this.listeners = new Map(EVENTS.map((e) => [e, new Set()]));
+    this.visible = false;
+    this.userPaused = options.autoplay === false || options.autoplay === 0
+      || options.autoplay === '0' || options.autoplay === 'false';
+    this.destroyed = false;
+    this.lastUsed = 0;
+    this.switchesSeen = 0;
+    this.root = host.shadowRoot ?? host.attachShadow({ mode: 'open' });
+    this.root.innerHTML = `<style>${STYLE}</style><div class="frame"></div>`;
+    this.frame = this.root.querySelector('.frame');
+    if (options.width) host.style.width = cssLength(options.width);
+    if (options.height) host.style.height = cssLength(options.height);
+    this.handle = new WebHandle(queryOf(this.options));
+    this.showNotices(JSON.parse(this.handle.notices()));
+    this.canvas = null;
+    all.add(this);
+    this.observer = new IntersectionObserver((entries) => {
+      for (const entry of entries) this.setVisible(entry.isIntersecting);
+    }, { rootMargin: '100px' });
+    this.observer.observe(host);
+    this.tick = this.tick.bind(this);
+    this.frameRequest = requestAnimationFrame(this.tick);
+  }
+
+  /// Starts the simulation (and remembers that the reader wants it running).
+  play() {
+    this.userPaused = false;
+    this.handle.play();
+  }
+
+  pause() {
+    this.userPaused = true;
+    this.handle.pause();
+  }
+
+  /// `{psi_deg, theta_deg, phi_deg}`; throws with a message naming the bad value.
+  setAttitude(attitude) {
+    const { psi_deg, theta_deg, phi_deg } = attitude ?? {};
+    this.handle.setAttitude(Number(psi_deg), Number(theta_deg), Number(phi_deg));
+  }
+
+  /// A figure by name (loop, hammerhead, vertical-roll, immelmann, split-s, cuban-eight).
+  runManeuver(name) {
+    this.handle.runManeuver(String(name));
+    this.userPaused = false;
+  }
+
+  /// Θ in degrees, 30–75.
+  setThreshold(deg) {
+    this.handle.setThreshold(Number(deg));
+  }
+
+  /// The attitude in every chart, the active chart, the phase and t, now.
+  state() {
+    return JSON.parse(this.handle.state());
+  }
+
+  /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
+  /// 'switch' (each chart switch: t, from, to, theta_deg), 'error' (a GPU or start failure).
+  /// Returns a function that removes the listener.
+  on(event, callback) {
+    const set = this.listeners.get(event);
+    if (!set) throw new Error(`unknown event '${event}' (valid: ${EVENTS.join(', ')})`);
+    if (typeof callback !== 'function') throw new Error(`on('${event}', …) needs a function`);
+    set.add(callback);
+    return () => set.delete(callback);
+  }
+
+  /// Whether this instance holds a GPU context now.
+  get isLive() {
+    return live.has(this);
+  }
+
+  /// Stops it and frees everything; the host element is left empty.
+  destroy() {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    cancelAnimationFrame(this.frameRequest);
+    this.observer.disconnect();
+    this.park();
+    all.delete(this);
+    this.handle.free();
+    this.root.innerHTML = '';
+  }
+
+  emit(event, value) {
+    for (const callback of this.listeners.get(event)) {
+      try {
+        callback(value);
+      } catch (e) {
+        console.error(`stereoflight: a '${event}' listener threw`, e);
+      }
+    }
+  }
+
+  tick() {
+    if (this.destroyed) return;
+    this.frameRequest = requestAnimationFrame(this.tick);
+    if (!this.isLive) return;
+    if (this.handle.gpuLost()) {
+      this.park();
+      this.wake();
+      return;
+    }
+    const running = !this.handle.paused();
+    if (running && this.listeners.get('state').size) this.emit('state', this.state());
+    if (this.listeners.get('switch').size) {
+      const count = this.handle.switchCount();
+      if (count !== this.switchesSeen) {
+        const log = JSON.parse(this.handle.switches());
+        // A figure starts a fresh log: then every entry is new.
+        const fresh = count < this.switchesSeen ? log : log.slice(this.switchesSeen);
+        this.switchesSeen = count;
+        for (const s of fresh) this.emit('switch', s);
+      }
+    }
+  }
+
+  setVisible(visible) {
+    this.visible = visible;
+    if (visible) {
+      this.lastUsed = performance.now();
+      this.wake().then(() => {
+        if (!this.userPaused && this.visible) this.handle.play();
+      });
+    } else if (this.isLive) {
+      this.handle.pause();
+    }
+  }
+
+  /// Takes a GPU context (parking the least recently seen hidden instance if the page is at
+  /// its limit) and draws on a fresh canvas.
+  async wake() {
+    if (this.isLive || this.destroyed || this.waking) return this.waking;
+    if (live.size >= MAX_LIVE) {
+      const hidden = [...live].filter((i) => !i.visible).sort((a, b) => a.lastUsed - b.lastUsed);
+      const victim = hidden[0] ?? [...live].sort((a, b) => a.lastUsed - b.lastUsed)[0];
+      victim.park();
+    }
+    live.add(this);
+    this.frame.innerHTML = '';
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('aria-label', 'stereoflight: attitude on the sphere S and the stereographic planes');
+    // Not focusable until clicked: the page keeps its keyboard and its scrolling.
+    canvas.tabIndex = -1;
+    const shield = document.createElement('div');
+    shield.className = 'shield';
+    shield.title = 'Click to interact';
+    shield.innerHTML = '<span>click to interact</span>';
+    shield.addEventListener('click', () => {
+      shield.remove();
+      canvas.tabIndex = 0;
+      canvas.focus({ preventScroll: true });
+    });
+    this.frame.append(canvas, shield);
+    this.canvas = canvas;
+    this.waking = this.handle.attach(canvas).catch((e) => {
+      live.delete(this);
+      this.frame.innerHTML = '';
+      const failed = document.createElement('div');
+      failed.className = 'failed';
+      failed.textContent = `stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`;
+      this.frame.append(failed);
+      this.emit('error', String(e));
+    }).finally(() => {
+      this.waking = null;
+    });
+    return this.waking;
+  }
+
+  /// Gives up the GPU context; the flight is kept, paused.
+  park() {
+    if (!this.isLive) return;
+    live.delete(this);
+    this.handle.park();
+    const canvas = this.canvas;
+    this.canvas = null;
+    if (canvas) {
+      const gl = canvas.getContext('webgl2');
+      gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    }
+    this.frame.innerHTML = '<div class="parked">paused — scroll here or click to resume</div>';
+    this.frame.firstChild.addEventListener('click', () => {
+      this.lastUsed = performance.now();
+      this.wake().then(() => this.handle.play());
+    });
+  }
+
+  showNotices(notices) {
+    if (!notices.length) return;
+    const box = document.createElement('div');
+    box.className = 'notice';
+    box.setAttribute('role', 'status');
+    const close = document.createElement('button');
+    close.textContent = 'OK';
+    close.addEventListener('click', () => box.remove());
+    box.append(close);
+    for (const n of notices) {
+      const line = document.createElement('div');
+      line.textContent = `${n.key}: ${n.message}`;
+      box.append(line);
+    }
+    this.root.append(box);
+    this.notices = notices;
+  }
+}
+
+function cssLength(v) {
+  return typeof v === 'number' || /^\d+(\.\d+)?$/.test(String(v)) ? `${v}px` : String(v);
+}
+
+/// Mounts an instance in `element` with `options` (see the top of this file).
+export async function mount(element, options = {}) {
+  if (!(element instanceof HTMLElement)) throw new Error('mount(element, options): element must be an HTML element');
+  if (typeof options !== 'object' || options === null) throw new Error('mount(element, options): options must be an object');
+  await load();
+  return new Instance(element, options);
+}
+
+/// <stereo-flight maneuver="hammerhead" view="sphere" ui="minimal"> — attributes are options.
+export class StereoFlightElement extends HTMLElement {
+  static observedAttributes = OPTION_KEYS;
+
+  connectedCallback() {
+    this.remount();
+  }
+
+  disconnectedCallback() {
+    this.instance?.destroy();
+    this.instance = null;
+  }
+
+  attributeChangedCallback(name, oldValue, value) {
+    if (!this.instance || oldValue === value) return;
+    const i = this.instance;
+    try {
+      if (name === 'maneuver' && value) return i.runManeuver(value);
+      if (name === 'threshold' && value) return i.setThreshold(value);
+      if (name === 'attitude' && value) {
+        const [psi_deg, theta_deg, phi_deg] = value.split(',').map(Number);
+        return i.setAttitude({ psi_deg, theta_deg, phi_deg });
+      }
+    } catch (e) {
+      // A bad value for a live change: show it like a bad starting value.
+      return i.showNotices([{ key: name, message: String(e) }]);
+    }
+    this.remount();
+  }
+
+  /// The attributes as options; the page's own global attributes are not options.
+  options() {
+    const options = {};
+    for (const { name, value } of this.attributes) {
+      if (GLOBAL_ATTRIBUTES.has(name) || name.startsWith('data-') || name.startsWith('aria-')) continue;
+      options[name] = value;
+    }
+    return options;
+  }
+
+  async remount() {
+    const generation = (this.generation ?? 0) + 1;
+    this.generation = generation;
+    await load();
+    if (this.generation !== generation || !this.isConnected) return;
+    this.instance?.destroy();
+    this.instance = new Instance(this, this.options());
+  }
+}
+
+if (!customElements.get('stereo-flight')) customElements.define('stereo-flight', StereoFlightElement);
