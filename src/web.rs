@@ -130,6 +130,14 @@ impl WebHandle {
         serde_json::to_string(&list).unwrap_or_default()
     }
 
+    /// The notices, taken out of the app (an embedding page shows them itself).
+    #[wasm_bindgen(js_name = takeNotices)]
+    pub fn take_notices(&self) -> String {
+        let list = self.notices();
+        self.shared.borrow_mut().bench.notices.clear();
+        list
+    }
+
     /// Where a named widget was drawn last frame, `[x, y, w, h]` in CSS pixels of the canvas
     /// ("figure:hammerhead", "play", "threshold", "chart-indicator").
     #[wasm_bindgen(js_name = widgetRect)]

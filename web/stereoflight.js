@@ -87,7 +87,8 @@ export class Instance {
     if (options.width) host.style.width = cssLength(options.width);
     if (options.height) host.style.height = cssLength(options.height);
     this.handle = new WebHandle(queryOf(this.options));
-    this.showNotices(JSON.parse(this.handle.notices()));
+    // The notices are shown here, in the page's own small box, not by the app as well.
+    this.showNotices(JSON.parse(this.handle.takeNotices()));
     this.canvas = null;
     all.add(this);
     this.observer = new IntersectionObserver((entries) => {

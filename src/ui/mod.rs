@@ -630,7 +630,7 @@ impl Workbench {
                     egui::vec2(col, h),
                     &format!("extended Euler ({scheme})"),
                 );
-                readouts::readout_grid(ui, &lab.readout(), "extended readout");
+                readouts::compact(ui, &lab.readout());
             });
             ui.vertical(|ui| {
                 ui.set_width(col);
@@ -647,7 +647,7 @@ impl Workbench {
                     );
                 }
                 if let Some(r) = lab.twin_readout() {
-                    readouts::readout_grid(ui, &r, "euler readout");
+                    readouts::compact(ui, &r);
                 }
             });
         });

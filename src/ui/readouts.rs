@@ -125,6 +125,39 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
         });
 }
 
+/// Three short lines for narrow columns (compare mode): the chart in use lit.
+pub fn compact(ui: &mut egui::Ui, r: &Readout) {
+    let active = chart_of(r.chart);
+    let line = |ui: &mut egui::Ui, chart: Chart, text: String| {
+        let t = RichText::new(text).monospace().small();
+        ui.label(if chart == active {
+            t.color(color(chart)).strong()
+        } else {
+            t
+        });
+    };
+    let e = r.euler_deg;
+    line(
+        ui,
+        Chart::Euler,
+        format!("ψ θ φ  {:+8.3}° {:+8.3}° {:+8.3}°", e[0], e[1], e[2]),
+    );
+    line(
+        ui,
+        Chart::Zenith,
+        r.zenith.map_or("λz μz δ  singular".into(), |z| {
+            format!("λz μz δ {:+8.4} {:+8.4} {:+8.3}°", z[0], z[1], z[2])
+        }),
+    );
+    line(
+        ui,
+        Chart::Nadir,
+        r.nadir.map_or("λn μn σ  singular".into(), |n| {
+            format!("λn μn σ {:+8.4} {:+8.4} {:+8.3}°", n[0], n[1], n[2])
+        }),
+    );
+}
+
 pub fn attitude_panel(ui: &mut egui::Ui, lab: &Lab) {
     let r = lab.readout();
     readout_grid(ui, &r, "readouts");

@@ -304,17 +304,18 @@ pub fn show(
         }
     }
     if !caption.is_empty() {
-        let galley_pos = rect.left_top() + egui::vec2(8.0, 6.0);
+        // Bottom left: the top left is where the minimal UI's overlay sits.
+        let galley_pos = rect.left_bottom() + egui::vec2(8.0, -6.0);
         painter.text(
             galley_pos + egui::vec2(1.0, 1.0),
-            egui::Align2::LEFT_TOP,
+            egui::Align2::LEFT_BOTTOM,
             caption,
             egui::FontId::proportional(13.0),
             egui::Color32::from_black_alpha(220),
         );
         painter.text(
             galley_pos,
-            egui::Align2::LEFT_TOP,
+            egui::Align2::LEFT_BOTTOM,
             caption,
             egui::FontId::proportional(13.0),
             egui::Color32::from_rgb(220, 226, 235),

@@ -97,17 +97,20 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
     Ok((passed, failed, status.success()))
 }
 
-/// The browser tests on both paths; screenshots go to target/e2e-shots.
+/// The browser tests of the app and of embedding, on both paths; screenshots go to
+/// target/e2e-shots.
 pub fn test() -> Result<(u64, u64), String> {
     let base = prepare(Profile::Dev)?;
     let shots = root().join("target/e2e-shots");
     let shots = shots.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
-    for variant in ["webgpu", "webgl"] {
-        let (p, f, success) = run_node("app.test.mjs", &[&base, variant, &shots])?;
-        passed += p;
-        failed += f;
-        ok &= success;
+    for script in ["app.test.mjs", "embed.test.mjs"] {
+        for variant in ["webgpu", "webgl"] {
+            let (p, f, success) = run_node(script, &[&base, variant, &shots])?;
+            passed += p;
+            failed += f;
+            ok &= success;
+        }
     }
     println!("xtask: browser screenshots are in {shots}");
     if ok {
