@@ -129,7 +129,7 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
 pub fn compact(ui: &mut egui::Ui, r: &Readout) {
     let active = chart_of(r.chart);
     let line = |ui: &mut egui::Ui, chart: Chart, text: String| {
-        let t = RichText::new(text).monospace().small();
+        let t = RichText::new(text).monospace().size(11.0);
         ui.label(if chart == active {
             t.color(color(chart)).strong()
         } else {

@@ -176,6 +176,42 @@ try {
   });
   await page.context().close();
 
+  await check('each snippet of the docs page works when copied into a plain page next to web/', async () => {
+    const docs = await openPage(browser, `${base}/docs/index.html`);
+    const snippets = await docs.evaluate(() => ['element', 'api', 'iframe'].map(
+      (n) => document.getElementById(`snippet-${n}`).textContent));
+    await docs.context().close();
+    for (const [i, snippet] of snippets.entries()) {
+      // An author's site: /site/page.html holds the snippet, /site/web/ is the built web/ folder.
+      const context = await browser.newContext({ viewport: { width: 1000, height: 700 } });
+      await context.route(`${base}/site/**`, async (route) => {
+        const path = new URL(route.request().url()).pathname;
+        if (path === '/site/page.html') {
+          return route.fulfill({ contentType: 'text/html',
+            body: `<!doctype html><html><head><meta charset="utf-8"></head><body>${snippet}</body></html>` });
+        }
+        const inside = path.replace(/^\/site\/web\//, '/');
+        return route.fulfill({ response: await route.fetch({ url: `${base}${inside}` }) });
+      });
+      const p = await context.newPage();
+      const errors = [];
+      p.on('pageerror', (e) => errors.push(String(e)));
+      await p.goto(`${base}/site/page.html`);
+      const frame = i === 2 ? await (await p.waitForSelector('iframe')).contentFrame() : p;
+      await frame.waitForFunction(() => {
+        const el = document.querySelector('stereo-flight') ?? document.getElementById('here');
+        const canvas = (el?.shadowRoot ?? document).querySelector('canvas');
+        return canvas && canvas.width > 0 && canvas.height > 0;
+      }, null, { timeout: 60_000, polling: 200 });
+      await p.waitForTimeout(2500);
+      const buffer = await p.screenshot({ path: `${shots}/${variant}-snippet-${i + 1}.png` });
+      const stats = pixelStats(buffer);
+      assert(stats.colours > 40, `snippet ${i + 1} shows nothing live: ${JSON.stringify(stats)}`);
+      assert(errors.length === 0, `snippet ${i + 1} errors: ${errors.join(' | ')}`);
+      await context.close();
+    }
+  });
+
   await check('bad attributes show notices and the instance runs on defaults', async () => {
     const p = await openPage(browser, `${base}/docs/index.html`);
     await p.evaluate(() => {
