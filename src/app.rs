@@ -22,12 +22,19 @@ const STATS_FRAMES: usize = 240;
 #[derive(Debug, Default, Clone)]
 pub struct FrameStats {
     cpu_s: VecDeque<f32>,
+    /// The app's own part of each frame (the lab, the UI layout, scene building and the
+    /// views' render passes), ms.
+    app_ms: VecDeque<f64>,
     pub frames: u64,
 }
 
 impl FrameStats {
-    fn push(&mut self, cpu_s: Option<f32>) {
+    fn push(&mut self, cpu_s: Option<f32>, app_ms: f64) {
         self.frames += 1;
+        if self.app_ms.len() == STATS_FRAMES {
+            self.app_ms.pop_front();
+        }
+        self.app_ms.push_back(app_ms);
         if let Some(s) = cpu_s {
             if self.cpu_s.len() == STATS_FRAMES {
                 self.cpu_s.pop_front();
@@ -44,8 +51,37 @@ impl FrameStats {
         self.cpu_s.iter().map(|&s| s as f64).sum::<f64>() * 1000.0 / self.cpu_s.len() as f64
     }
 
+    /// Mean of the app's own part of the last frames, ms.
+    pub fn mean_app_ms(&self) -> f64 {
+        if self.app_ms.is_empty() {
+            return 0.0;
+        }
+        self.app_ms.iter().sum::<f64>() / self.app_ms.len() as f64
+    }
+
     pub fn clear(&mut self) {
         self.cpu_s.clear();
+        self.app_ms.clear();
+    }
+}
+
+/// A monotonic clock in ms (performance.now() in the browser).
+fn now_ms() -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    {
+        web_sys::window()
+            .and_then(|w| w.performance())
+            .map_or(0.0, |p| p.now())
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use std::sync::OnceLock;
+        static START: OnceLock<std::time::Instant> = OnceLock::new();
+        START
+            .get_or_init(std::time::Instant::now)
+            .elapsed()
+            .as_secs_f64()
+            * 1000.0
     }
 }
 
@@ -131,8 +167,9 @@ impl eframe::App for StereoflightApp {
         let Shared {
             lab, bench, stats, ..
         } = &mut *shared;
+        let start = now_ms();
         bench.ui(ui, lab, self.gpu.as_mut(), dt);
-        stats.push(frame.info().cpu_usage);
+        stats.push(frame.info().cpu_usage, now_ms() - start);
         if !lab.paused() {
             ui.ctx().request_repaint();
         }

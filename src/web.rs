@@ -152,12 +152,17 @@ impl WebHandle {
         self.shared.borrow().backend.clone()
     }
 
-    /// `{"mean_ms", "frames"}`: eframe's CPU time per frame over the last frames.
+    /// `{"mean_ms", "app_ms", "frames"}`: eframe's CPU time per frame (the whole frame, egui's
+    /// tessellation and painting included) and the app's own part of it, over the last frames.
     #[wasm_bindgen(js_name = frameStats)]
     pub fn frame_stats(&self) -> String {
         let shared = self.shared.borrow();
-        serde_json::json!({"mean_ms": shared.stats.mean_ms(), "frames": shared.stats.frames})
-            .to_string()
+        serde_json::json!({
+            "mean_ms": shared.stats.mean_ms(),
+            "app_ms": shared.stats.mean_app_ms(),
+            "frames": shared.stats.frames
+        })
+        .to_string()
     }
 
     #[wasm_bindgen(js_name = resetFrameStats)]

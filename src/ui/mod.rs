@@ -295,16 +295,7 @@ impl Workbench {
             .show(ui, |ui| {
                 ui.horizontal(|ui| {
                     readouts::chart_indicator(ui, r.chart);
-                    let paused = lab.paused();
-                    let b = ui.button(if paused { "Play" } else { "Pause" });
-                    self.record_rect("play", b.rect);
-                    if b.clicked() {
-                        if paused {
-                            lab.play();
-                        } else {
-                            lab.pause();
-                        }
-                    }
+                    time::play_pause(ui, lab, self);
                     let e = r.euler_deg;
                     ui.label(
                         RichText::new(format!("ψ {:+.1}° θ {:+.1}° φ {:+.1}°", e[0], e[1], e[2]))

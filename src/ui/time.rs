@@ -5,7 +5,8 @@ use eframe::egui;
 use super::Workbench;
 use crate::lab::Lab;
 
-pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
+/// Play / Pause (Space).
+pub fn play_pause(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
     let paused = lab.paused();
     let r = ui
         .button(if paused { "Play" } else { "Pause" })
@@ -18,6 +19,11 @@ pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
             lab.pause();
         }
     }
+}
+
+pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
+    play_pause(ui, lab, bench);
+    let paused = lab.paused();
     if ui
         .add_enabled(paused, egui::Button::new("Step"))
         .on_hover_text("One step of 1/240 s (N)")

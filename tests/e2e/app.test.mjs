@@ -6,33 +6,10 @@
 // button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
 // notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
 // resize in a loop; and (WebGL2) a lost context is rebuilt without losing the flight.
-import fs from 'node:fs';
-import { launch, openPage, waitForApp, state, widget, pixelStats, countColour,
-  EXPECTED_BACKEND } from './lib.mjs';
+import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
+  assert } from './lib.mjs';
 
-const [base, variant, shots = 'shots'] = process.argv.slice(2);
-if (!base || !EXPECTED_BACKEND[variant]) {
-  console.error('usage: node app.test.mjs BASE_URL webgpu|webgl [SHOTS_DIR]');
-  process.exit(2);
-}
-fs.mkdirSync(shots, { recursive: true });
-
-const results = [];
-async function check(name, body) {
-  const t0 = Date.now();
-  try {
-    await body();
-    results.push({ name, ok: true });
-    console.log(`ok   ${variant}: ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
-  } catch (e) {
-    results.push({ name, ok: false });
-    console.log(`FAIL ${variant}: ${name}: ${e && e.stack ? e.stack : e}`);
-  }
-}
-
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
+const { base, variant, shots, check, finish } = suite('app.test.mjs', '');
 
 async function shot(page, name) {
   const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png` });
@@ -184,6 +161,4 @@ try {
   await browser.close();
 }
 
-const failed = results.filter((r) => !r.ok).length;
-console.log(`e2e ${variant}: ${results.length - failed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();

@@ -56,7 +56,7 @@ for (const variant of ['webgpu', 'webgl']) {
     const state = await page.evaluate(() => JSON.parse(window.stereoflight.state()));
     const fps = (t1[1] - t0[1]) / ((t1[0] - t0[0]) / 1000);
     console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${loads.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 1000 ms)`);
-    console.log(`${backend}: CPU time per frame during the hammerhead, all views: ${stats.mean_ms.toFixed(2)} ms (goal ≤ 4 ms), ${fps.toFixed(1)} frames/s in headless SwiftShader, phase '${state.phase}'`);
+    console.log(`${backend}: CPU time per frame during the hammerhead, all views: ${stats.mean_ms.toFixed(2)} ms for the whole frame (goal ≤ 4 ms), of which the app's own part (lab, UI layout, scenes, render passes) ${stats.app_ms.toFixed(2)} ms; ${fps.toFixed(1)} frames/s in headless SwiftShader, phase '${state.phase}'`);
     await context.close();
   } finally {
     await browser.close();

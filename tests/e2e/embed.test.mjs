@@ -5,31 +5,9 @@
 // effect and events arrive; a page with 20 instances stays responsive and none crashes (at most
 // MAX_LIVE hold a context, the rest are parked); bad attributes show their notices; the iframe
 // path works; and the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds.
-import fs from 'node:fs';
-import { launch, openPage, pixelStats, EXPECTED_BACKEND } from './lib.mjs';
+import { launch, openPage, pixelStats, suite, assert, EXPECTED_BACKEND } from './lib.mjs';
 
-const [base, variant, shots = 'shots'] = process.argv.slice(2);
-if (!base || !EXPECTED_BACKEND[variant]) {
-  console.error('usage: node embed.test.mjs BASE_URL webgpu|webgl [SHOTS_DIR]');
-  process.exit(2);
-}
-fs.mkdirSync(shots, { recursive: true });
-
-const results = [];
-async function check(name, body) {
-  const t0 = Date.now();
-  try {
-    await body();
-    results.push({ ok: true });
-    console.log(`ok   ${variant}: ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
-  } catch (e) {
-    results.push({ ok: false });
-    console.log(`FAIL ${variant}: ${name}: ${e && e.stack ? e.stack : e}`);
-  }
-}
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
+const { base, variant, shots, check, finish } = suite('embed.test.mjs', 'embed ');
 
 /// Waits until `fn()` in the page is truthy; returns its value.
 async function until(page, fn, arg, what, timeout = 60_000) {
@@ -303,6 +281,4 @@ try {
   await browser.close();
 }
 
-const failed = results.filter((r) => !r.ok).length;
-console.log(`e2e embed ${variant}: ${results.length - failed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();

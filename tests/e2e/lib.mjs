@@ -1,5 +1,6 @@
 // Shared by the browser tests and the web benchmark: launching Debian's chromium on the WebGPU
 // or the WebGL2 path, and reading screenshots.
+import fs from 'node:fs';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
@@ -88,4 +89,38 @@ export function countColour(buffer, [r, g, b], tolerance = 12) {
       && Math.abs(png.data[i + 2] - b) <= tolerance) count += 1;
   }
   return count;
+}
+
+/// The command line of a test script (`node SCRIPT BASE_URL webgpu|webgl [SHOTS_DIR]`) and its
+/// checks: `check(name, body)` runs one and reports it; `finish()` prints the closing count
+/// (which `cargo xtask test` adds up) and exits.
+export function suite(script, label) {
+  const [base, variant, shots = 'shots'] = process.argv.slice(2);
+  if (!base || !EXPECTED_BACKEND[variant]) {
+    console.error(`usage: node ${script} BASE_URL webgpu|webgl [SHOTS_DIR]`);
+    process.exit(2);
+  }
+  fs.mkdirSync(shots, { recursive: true });
+  const results = [];
+  async function check(name, body) {
+    const t0 = Date.now();
+    try {
+      await body();
+      results.push(true);
+      console.log(`ok   ${variant}: ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+    } catch (e) {
+      results.push(false);
+      console.log(`FAIL ${variant}: ${name}: ${e && e.stack ? e.stack : e}`);
+    }
+  }
+  function finish() {
+    const failed = results.filter((ok) => !ok).length;
+    console.log(`e2e ${label}${variant}: ${results.length - failed} passed, ${failed} failed`);
+    process.exit(failed ? 1 : 0);
+  }
+  return { base, variant, shots, check, finish };
+}
+
+export function assert(condition, message) {
+  if (!condition) throw new Error(message);
 }

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
 use crate::web::{Profile, build_web, serve_in_background};
-use crate::{is_root, root, run, succeeds};
+use crate::{apt_install, root, run, succeeds};
 
 fn e2e_dir() -> PathBuf {
     root().join("tests/e2e")
@@ -25,16 +25,8 @@ fn ensure_browser() -> Result<(), String> {
     if packages.is_empty() {
         return Ok(());
     }
-    if is_root() && succeeds("apt-get", &["--version"]) {
-        let mut update = Command::new("apt-get");
-        update.args(["update", "-qq"]);
-        run(update)?;
-        let mut install = Command::new("apt-get");
-        install
-            .args(["install", "-y", "-qq", "--no-install-recommends"])
-            .args(&packages)
-            .env("DEBIAN_FRONTEND", "noninteractive");
-        return run(install);
+    if let Some(result) = apt_install(&packages) {
+        return result;
     }
     Err(format!(
         "the browser tests need {}: install them with: sudo apt-get install {}",

@@ -135,6 +135,25 @@ pub(crate) fn is_root() -> bool {
         .unwrap_or(false)
 }
 
+/// `apt-get install` of `packages` when run as root on a Debian-like system; `None` where it
+/// cannot be done here (the caller then says what to install).
+pub(crate) fn apt_install(packages: &[&str]) -> Option<Result<(), String>> {
+    if !(is_root() && succeeds("apt-get", &["--version"])) {
+        return None;
+    }
+    let mut update = Command::new("apt-get");
+    update.args(["update", "-qq"]);
+    if let Err(e) = run(update) {
+        return Some(Err(e));
+    }
+    let mut install = Command::new("apt-get");
+    install
+        .args(["install", "-y", "-qq", "--no-install-recommends"])
+        .args(packages)
+        .env("DEBIAN_FRONTEND", "noninteractive");
+    Some(run(install))
+}
+
 /// Installs the missing system packages when run as root (apt-get), else names them.
 fn ensure_system_packages() -> Result<(), String> {
     let missing: Vec<_> = SYSTEM_PACKAGES
@@ -145,16 +164,8 @@ fn ensure_system_packages() -> Result<(), String> {
         return Ok(());
     }
     let names: Vec<&str> = missing.iter().map(|(name, _, _)| *name).collect();
-    if is_root() && succeeds("apt-get", &["--version"]) {
-        let mut update = Command::new("apt-get");
-        update.args(["update", "-qq"]);
-        run(update)?;
-        let mut install = Command::new("apt-get");
-        install
-            .args(["install", "-y", "-qq", "--no-install-recommends"])
-            .args(&names)
-            .env("DEBIAN_FRONTEND", "noninteractive");
-        return run(install);
+    if let Some(result) = apt_install(&names) {
+        return result;
     }
     let reasons: Vec<String> = missing
         .iter()
@@ -255,7 +266,7 @@ pub(crate) fn count_before(text: &str, label: &str) -> u64 {
 }
 
 fn bench() -> Result<(), String> {
-    for name in ["attitude", "flight", "render"] {
+    for name in ["attitude", "flight", "render", "frame"] {
         let mut benches = cargo();
         benches.args(["bench", "--bench", name]);
         run(benches)?;

@@ -1,0 +1,64 @@
+//! The CPU work of one app frame outside egui and the GPU: what the views and plots read off
+//! the lab (trails on both planes, the flight path, the plot series) and the scenes of the four
+//! views of the full layout, mid-hammerhead with two minutes of history.
+//!
+//! cargo bench --bench frame
+
+use std::hint::black_box;
+
+use criterion::Criterion;
+use stereoflight::autopilot::Figure;
+use stereoflight::lab::Lab;
+use stereoflight::options::AppOptions;
+use stereoflight::scene::{self, SceneInput, View, ViewSettings};
+use stereoflight::sphere::Plane;
+
+fn main() {
+    let mut criterion = Criterion::default().configure_from_args().sample_size(30);
+    let (mut lab, _) = Lab::new(&AppOptions::default());
+    // Two minutes of figures, then into a hammerhead's up line: a full history ring.
+    for figure in [
+        Figure::Loop,
+        Figure::CubanEight,
+        Figure::Immelmann,
+        Figure::SplitS,
+    ] {
+        lab.start_figure(figure);
+        for _ in 0..(25 * 60) {
+            lab.advance(1.0 / 60.0);
+        }
+    }
+    lab.start_figure(Figure::Hammerhead);
+    for _ in 0..(6 * 60) {
+        lab.advance(1.0 / 60.0);
+    }
+    let mut group = criterion.benchmark_group("app_frame");
+    group.bench_function("trails_both_planes", |b| {
+        b.iter(|| black_box((lab.trail(Plane::Nadir), lab.trail(Plane::Zenith))))
+    });
+    group.bench_function("flight_path", |b| b.iter(|| black_box(lab.flight_path())));
+    group.bench_function("plot_points", |b| b.iter(|| black_box(lab.plot_points())));
+    group.bench_function("readout", |b| b.iter(|| black_box(lab.readout())));
+    let trail_n = lab.trail(Plane::Nadir);
+    let trail_z = lab.trail(Plane::Zenith);
+    let path = lab.flight_path();
+    let shown = lab.shown();
+    let input = SceneInput {
+        earth_from_body: shown.state.attitude.earth_from_body(),
+        chart: shown.chart,
+        threshold: lab.sim().config().switching.threshold(),
+        trail_nadir: &trail_n,
+        trail_zenith: &trail_z,
+        position_ned: shown.state.position_ned,
+        flight_path: &path,
+    };
+    group.bench_function("four_scenes", |b| {
+        b.iter(|| {
+            for v in [View::Flight, View::Sphere, View::Nadir, View::Zenith] {
+                black_box(scene::build(&input, &ViewSettings::new(v)));
+            }
+        })
+    });
+    group.finish();
+    criterion.final_summary();
+}
