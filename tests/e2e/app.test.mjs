@@ -127,6 +127,24 @@ try {
     await bad.context().close();
   });
 
+  await check('a frozen (hidden) page piles up no steps', async () => {
+    const p = await openPage(browser, `${base}/index.html?view=sphere&ui=none&maneuver=loop`);
+    await waitForApp(p);
+    await p.waitForTimeout(1500);
+    // Freezing the page stops its frames and timers as a hidden tab's are; 5 s pass meanwhile.
+    const cdp = await p.context().newCDPSession(p);
+    const before = await state(p);
+    await cdp.send('Page.setWebLifecycleState', { state: 'frozen' });
+    await new Promise((resolve) => setTimeout(resolve, 5000));
+    await cdp.send('Page.setWebLifecycleState', { state: 'active' });
+    await p.waitForTimeout(1000);
+    const after = await state(p);
+    // Catching up would add the 5 s; a frame advances at most 0.1 s of real time instead.
+    assert(after.t - before.t < 2.5, `the clock caught up after the freeze: ${before.t} → ${after.t}`);
+    assert(after.t > before.t, 'the clock runs again after the freeze');
+    await p.context().close();
+  });
+
   await check('a 390-px phone at DPR 3 lays out without a resize loop', async () => {
     const phone = await openPage(browser, `${base}/index.html`, {
       viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true,
