@@ -7,7 +7,7 @@
 // notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
 // resize in a loop; and (WebGL2) a lost context is rebuilt without losing the flight.
 import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
-  assert } from './lib.mjs';
+  assert, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('app.test.mjs', '');
 
