@@ -21,8 +21,11 @@ use crate::sphere::{Plane, Symbol};
 
 /// Seconds of trail shown on the nadir and zenith planes.
 pub const TRAIL_SECONDS: f64 = 30.0;
-/// At most this many points in a trail or a plotted series (the rest are skipped evenly).
+/// At most this many points in a trail or the flight path (the rest are skipped evenly).
 pub const MAX_POINTS: usize = 1200;
+/// At most this many points in a plotted series: a plot is a few hundred pixels wide, and each
+/// point costs egui_plot time every frame.
+pub const PLOT_POINTS: usize = 400;
 /// The steps compare mode offers, s: the app's own 1/240 s and coarser ones, where plain Euler
 /// integration through the vertical visibly fails.
 pub const COMPARE_STEPS: [f64; 4] = [1.0 / 240.0, 1.0 / 60.0, 1.0 / 30.0, 1.0 / 15.0];
@@ -473,19 +476,19 @@ impl Lab {
         Some(readout_of(self.twin_shown()?, self.twin.as_ref()?))
     }
 
-    fn recent(&self, seconds: f64) -> impl Iterator<Item = &Sample> {
+    fn recent(&self, seconds: f64, max_points: usize) -> impl Iterator<Item = &Sample> {
         let history = self.sim.history();
         let end = self.shown_index() + 1;
         let t_end = self.shown().t;
         let start = history.partition_point(|s| s.t < t_end - seconds);
         let count = end.saturating_sub(start);
-        let stride = count.div_ceil(MAX_POINTS).max(1);
+        let stride = count.div_ceil(max_points).max(1);
         history.range(start..end.min(history.len())).step_by(stride)
     }
 
     /// The last [`TRAIL_SECONDS`] of A's projection on `plane` (points where it is finite).
     pub fn trail(&self, plane: Plane) -> Vec<Vector2<f64>> {
-        self.recent(TRAIL_SECONDS)
+        self.recent(TRAIL_SECONDS, MAX_POINTS)
             .filter_map(|s| {
                 plane.project(&Symbol::from_matrix(&s.state.attitude.earth_from_body()).a)
             })
@@ -495,14 +498,16 @@ impl Lab {
 
     /// The path flown so far (NED, m), oldest first.
     pub fn flight_path(&self) -> Vec<Vector3<f64>> {
-        self.recent(f64::INFINITY)
+        self.recent(f64::INFINITY, MAX_POINTS)
             .map(|s| s.state.position_ned)
             .collect()
     }
 
     /// The history as plot points, up to the shown moment.
     pub fn plot_points(&self) -> Vec<PlotPoint> {
-        self.recent(f64::INFINITY).map(plot_point).collect()
+        self.recent(f64::INFINITY, PLOT_POINTS)
+            .map(plot_point)
+            .collect()
     }
 
     /// The twin's history as plot points.
@@ -513,7 +518,7 @@ impl Lab {
         let t_end = self.shown().t;
         let history = twin.history();
         let end = history.partition_point(|s| s.t <= t_end + 1e-9);
-        let stride = end.div_ceil(MAX_POINTS).max(1);
+        let stride = end.div_ceil(PLOT_POINTS).max(1);
         history
             .range(..end)
             .step_by(stride)
