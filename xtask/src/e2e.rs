@@ -2,12 +2,11 @@
 //! chromium headless against the app served by this xtask on 127.0.0.1, on the WebGPU path
 //! (SwiftShader's Vulkan) and on the WebGL2 path.
 
-use std::io::{BufRead, BufReader};
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 use crate::web::{Profile, build_web, serve_in_background};
-use crate::{apt_install, root, run, succeeds};
+use crate::{apt_install, root, run, run_counting, succeeds};
 
 fn e2e_dir() -> PathBuf {
     root().join("tests/e2e")
@@ -68,25 +67,8 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
     let mut node = Command::new("node");
     node.arg(e2e_dir().join(script))
         .args(args)
-        .current_dir(e2e_dir())
-        .stdout(Stdio::piped());
-    let shown = format!("{node:?}");
-    eprintln!("xtask: running {shown}");
-    let mut child = node
-        .spawn()
-        .map_err(|e| format!("cannot start {shown}: {e}"))?;
-    let (mut passed, mut failed) = (0, 0);
-    if let Some(stdout) = child.stdout.take() {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            println!("{line}");
-            if line.starts_with("e2e ") {
-                passed += crate::count_before(&line, " passed");
-                failed += crate::count_before(&line, " failed");
-            }
-        }
-    }
-    let status = child.wait().map_err(|e| format!("{shown}: {e}"))?;
-    Ok((passed, failed, status.success()))
+        .current_dir(e2e_dir());
+    run_counting(node, |line| line.starts_with("e2e "))
 }
 
 /// The browser tests of the app and of embedding, on both paths; screenshots go to

@@ -229,9 +229,13 @@ fn test() -> Result<(), String> {
     Ok(())
 }
 
-/// Runs `cargo test`, passing its output through, and adds up its "test result:" lines so the
-/// suite ends with one closing count for all of its test binaries.
-fn run_counting_tests(mut command: Command) -> Result<(u64, u64), String> {
+/// Runs a command, passing its output through, and adds up the counts of its summary lines
+/// (those `summary` picks out, e.g. "test result: ok. 8 passed; 0 failed"). Returns the
+/// counts and whether the command succeeded.
+pub(crate) fn run_counting(
+    mut command: Command,
+    summary: impl Fn(&str) -> bool,
+) -> Result<(u64, u64, bool), String> {
     use std::io::{BufRead, BufReader};
     let shown = format!("{command:?}");
     eprintln!("xtask: running {shown}");
@@ -243,18 +247,25 @@ fn run_counting_tests(mut command: Command) -> Result<(u64, u64), String> {
     if let Some(stdout) = child.stdout.take() {
         for line in BufReader::new(stdout).lines().map_while(Result::ok) {
             println!("{line}");
-            if let Some(rest) = line.strip_prefix("test result: ") {
-                passed += count_before(rest, " passed");
-                failed += count_before(rest, " failed");
+            if summary(&line) {
+                passed += count_before(&line, " passed");
+                failed += count_before(&line, " failed");
             }
         }
     }
     let status = child.wait().map_err(|e| format!("{shown}: {e}"))?;
-    if status.success() {
+    Ok((passed, failed, status.success()))
+}
+
+/// `cargo test`, with one closing count for all of its test binaries; fails with it.
+fn run_counting_tests(command: Command) -> Result<(u64, u64), String> {
+    let shown = format!("{command:?}");
+    let (passed, failed, ok) = run_counting(command, |line| line.starts_with("test result: "))?;
+    if ok {
         Ok((passed, failed))
     } else {
         println!("xtask: {passed} passed, {failed} failed");
-        Err(format!("{shown} failed with {status}"))
+        Err(format!("{shown} failed"))
     }
 }
 
