@@ -6,6 +6,8 @@
 //! instance, so it stays pure: no egui, no wgpu, no browser. The UI turns keys and clicks into
 //! calls here; the scene and the readouts are computed from here.
 
+use std::collections::VecDeque;
+
 use nalgebra::{Vector2, Vector3};
 use serde::Serialize;
 
@@ -176,9 +178,6 @@ impl Lab {
         };
         if let Some(euler) = options.attitude {
             lab.set_attitude(euler);
-            if !options.autoplay {
-                lab.pause();
-            }
         }
         if let Some(figure) = options.maneuver {
             lab.start_figure(figure);
@@ -481,9 +480,7 @@ impl Lab {
         let end = self.shown_index() + 1;
         let t_end = self.shown().t;
         let start = history.partition_point(|s| s.t < t_end - seconds);
-        let count = end.saturating_sub(start);
-        let stride = count.div_ceil(max_points).max(1);
-        history.range(start..end.min(history.len())).step_by(stride)
+        evenly(history, start, end, max_points)
     }
 
     /// The last [`TRAIL_SECONDS`] of A's projection on `plane` (points where it is finite).
@@ -518,10 +515,7 @@ impl Lab {
         let t_end = self.shown().t;
         let history = twin.history();
         let end = history.partition_point(|s| s.t <= t_end + 1e-9);
-        let stride = end.div_ceil(PLOT_POINTS).max(1);
-        history
-            .range(..end)
-            .step_by(stride)
+        evenly(history, 0, end, PLOT_POINTS)
             .map(plot_point)
             .collect()
     }
@@ -536,6 +530,18 @@ impl Lab {
             .min(1.0);
         Some(2.0 * dot.acos())
     }
+}
+
+/// Samples `start..end` of `history`, at most `max_points` of them, evenly spaced.
+fn evenly(
+    history: &VecDeque<Sample>,
+    start: usize,
+    end: usize,
+    max_points: usize,
+) -> impl Iterator<Item = &Sample> {
+    let end = end.min(history.len());
+    let stride = end.saturating_sub(start).div_ceil(max_points).max(1);
+    history.range(start.min(end)..end).step_by(stride)
 }
 
 fn plot_point(s: &Sample) -> PlotPoint {

@@ -66,21 +66,19 @@ impl WebHandle {
     /// Rebuilds the app (and its GPU context) on the same canvas from the CPU state: after a
     /// lost device or context.
     pub async fn restart(&self) -> Result<(), JsValue> {
-        self.runner.borrow().destroy();
-        *self.runner.borrow_mut() = eframe::WebRunner::new();
-        self.shared.borrow_mut().gpu_lost = false;
         let canvas = self
             .canvas
             .borrow()
             .clone()
             .ok_or_else(|| JsValue::from_str("restart before start"))?;
-        self.start(canvas).await
+        self.attach(canvas).await
     }
 
     /// Moves the app to a fresh `canvas` (after [`Self::park`]), from the CPU state.
     pub async fn attach(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
         self.runner.borrow().destroy();
         *self.runner.borrow_mut() = eframe::WebRunner::new();
+        self.shared.borrow_mut().gpu_lost = false;
         self.start(canvas).await
     }
 

@@ -23,6 +23,7 @@ use crate::autopilot::Figure;
 use crate::lab::{Lab, LabSettings};
 use crate::options::{AppOptions, AppView, Notice, UiMode};
 use crate::scene::{self, SceneInput, View, ViewSettings};
+use crate::sim::Sample;
 use crate::sphere::Plane;
 use plots::PlotKind;
 use viewport::GpuViews;
@@ -42,30 +43,31 @@ struct FrameData {
 }
 
 impl FrameData {
+    /// The lab's shown moment, with its trails and path.
     fn of(lab: &Lab) -> Self {
-        let shown = lab.shown();
         Self {
-            earth_from_body: shown.state.attitude.earth_from_body(),
-            chart: shown.chart,
-            threshold: lab.sim().config().switching.threshold(),
             trail_nadir: lab.trail(Plane::Nadir),
             trail_zenith: lab.trail(Plane::Zenith),
-            position_ned: shown.state.position_ned,
             flight_path: lab.flight_path(),
+            ..Self::moment(lab.shown(), lab)
         }
     }
 
+    /// The compare twin's moment (no trails: its view is the sphere alone).
     fn of_twin(lab: &Lab) -> Option<Self> {
-        let shown = lab.twin_shown()?;
-        Some(Self {
-            earth_from_body: shown.state.attitude.earth_from_body(),
-            chart: shown.chart,
+        Some(Self::moment(lab.twin_shown()?, lab))
+    }
+
+    fn moment(sample: &Sample, lab: &Lab) -> Self {
+        Self {
+            earth_from_body: sample.state.attitude.earth_from_body(),
+            chart: sample.chart,
             threshold: lab.sim().config().switching.threshold(),
             trail_nadir: vec![],
             trail_zenith: vec![],
-            position_ned: shown.state.position_ned,
+            position_ned: sample.state.position_ned,
             flight_path: vec![],
-        })
+        }
     }
 
     fn input(&self) -> SceneInput<'_> {
