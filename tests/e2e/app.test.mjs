@@ -127,21 +127,34 @@ try {
     await bad.context().close();
   });
 
-  await check('a frozen (hidden) page piles up no steps', async () => {
+  await check('a 5-s gap between frames (a hidden tab) piles up no steps', async () => {
     const p = await openPage(browser, `${base}/index.html?view=sphere&ui=none&maneuver=loop`);
     await waitForApp(p);
     await p.waitForTimeout(1500);
-    // Freezing the page stops its frames and timers as a hidden tab's are; 5 s pass meanwhile.
-    const cdp = await p.context().newCDPSession(p);
-    const before = await state(p);
-    await cdp.send('Page.setWebLifecycleState', { state: 'frozen' });
-    await new Promise((resolve) => setTimeout(resolve, 5000));
-    await cdp.send('Page.setWebLifecycleState', { state: 'active' });
+    // A hidden tab gets no frames; holding the page's only thread for 5 s makes the same gap in
+    // every browser (CDP's page freeze did not stop the frames on the CI machine's Chromium).
+    // The clock and the frame counter are read together, so the check holds at any frame rate:
+    // one frame advances the clock at most 0.1 s (app.rs), so the 5 s are never caught up.
+    const sample = () => p.evaluate(() => ({
+      t: JSON.parse(window.stereoflight.state()).t,
+      frames: JSON.parse(window.stereoflight.frameStats()).frames,
+      wall: performance.now(),
+    }));
+    const before = await sample();
+    await p.evaluate(() => {
+      const start = performance.now();
+      while (performance.now() - start < 5000) { /* the gap */ }
+    });
     await p.waitForTimeout(1000);
-    const after = await state(p);
-    // Catching up would add the 5 s; a frame advances at most 0.1 s of real time instead.
-    assert(after.t - before.t < 2.5, `the clock caught up after the freeze: ${before.t} → ${after.t}`);
-    assert(after.t > before.t, 'the clock runs again after the freeze');
+    const after = await sample();
+    const advanced = after.t - before.t;
+    const frames = after.frames - before.frames;
+    const wall = (after.wall - before.wall) / 1000;
+    console.log(`    ${advanced.toFixed(2)} s of flight in ${frames} frames over ${wall.toFixed(1)} s`);
+    assert(frames > 0 && advanced > 0, 'the clock runs again after the gap');
+    assert(advanced <= 0.1 * frames + 1e-6,
+      `the clock caught up after the gap: ${advanced} s in ${frames} frames`);
+    assert(advanced < wall - 4, `the 5 s of the gap were flown: ${advanced} s in ${wall} s`);
     await p.context().close();
   });
 
