@@ -161,19 +161,19 @@ impl Workbench {
                     });
                 }
                 if !narrow {
-                    egui::Panel::bottom("plots")
+                    let plots = egui::Panel::bottom("plots")
                         .resizable(true)
                         .default_size(230.0)
                         .show(ui, |ui| {
-                            let h = (ui.available_height() - 30.0).max(60.0);
-                            plots::plots_panel(ui, lab, &mut self.plot_kind, h);
+                            plots::plots_panel(ui, lab, &mut self.plot_kind, None)
                         });
+                    self.record_rect("plots", plots.response.rect);
                 }
                 egui::CentralPanel::no_frame().show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         self.central(ui, lab, gpu.as_deref_mut(), narrow);
                         if narrow {
-                            plots::plots_panel(ui, lab, &mut self.plot_kind, 160.0);
+                            plots::plots_panel(ui, lab, &mut self.plot_kind, Some(160.0));
                         }
                     });
                 });

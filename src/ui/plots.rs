@@ -93,11 +93,16 @@ pub fn plot(ui: &mut egui::Ui, lab: &Lab, kind: PlotKind, height: f32) {
     });
 }
 
-pub fn plots_panel(ui: &mut egui::Ui, lab: &Lab, kind: &mut PlotKind, height: f32) {
+/// The plot chooser and the plot, `height` high, or filling the rest of the panel when `None`.
+///
+/// Filling exactly matters in a resizable panel: egui keeps a panel's size from its content,
+/// so a plot a few points shorter than the room left shrank the panel every frame.
+pub fn plots_panel(ui: &mut egui::Ui, lab: &Lab, kind: &mut PlotKind, height: Option<f32>) {
     ui.horizontal(|ui| {
         for k in PlotKind::ALL {
             ui.selectable_value(kind, k, k.title());
         }
     });
+    let height = height.unwrap_or_else(|| ui.available_height()).max(60.0);
     plot(ui, lab, *kind, height);
 }

@@ -22,6 +22,8 @@ const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 struct ViewTexture {
     texture: wgpu::Texture,
+    /// Kept with the texture: in the browser each new view is a call into the page.
+    view: wgpu::TextureView,
     id: egui::TextureId,
 }
 
@@ -110,11 +112,11 @@ impl GpuViews {
                     wgpu::FilterMode::Linear,
                 ),
             };
-            self.textures.insert(slot, ViewTexture { texture, id });
+            self.textures
+                .insert(slot, ViewTexture { texture, view, id });
         }
         let texture = &self.textures[slot];
-        let view = texture.texture.create_view(&Default::default());
-        self.renderer.render(scene, &view, size.0, size.1);
+        self.renderer.render(scene, &texture.view, size.0, size.1);
         texture.id
     }
 }

@@ -1,0 +1,101 @@
+//! The app's layout, run headless through egui (no GPU: the views draw a placeholder of the
+//! same size): every layout settles within a few frames and then keeps every view and panel
+//! where it is while the aircraft flies. A layout that moves a little every frame recreates the
+//! views' textures every frame, and a panel sized from its own last content creeps to nothing.
+
+#![cfg(feature = "app")]
+
+use eframe::egui;
+use stereoflight::autopilot::Figure;
+use stereoflight::lab::Lab;
+use stereoflight::options::AppOptions;
+use stereoflight::ui::Workbench;
+
+/// Runs `frames` frames of the app at `size` points for `query`, mid-hammerhead, and returns
+/// the named rectangles of each frame.
+fn frames(query: &str, size: egui::Vec2, frames: usize) -> Vec<Vec<(String, egui::Rect)>> {
+    let (options, notices) = AppOptions::from_query(query);
+    assert!(notices.is_empty(), "{query}: {notices:?}");
+    let (mut lab, _) = Lab::new(&options);
+    lab.start_figure(Figure::Hammerhead);
+    lab.play();
+    let mut bench = Workbench::new(&options, vec![]);
+    let ctx = egui::Context::default();
+    let mut out = Vec::new();
+    for i in 0..frames {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
+            time: Some(i as f64 / 60.0),
+            ..Default::default()
+        };
+        let _ = ctx.run_ui(input, |ui| bench.ui(ui, &mut lab, None, 1.0 / 60.0));
+        let mut rects: Vec<_> = bench.rects.iter().map(|(k, r)| (k.clone(), *r)).collect();
+        rects.sort_by(|a, b| a.0.cmp(&b.0));
+        out.push(rects);
+    }
+    out
+}
+
+/// After the first `settle` frames, every frame's rectangles equal the last frame's.
+fn assert_steady(query: &str, size: egui::Vec2) -> Vec<(String, egui::Rect)> {
+    let settle = 4;
+    let all = frames(query, size, 40);
+    let last = all.last().expect("frames").clone();
+    assert!(
+        last.iter().any(|(k, _)| k.starts_with("view:")),
+        "{query}: no view drawn"
+    );
+    for (i, rects) in all.iter().enumerate().skip(settle) {
+        assert_eq!(
+            rects, &last,
+            "{query} at {size:?}: the layout moved at frame {i}"
+        );
+    }
+    last
+}
+
+fn rect<'a>(rects: &'a [(String, egui::Rect)], name: &str) -> &'a egui::Rect {
+    &rects
+        .iter()
+        .find(|(k, _)| k == name)
+        .unwrap_or_else(|| panic!("no rectangle '{name}' in {rects:?}"))
+        .1
+}
+
+#[test]
+fn the_full_layout_is_steady_and_keeps_its_plot_panel() {
+    let rects = assert_steady("", egui::vec2(1280.0, 720.0));
+    // The plots panel keeps its default 230 points, so the flight view ends well above the
+    // bottom of the window (before the fix the panel crept down to its 60-point minimum).
+    let plots = rect(&rects, "plots");
+    assert!(plots.height() >= 200.0, "the plots panel shrank: {plots:?}");
+    let main = rect(&rects, "view:main");
+    assert!(
+        main.bottom() <= plots.top() + 1.0,
+        "the flight view {main:?} runs under the plots {plots:?}"
+    );
+}
+
+#[test]
+fn every_view_and_ui_mode_is_steady() {
+    for view in [
+        "overview",
+        "sphere",
+        "nadir",
+        "zenith",
+        "flight",
+        "compare",
+        "threshold",
+    ] {
+        for ui in ["full", "minimal", "none"] {
+            assert_steady(&format!("view={view}&ui={ui}"), egui::vec2(1280.0, 720.0));
+        }
+    }
+}
+
+#[test]
+fn the_phone_layout_is_steady() {
+    for view in ["overview", "compare", "threshold", "sphere"] {
+        assert_steady(&format!("view={view}"), egui::vec2(390.0, 844.0));
+    }
+}
