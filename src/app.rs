@@ -169,6 +169,9 @@ impl eframe::App for StereoflightApp {
         } = &mut *shared;
         let start = now_ms();
         bench.ui(ui, lab, self.gpu.as_mut(), dt);
+        if let Some(gpu) = &mut self.gpu {
+            gpu.flush();
+        }
         stats.push(frame.info().cpu_usage, now_ms() - start);
         if !lab.paused() {
             ui.ctx().request_repaint();

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::sync::{Mutex, OnceLock};
 
 use stereoflight::attitude::{Attitude, Chart, ChartSwitching, Euler, Scheme, SwitchingConfig};
-use stereoflight::render::{Renderer, offscreen};
+use stereoflight::render::{Job, Renderer, offscreen};
 use stereoflight::scene::{self, Parts, SceneInput, View, ViewSettings, palette};
 use stereoflight::sphere::{Plane, Symbol};
 
@@ -280,6 +280,77 @@ fn nothing_is_drawn_when_every_part_is_off() {
         assert!(
             changed > (WIDTH * HEIGHT / 50) as usize,
             "{view:?}: only {changed} pixels drawn"
+        );
+    }
+}
+
+/// The app draws all its views of a frame in one batch (one upload per buffer, one submission):
+/// each picture of a batch is the picture drawn alone, also at sizes that differ.
+#[test]
+fn a_batch_draws_each_picture_as_alone() {
+    let euler = Euler {
+        psi: 0.4,
+        theta: 1.2,
+        phi: -0.3,
+    };
+    let views = [
+        (View::Flight, WIDTH, HEIGHT),
+        (View::Sphere, 320, 240),
+        (View::Nadir, WIDTH, HEIGHT),
+        (View::Zenith, 320, 240),
+    ];
+    let scenes: Vec<_> = views
+        .iter()
+        .map(|(view, ..)| {
+            let input = SceneInput {
+                earth_from_body: euler.earth_from_body(),
+                chart: regime(euler),
+                threshold: SwitchingConfig::default().threshold(),
+                trail_nadir: &[],
+                trail_zenith: &[],
+                position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
+                flight_path: &[],
+            };
+            scene::build(&input, &ViewSettings::new(*view))
+        })
+        .collect();
+    let mut guard = gpu().lock().unwrap();
+    let (gpu, renderer) = &mut *guard;
+    let alone: Vec<_> = scenes
+        .iter()
+        .zip(&views)
+        .map(|(s, (_, w, h))| offscreen::render_picture(gpu, renderer, s, *w, *h).unwrap())
+        .collect();
+    let textures: Vec<_> = views
+        .iter()
+        .map(|(_, w, h)| offscreen::target_texture(gpu, renderer.format(), *w, *h))
+        .collect();
+    let targets: Vec<_> = textures
+        .iter()
+        .map(|t| t.create_view(&Default::default()))
+        .collect();
+    let jobs: Vec<_> = scenes
+        .iter()
+        .zip(&targets)
+        .zip(&views)
+        .map(|((scene, target), (_, width, height))| Job {
+            scene,
+            target,
+            width: *width,
+            height: *height,
+        })
+        .collect();
+    renderer.render_all(&jobs);
+    for (k, ((texture, (view, w, h)), alone)) in textures.iter().zip(&views).zip(&alone).enumerate()
+    {
+        let batched = offscreen::read_texture(gpu, texture, *w, *h).unwrap();
+        assert!(
+            batched.pixels().any(|p| p.0 != alone.get_pixel(0, 0).0),
+            "{view:?}: the picture is one colour"
+        );
+        assert!(
+            batched == *alone,
+            "picture {k} ({view:?}) of the batch differs from the picture drawn alone"
         );
     }
 }

@@ -1,6 +1,7 @@
 //! The wgpu renderer: `Renderer::render(&Scene, target)` draws one frame into a texture it is
 //! given, with its own multisampled colour and depth buffers, so the same code serves the
-//! browser, the native window and the offscreen tests.
+//! browser, the native window and the offscreen tests. `Renderer::render_all` draws several
+//! pictures (the app's views of one frame) with one upload per buffer and one submission.
 //!
 //! Order of drawing: opaque meshes, translucent meshes (both write depth), the lines twice — dimmed
 //! where a surface hides them, in full where nothing does (lines write no depth, so the segments
@@ -13,6 +14,7 @@ pub mod offscreen;
 pub mod stroke_font;
 
 use std::collections::HashMap;
+use std::ops::Range;
 
 use wgpu::util::DeviceExt;
 
@@ -24,8 +26,9 @@ pub const SAMPLE_COUNT: u32 = 4;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// How much of a line shows through the surface of S or a plane in front of it.
 const HIDDEN_LINE_VISIBILITY: f64 = 0.3;
-/// Uniform blocks of per-draw data are this far apart (the minimum dynamic-offset alignment).
-const DRAW_STRIDE: u64 = 256;
+/// Uniform blocks (per picture and per draw) are this far apart: the minimum dynamic-offset
+/// alignment.
+const UNIFORM_STRIDE: u64 = 256;
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -65,6 +68,25 @@ struct GpuMesh {
     count: u32,
 }
 
+/// One picture of a batch: `scene` drawn into `target`, a view of a `width` × `height` texture
+/// of the renderer's format usable as a render attachment.
+pub struct Job<'a> {
+    pub scene: &'a Scene,
+    pub target: &'a wgpu::TextureView,
+    pub width: u32,
+    pub height: u32,
+}
+
+/// Where one job's data sits in the batch's buffers.
+struct Plan {
+    size: (u32, u32),
+    /// Indices into the batch's draw uniforms; the first `opaque` are the opaque meshes.
+    draws: Range<usize>,
+    opaque: usize,
+    lines: Range<u32>,
+    overlay: Range<u32>,
+}
+
 struct Targets {
     size: (u32, u32),
     color: wgpu::TextureView,
@@ -76,8 +98,10 @@ pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
     format: wgpu::TextureFormat,
+    frame_layout: wgpu::BindGroupLayout,
     frame_buffer: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
+    frame_capacity: u64,
     draw_layout: wgpu::BindGroupLayout,
     draw_buffer: wgpu::Buffer,
     draw_group: wgpu::BindGroup,
@@ -101,50 +125,31 @@ const KEPT_TARGETS: usize = 6;
 impl Renderer {
     /// A renderer for targets of `format` (an sRGB format gives correct blending).
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
-        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let draw_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("draw"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: true,
-                    min_binding_size: wgpu::BufferSize::new(
-                        std::mem::size_of::<DrawUniform>() as u64
-                    ),
-                },
-                count: None,
-            }],
-        });
-        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("frame"),
-            size: std::mem::size_of::<FrameUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let frame_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("frame"),
-            layout: &frame_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: frame_buffer.as_entire_binding(),
-            }],
-        });
-        let draw_capacity = 16;
-        let (draw_buffer, draw_group) = Self::draw_resources(device, &draw_layout, draw_capacity);
+        // Both uniform blocks are indexed by dynamic offsets: one frame block per picture of a
+        // batch, one draw block per mesh draw.
+        let uniform_layout = |label: &str, block: usize| {
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(label),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: wgpu::BufferSize::new(block as u64),
+                    },
+                    count: None,
+                }],
+            })
+        };
+        let frame_layout = uniform_layout("frame", std::mem::size_of::<FrameUniform>());
+        let draw_layout = uniform_layout("draw", std::mem::size_of::<DrawUniform>());
+        let frame_capacity = 4;
+        let (frame_buffer, frame_group) =
+            Self::uniform_resources::<FrameUniform>(device, &frame_layout, frame_capacity);
+        let draw_capacity = 64;
+        let (draw_buffer, draw_group) =
+            Self::uniform_resources::<DrawUniform>(device, &draw_layout, draw_capacity);
         let line_capacity = 4096;
         let line_buffer = Self::line_resources(device, line_capacity);
 
@@ -310,8 +315,10 @@ impl Renderer {
             device: device.clone(),
             queue: queue.clone(),
             format,
+            frame_layout,
             frame_buffer,
             frame_group,
+            frame_capacity,
             draw_layout,
             draw_buffer,
             draw_group,
@@ -333,26 +340,28 @@ impl Renderer {
         self.format
     }
 
-    fn draw_resources(
+    /// A buffer of `capacity` uniform blocks of `T`, and its bind group (one block at a time,
+    /// chosen by a dynamic offset).
+    fn uniform_resources<T>(
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         capacity: u64,
     ) -> (wgpu::Buffer, wgpu::BindGroup) {
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("draws"),
-            size: capacity * DRAW_STRIDE,
+            label: Some("uniform blocks"),
+            size: capacity * UNIFORM_STRIDE,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("draws"),
+            label: Some("uniform blocks"),
             layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
                 resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
                     buffer: &buffer,
                     offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<DrawUniform>() as u64),
+                    size: wgpu::BufferSize::new(std::mem::size_of::<T>() as u64),
                 }),
             }],
         });
@@ -458,63 +467,97 @@ impl Renderer {
     /// Draws `scene` into `target` (a view of a `width` × `height` texture of this renderer's
     /// format, usable as a render attachment), and submits the work.
     pub fn render(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) {
-        let (width, height) = (width.max(1), height.max(1));
-        let camera = &scene.camera;
-        let frame = FrameUniform {
-            clip_from_world: camera
-                .clip_from_world(width as f32 / height as f32)
-                .to_cols_array_2d(),
-            eye: camera.eye.extend(1.0).to_array(),
-            // Line widths are given for a 720-pixel-high picture; below ~500 pixels they stop
-            // shrinking, so small pictures keep visible lines.
-            viewport: [
-                width as f32,
-                height as f32,
-                (height as f32 / 720.0).max(0.7),
-                if self.format.is_srgb() { 0.0 } else { 1.0 },
-            ],
-        };
-        self.queue
-            .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&frame));
+        self.render_all(&[Job {
+            scene,
+            target,
+            width,
+            height,
+        }]);
+    }
 
-        let draws: Vec<_> = scene
-            .opaque
-            .iter()
-            .chain(scene.translucent.iter())
-            .collect();
+    /// Draws every job, in order, with one upload per buffer, one command encoder and one
+    /// submission. In the browser each of those is a call into the page's GPU API, so the app
+    /// draws all the views of a frame together.
+    pub fn render_all(&mut self, jobs: &[Job]) {
+        if jobs.is_empty() {
+            return;
+        }
+        let block = UNIFORM_STRIDE as usize;
+        let mut frames = vec![0u8; jobs.len() * block];
+        let mut draws: Vec<&crate::scene::MeshDraw> = Vec::new();
+        let mut instances: Vec<SegmentInstance> = Vec::new();
+        let mut plans = Vec::with_capacity(jobs.len());
+        for (j, job) in jobs.iter().enumerate() {
+            let scene = job.scene;
+            let (width, height) = (job.width.max(1), job.height.max(1));
+            let frame = FrameUniform {
+                clip_from_world: scene
+                    .camera
+                    .clip_from_world(width as f32 / height as f32)
+                    .to_cols_array_2d(),
+                eye: scene.camera.eye.extend(1.0).to_array(),
+                // Line widths are given for a 720-pixel-high picture; below ~500 pixels they
+                // stop shrinking, so small pictures keep visible lines.
+                viewport: [
+                    width as f32,
+                    height as f32,
+                    (height as f32 / 720.0).max(0.7),
+                    if self.format.is_srgb() { 0.0 } else { 1.0 },
+                ],
+            };
+            frames[j * block..][..std::mem::size_of::<FrameUniform>()]
+                .copy_from_slice(bytemuck::bytes_of(&frame));
+            let first_draw = draws.len();
+            draws.extend(scene.opaque.iter().chain(scene.translucent.iter()));
+            let first_line = instances.len() as u32;
+            instances.extend(scene.lines.iter().map(SegmentInstance::from));
+            let first_overlay = instances.len() as u32;
+            instances.extend(scene.overlay.iter().map(SegmentInstance::from));
+            if scene.draw_labels {
+                instances.extend(
+                    Self::label_segments(scene, width, height)
+                        .iter()
+                        .map(SegmentInstance::from),
+                );
+            }
+            plans.push(Plan {
+                size: (width, height),
+                draws: first_draw..draws.len(),
+                opaque: scene.opaque.len(),
+                lines: first_line..first_overlay,
+                overlay: first_overlay..instances.len() as u32,
+            });
+        }
+
+        if jobs.len() as u64 > self.frame_capacity {
+            self.frame_capacity = (jobs.len() as u64).next_power_of_two();
+            (self.frame_buffer, self.frame_group) = Self::uniform_resources::<FrameUniform>(
+                &self.device,
+                &self.frame_layout,
+                self.frame_capacity,
+            );
+        }
+        self.queue.write_buffer(&self.frame_buffer, 0, &frames);
         if draws.len() as u64 > self.draw_capacity {
             self.draw_capacity = (draws.len() as u64).next_power_of_two();
-            let (buffer, group) =
-                Self::draw_resources(&self.device, &self.draw_layout, self.draw_capacity);
-            self.draw_buffer = buffer;
-            self.draw_group = group;
+            (self.draw_buffer, self.draw_group) = Self::uniform_resources::<DrawUniform>(
+                &self.device,
+                &self.draw_layout,
+                self.draw_capacity,
+            );
         }
-        let mut bytes = vec![0u8; draws.len() * DRAW_STRIDE as usize];
-        for (k, d) in draws.iter().enumerate() {
-            let uniform = DrawUniform {
-                world_from_model: d.world_from_model.to_cols_array_2d(),
-                color: d.color,
-            };
-            let at = k * DRAW_STRIDE as usize;
-            bytes[at..at + std::mem::size_of::<DrawUniform>()]
-                .copy_from_slice(bytemuck::bytes_of(&uniform));
-        }
-        if !bytes.is_empty() {
+        if !draws.is_empty() {
+            let mut bytes = vec![0u8; draws.len() * block];
+            for (k, d) in draws.iter().enumerate() {
+                let uniform = DrawUniform {
+                    world_from_model: d.world_from_model.to_cols_array_2d(),
+                    color: d.color,
+                };
+                bytes[k * block..][..std::mem::size_of::<DrawUniform>()]
+                    .copy_from_slice(bytemuck::bytes_of(&uniform));
+            }
             self.queue.write_buffer(&self.draw_buffer, 0, &bytes);
         }
-
-        let label_segments = if scene.draw_labels {
-            Self::label_segments(scene, width, height)
-        } else {
-            Vec::new()
-        };
-        let overlay: Vec<&Segment> = scene.overlay.iter().chain(label_segments.iter()).collect();
-        let instances: Vec<SegmentInstance> = scene
-            .lines
-            .iter()
-            .chain(overlay.iter().copied())
-            .map(SegmentInstance::from)
-            .collect();
         if instances.len() as u64 > self.line_capacity {
             self.line_capacity = (instances.len() as u64).next_power_of_two();
             self.line_buffer = Self::line_resources(&self.device, self.line_capacity);
@@ -527,26 +570,26 @@ impl Renderer {
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("frame"),
+                label: Some("pictures"),
             });
-        {
-            let targets = self.targets((width, height));
+        let srgb_target = self.format.is_srgb();
+        let linear = |c: f32| {
+            if srgb_target {
+                (c as f64).powf(2.2)
+            } else {
+                c as f64
+            }
+        };
+        for (j, (job, plan)) in jobs.iter().zip(&plans).enumerate() {
+            let targets = self.targets(plan.size);
             let (color, depth) = (targets.color.clone(), targets.depth.clone());
-            let clear = scene.clear;
-            let srgb_target = self.format.is_srgb();
-            let linear = |c: f32| {
-                if srgb_target {
-                    (c as f64).powf(2.2)
-                } else {
-                    c as f64
-                }
-            };
+            let clear = job.scene.clear;
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view: &color,
                     depth_slice: None,
-                    resolve_target: Some(target),
+                    resolve_target: Some(job.target),
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color {
                             r: linear(clear[0]),
@@ -569,33 +612,31 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_bind_group(0, &self.frame_group, &[]);
-            let opaque_count = scene.opaque.len();
-            let draw_meshes = |pass: &mut wgpu::RenderPass, range: std::ops::Range<usize>| {
+            pass.set_bind_group(0, &self.frame_group, &[(j as u64 * UNIFORM_STRIDE) as u32]);
+            let draw_meshes = |pass: &mut wgpu::RenderPass, range: Range<usize>| {
                 for k in range {
                     let mesh = &self.meshes[&draws[k].kind];
-                    pass.set_bind_group(1, &self.draw_group, &[(k as u64 * DRAW_STRIDE) as u32]);
+                    pass.set_bind_group(1, &self.draw_group, &[(k as u64 * UNIFORM_STRIDE) as u32]);
                     pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                     pass.draw(0..mesh.count, 0..1);
                 }
             };
+            let split = plan.draws.start + plan.opaque;
             pass.set_pipeline(&self.opaque_pipeline);
-            draw_meshes(&mut pass, 0..opaque_count);
+            draw_meshes(&mut pass, plan.draws.start..split);
             pass.set_pipeline(&self.translucent_pipeline);
-            draw_meshes(&mut pass, opaque_count..draws.len());
-            let lines = scene.lines.len() as u32;
-            let overlay = overlay.len() as u32;
-            if lines > 0 {
+            draw_meshes(&mut pass, split..plan.draws.end);
+            if !plan.lines.is_empty() {
                 pass.set_vertex_buffer(0, self.line_buffer.slice(..));
                 pass.set_pipeline(&self.hidden_line_pipeline);
-                pass.draw(0..6, 0..lines);
+                pass.draw(0..6, plan.lines.clone());
                 pass.set_pipeline(&self.line_pipeline);
-                pass.draw(0..6, 0..lines);
+                pass.draw(0..6, plan.lines.clone());
             }
-            if overlay > 0 {
+            if !plan.overlay.is_empty() {
                 pass.set_pipeline(&self.overlay_pipeline);
                 pass.set_vertex_buffer(0, self.line_buffer.slice(..));
-                pass.draw(0..6, lines..lines + overlay);
+                pass.draw(0..6, plan.overlay.clone());
             }
         }
         self.queue.submit([encoder.finish()]);

@@ -13,7 +13,7 @@ use eframe::egui;
 use eframe::egui_wgpu;
 use glam::{Vec2, Vec3};
 
-use crate::render::Renderer;
+use crate::render::{Job, Renderer};
 use crate::scene::{Camera, Scene, View, ViewSettings};
 
 /// The texture format of the views: plain RGBA8 holding gamma-encoded colour, as egui expects
@@ -34,6 +34,8 @@ pub struct GpuViews {
     renderer: Renderer,
     egui_renderer: Arc<egui::mutex::RwLock<egui_wgpu::Renderer>>,
     textures: HashMap<&'static str, ViewTexture>,
+    /// The views laid out this frame, drawn together by [`GpuViews::flush`].
+    pending: Vec<(&'static str, Scene)>,
     lost: Arc<AtomicBool>,
     /// Where the backend came from, for the status line ("WebGPU", "WebGL2", "Vulkan" …).
     pub backend: String,
@@ -57,6 +59,7 @@ impl GpuViews {
             renderer: Renderer::new(&state.device, &state.queue, FORMAT),
             egui_renderer: state.renderer.clone(),
             textures: HashMap::new(),
+            pending: Vec::new(),
             lost,
             backend,
         }
@@ -72,8 +75,9 @@ impl GpuViews {
         self.lost.load(Ordering::Relaxed)
     }
 
-    /// Draws `scene` for view `slot` at `size` physical pixels; returns the image to show.
-    fn draw(&mut self, slot: &'static str, scene: &Scene, size: (u32, u32)) -> egui::TextureId {
+    /// Queues `scene` for view `slot` at `size` physical pixels (drawn by [`GpuViews::flush`]
+    /// before egui paints); returns the image to show.
+    fn draw(&mut self, slot: &'static str, scene: Scene, size: (u32, u32)) -> egui::TextureId {
         let fresh = match self.textures.get(slot) {
             Some(t) => (t.texture.width(), t.texture.height()) != size,
             None => true,
@@ -115,9 +119,26 @@ impl GpuViews {
             self.textures
                 .insert(slot, ViewTexture { texture, view, id });
         }
-        let texture = &self.textures[slot];
-        self.renderer.render(scene, &texture.view, size.0, size.1);
-        texture.id
+        self.pending.push((slot, scene));
+        self.textures[slot].id
+    }
+
+    /// Draws the views queued this frame, all in one submission.
+    pub fn flush(&mut self) {
+        let pending = std::mem::take(&mut self.pending);
+        let jobs: Vec<Job> = pending
+            .iter()
+            .filter_map(|(slot, scene)| {
+                let t = self.textures.get(slot)?;
+                Some(Job {
+                    scene,
+                    target: &t.view,
+                    width: t.texture.width(),
+                    height: t.texture.height(),
+                })
+            })
+            .collect();
+        self.renderer.render_all(&jobs);
     }
 }
 
@@ -260,12 +281,15 @@ pub fn show(
     if response.double_clicked() {
         settings.orbit = None;
     }
-    let scene = build(settings);
+    let mut scene = build(settings);
+    // egui draws the labels; the scene goes to the GPU queue.
+    let labels = std::mem::take(&mut scene.labels);
+    let camera = scene.camera;
 
     let painter = ui.painter_at(rect);
     match gpu {
         Some(gpu) => {
-            let id = gpu.draw(slot, &scene, px);
+            let id = gpu.draw(slot, scene, px);
             painter.image(
                 id,
                 rect,
@@ -284,8 +308,8 @@ pub fn show(
             );
         }
     }
-    for label in &scene.labels {
-        if let Some(p) = scene.camera.to_pixels(label.anchor, px.0, px.1) {
+    for label in &labels {
+        if let Some(p) = camera.to_pixels(label.anchor, px.0, px.1) {
             let pos = rect.min + egui::vec2(p.x, p.y) / ppp + egui::vec2(7.0, -7.0);
             let c = label.color;
             let color = egui::Color32::from_rgba_unmultiplied(
