@@ -28,5 +28,7 @@ pub mod render;
 pub mod scene;
 #[cfg(feature = "app")]
 pub mod ui;
+#[cfg(target_arch = "wasm32")]
+mod wasm_hypot;
 #[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod web;
