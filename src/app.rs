@@ -129,6 +129,10 @@ impl StereoflightApp {
         // Dark whatever the system's theme: the views are dark, and the chart colours are
         // chosen against a dark ground.
         cc.egui_ctx.set_theme(egui::Theme::Dark);
+        // Text selection in labels is checked for every label every frame (a measurable part
+        // of the page's frame), and the readouts change too fast to be selected anyway.
+        cc.egui_ctx
+            .all_styles_mut(|style| style.interaction.selectable_labels = false);
         let gpu = cc.wgpu_render_state.as_ref().map(GpuViews::new);
         {
             let mut s = shared.borrow_mut();

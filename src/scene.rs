@@ -4,6 +4,8 @@
 //! World coordinates are Earth NED with the origin at the centre of S (the c.g.), lengths in
 //! diameters of S; cameras use −z (up) as their up vector, so Z is at the top of the picture.
 
+use std::sync::OnceLock;
+
 use glam::{Mat3, Mat4, Vec2, Vec3};
 use nalgebra::{Matrix3, Vector2, Vector3};
 
@@ -146,6 +148,20 @@ pub struct Scene {
     pub draw_labels: bool,
 }
 
+/// The segments joining `points` in turn.
+fn polyline_segments(
+    points: &[Vec3],
+    color: Color,
+    width: f32,
+) -> impl Iterator<Item = Segment> + '_ {
+    points.windows(2).map(move |w| Segment {
+        a: w[0],
+        b: w[1],
+        color,
+        width,
+    })
+}
+
 impl Scene {
     fn new(camera: Camera) -> Self {
         Self {
@@ -161,14 +177,7 @@ impl Scene {
     }
 
     fn polyline(&mut self, points: &[Vec3], color: Color, width: f32) {
-        for w in points.windows(2) {
-            self.lines.push(Segment {
-                a: w[0],
-                b: w[1],
-                color,
-                width,
-            });
-        }
+        self.lines.extend(polyline_segments(points, color, width));
     }
 
     fn dashed(&mut self, points: &[Vec3], color: Color, width: f32) {
@@ -494,6 +503,38 @@ fn plane_hue(plane: Plane) -> Color {
 
 /// S: its translucent surface, the latitude/longitude grid, the horizon and ±Θ circles, the
 /// poles, and the symbol (A, u) with the projection rays.
+/// The grid on S: parallels and meridians every 30°, the horizon, and the meridian of ψ = 0
+/// (north) a little bolder. It never moves, so it is built once (about 1100 segments, each
+/// from a sine and a cosine: a measurable part of a frame in the browser).
+fn sphere_grid() -> &'static [Segment] {
+    static GRID: OnceLock<Vec<Segment>> = OnceLock::new();
+    GRID.get_or_init(|| {
+        let mut lines = Vec::new();
+        let mut add = |points: Vec<Vector3<f64>>, color: Color, width: f32| {
+            let points: Vec<Vec3> = points.iter().map(v3).collect();
+            lines.extend(polyline_segments(&points, color, width));
+        };
+        for k in [1, 2, 4, 5] {
+            let theta = (-90.0 + 30.0 * k as f64).to_radians();
+            add(sphere::latitude_circle(theta, 96), palette::GRID, 1.0);
+        }
+        for k in 0..12 {
+            add(
+                sphere::meridian((30.0 * k as f64).to_radians(), 48),
+                palette::GRID,
+                1.0,
+            );
+        }
+        add(sphere::latitude_circle(0.0, 128), palette::HORIZON, 2.0);
+        add(
+            sphere::meridian(0.0, 48),
+            with_alpha(palette::HORIZON, 0.5),
+            1.5,
+        );
+        lines
+    })
+}
+
 fn add_sphere(scene: &mut Scene, symbol: &Symbol, input: &SceneInput, parts: Parts) {
     if parts.sphere {
         scene.translucent.push(MeshDraw {
@@ -504,26 +545,7 @@ fn add_sphere(scene: &mut Scene, symbol: &Symbol, input: &SceneInput, parts: Par
         });
     }
     if parts.grid {
-        for k in 1..6 {
-            let theta = (-90.0 + 30.0 * k as f64).to_radians();
-            if k == 3 {
-                continue;
-            }
-            let circle: Vec<Vec3> = sphere::latitude_circle(theta, 96).iter().map(v3).collect();
-            scene.polyline(&circle, palette::GRID, 1.0);
-        }
-        for k in 0..12 {
-            let m: Vec<Vec3> = sphere::meridian((30.0 * k as f64).to_radians(), 48)
-                .iter()
-                .map(v3)
-                .collect();
-            scene.polyline(&m, palette::GRID, 1.0);
-        }
-        let horizon: Vec<Vec3> = sphere::latitude_circle(0.0, 128).iter().map(v3).collect();
-        scene.polyline(&horizon, palette::HORIZON, 2.0);
-        // The meridian of ψ = 0 (north) a little bolder, labelled up high where A rarely is.
-        let north: Vec<Vec3> = sphere::meridian(0.0, 48).iter().map(v3).collect();
-        scene.polyline(&north, with_alpha(palette::HORIZON, 0.5), 1.5);
+        scene.lines.extend_from_slice(sphere_grid());
         scene.label(
             v3(&sphere::point_on_sphere(0.0, 40f64.to_radians())),
             "north",

@@ -46,26 +46,21 @@ pub fn chart_indicator(ui: &mut egui::Ui, active: &str) {
     }
 }
 
-fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<[String; 3]>) {
-    let label = RichText::new(name).monospace();
-    ui.label(if on {
-        label.color(color(chart)).strong()
-    } else {
-        label
-    });
+/// One row of the grid: the chart's name and its three values in one monospace label (one
+/// text layout a frame instead of three: each changed text is shaped anew).
+fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<String>) {
+    let lit = |text: RichText| {
+        if on {
+            text.color(color(chart)).strong()
+        } else {
+            text
+        }
+    };
+    ui.label(lit(RichText::new(name).monospace()));
     match values {
-        Some(v) => {
-            for value in v {
-                let text = RichText::new(value).monospace();
-                ui.label(if on { text.color(color(chart)) } else { text });
-            }
-        }
-        None => {
-            ui.label(RichText::new("singular").weak());
-            ui.label("");
-            ui.label("");
-        }
-    }
+        Some(v) => ui.label(lit(RichText::new(v).monospace())),
+        None => ui.label(RichText::new("singular").weak()),
+    };
     ui.end_row();
 }
 
@@ -73,7 +68,7 @@ fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<[St
 pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
     let active = chart_of(r.chart);
     egui::Grid::new(id)
-        .num_columns(4)
+        .num_columns(2)
         .striped(true)
         .show(ui, |ui| {
             let e = r.euler_deg;
@@ -82,45 +77,38 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 active == Chart::Euler,
                 Chart::Euler,
                 "ψ θ φ °",
-                Some([
-                    format!("{:+9.4}", e[0]),
-                    format!("{:+9.4}", e[1]),
-                    format!("{:+9.4}", e[2]),
-                ]),
+                Some(format!("{:+9.4} {:+9.4} {:+9.4}", e[0], e[1], e[2])),
             );
             row(
                 ui,
                 active == Chart::Nadir,
                 Chart::Nadir,
                 "λn μn σ",
-                r.nadir.map(|n| {
-                    [
-                        format!("{:+9.5}", n[0]),
-                        format!("{:+9.5}", n[1]),
-                        format!("{:+8.3}°", n[2]),
-                    ]
-                }),
+                r.nadir
+                    .map(|n| format!("{:+9.5} {:+9.5} {:+8.3}°", n[0], n[1], n[2])),
             );
             row(
                 ui,
                 active == Chart::Zenith,
                 Chart::Zenith,
                 "λz μz δ",
-                r.zenith.map(|z| {
-                    [
-                        format!("{:+9.5}", z[0]),
-                        format!("{:+9.5}", z[1]),
-                        format!("{:+8.3}°", z[2]),
-                    ]
-                }),
+                r.zenith
+                    .map(|z| format!("{:+9.5} {:+9.5} {:+8.3}°", z[0], z[1], z[2])),
             );
             let q = r.quaternion;
-            let on = active == Chart::Quaternion;
             let label = RichText::new("q w x y z").monospace();
-            ui.label(if on { label.strong() } else { label });
-            ui.label(RichText::new(format!("{:+.5} {:+.5}", q[0], q[1])).monospace());
-            ui.label(RichText::new(format!("{:+.5} {:+.5}", q[2], q[3])).monospace());
-            ui.label("");
+            ui.label(if active == Chart::Quaternion {
+                label.strong()
+            } else {
+                label
+            });
+            ui.label(
+                RichText::new(format!(
+                    "{:+.5} {:+.5} {:+.5} {:+.5}",
+                    q[0], q[1], q[2], q[3]
+                ))
+                .monospace(),
+            );
             ui.end_row();
         });
 }
