@@ -94,6 +94,9 @@ for (const variant of ['webgpu', 'webgl']) {
     await page.goto(`${base}/index.html`);
     const backend = await waitForApp(page);
     if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`${variant}: backend ${backend}`);
+    // V8 compiles the wasm first with its baseline compiler and optimises it in the background
+    // for some seconds (on two cores, beside the software GPU): the steady frame comes after.
+    await page.waitForTimeout(8000);
     await page.evaluate(() => window.stereoflight.runManeuver('hammerhead'));
     await page.waitForTimeout(1000);
     const plain = await measure(page, 6);
