@@ -1,17 +1,19 @@
-//! The CPU work of one app frame outside egui and the GPU: what the views and plots read off
-//! the lab (trails on both planes, the flight path, the plot series) and the scenes of the four
-//! views of the full layout, mid-hammerhead with two minutes of history.
+//! The CPU work of one app frame: what the views and plots read off the lab (trails on both
+//! planes, the flight path, the plot series), the scenes of the four views of the full layout,
+//! and the whole frame without the GPU (the lab's step, egui's layout of every panel and view,
+//! and its tessellation), mid-hammerhead with two minutes of history, at 1280×720.
 //!
 //! cargo bench --bench frame
 
 use std::hint::black_box;
 
 use criterion::Criterion;
+use eframe::egui;
 use stereoflight::autopilot::Figure;
 use stereoflight::lab::Lab;
 use stereoflight::options::AppOptions;
 use stereoflight::scene::{self, SceneInput, View, ViewSettings};
-use stereoflight::sphere::Plane;
+use stereoflight::ui::Workbench;
 
 fn main() {
     let mut criterion = Criterion::default().configure_from_args().sample_size(30);
@@ -33,14 +35,11 @@ fn main() {
         lab.advance(1.0 / 60.0);
     }
     let mut group = criterion.benchmark_group("app_frame");
-    group.bench_function("trails_both_planes", |b| {
-        b.iter(|| black_box((lab.trail(Plane::Nadir), lab.trail(Plane::Zenith))))
-    });
+    group.bench_function("trails_both_planes", |b| b.iter(|| black_box(lab.trails())));
     group.bench_function("flight_path", |b| b.iter(|| black_box(lab.flight_path())));
     group.bench_function("plot_points", |b| b.iter(|| black_box(lab.plot_points())));
     group.bench_function("readout", |b| b.iter(|| black_box(lab.readout())));
-    let trail_n = lab.trail(Plane::Nadir);
-    let trail_z = lab.trail(Plane::Zenith);
+    let (trail_n, trail_z) = lab.trails();
     let path = lab.flight_path();
     let shown = lab.shown();
     let input = SceneInput {
@@ -57,6 +56,26 @@ fn main() {
             for v in [View::Flight, View::Sphere, View::Nadir, View::Zenith] {
                 black_box(scene::build(&input, &ViewSettings::new(v)));
             }
+        })
+    });
+    let options = AppOptions::default();
+    let mut bench = Workbench::new(&options, vec![]);
+    lab.play();
+    let ctx = egui::Context::default();
+    let mut frame = 0u64;
+    group.bench_function("full_layout_ui_and_tessellation", |b| {
+        b.iter(|| {
+            frame += 1;
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(
+                    egui::Pos2::ZERO,
+                    egui::vec2(1280.0, 720.0),
+                )),
+                time: Some(frame as f64 / 60.0),
+                ..Default::default()
+            };
+            let out = ctx.run_ui(input, |ui| bench.ui(ui, &mut lab, None, 1.0 / 60.0));
+            black_box(ctx.tessellate(out.shapes, out.pixels_per_point))
         })
     });
     group.finish();

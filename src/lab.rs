@@ -483,14 +483,20 @@ impl Lab {
         evenly(history, start, end, max_points)
     }
 
-    /// The last [`TRAIL_SECONDS`] of A's projection on `plane` (points where it is finite).
-    pub fn trail(&self, plane: Plane) -> Vec<Vector2<f64>> {
-        self.recent(TRAIL_SECONDS, MAX_POINTS)
-            .filter_map(|s| {
-                plane.project(&Symbol::from_matrix(&s.state.attitude.earth_from_body()).a)
-            })
-            .filter(|p| p.norm() < 50.0)
-            .collect()
+    /// The last [`TRAIL_SECONDS`] of A's projection on the nadir and on the zenith plane, oldest
+    /// first (points where it is finite, within 50 of the centre): one attitude matrix per
+    /// sample serves both planes.
+    pub fn trails(&self) -> (Vec<Vector2<f64>>, Vec<Vector2<f64>>) {
+        let (mut nadir, mut zenith) = (Vec::new(), Vec::new());
+        for s in self.recent(TRAIL_SECONDS, MAX_POINTS) {
+            let a = Symbol::from_matrix(&s.state.attitude.earth_from_body()).a;
+            for (plane, trail) in [(Plane::Nadir, &mut nadir), (Plane::Zenith, &mut zenith)] {
+                if let Some(p) = plane.project(&a).filter(|p| p.norm() < 50.0) {
+                    trail.push(p);
+                }
+            }
+        }
+        (nadir, zenith)
     }
 
     /// The path flown so far (NED, m), oldest first.

@@ -24,7 +24,6 @@ use crate::lab::{Lab, LabSettings};
 use crate::options::{AppOptions, AppView, Notice, UiMode};
 use crate::scene::{self, SceneInput, View, ViewSettings};
 use crate::sim::Sample;
-use crate::sphere::Plane;
 use plots::PlotKind;
 use viewport::GpuViews;
 
@@ -45,9 +44,10 @@ struct FrameData {
 impl FrameData {
     /// The lab's shown moment, with its trails and path.
     fn of(lab: &Lab) -> Self {
+        let (trail_nadir, trail_zenith) = lab.trails();
         Self {
-            trail_nadir: lab.trail(Plane::Nadir),
-            trail_zenith: lab.trail(Plane::Zenith),
+            trail_nadir,
+            trail_zenith,
             flight_path: lab.flight_path(),
             ..Self::moment(lab.shown(), lab)
         }
