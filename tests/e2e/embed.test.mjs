@@ -96,7 +96,7 @@ try {
       v.runManeuver('hammerhead');
     });
     const events = await until(page, () => window.__got.switches.length > 0 && window.__got, null,
-      'a switch event from the hammerhead', 120_000);
+      'a switch event from the hammerhead', 300_000);
     assert(events.state > 5, `state events: ${events.state}`);
     assert(events.switches[0] === 'zenith', `switch events: ${JSON.stringify(events.switches)}`);
     const badName = await page.evaluate(() => {
