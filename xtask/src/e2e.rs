@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use crate::web::{Profile, build_web, serve_in_background};
-use crate::{apt_install, root, run, run_counting, succeeds};
+use crate::{apt_install, root, run, run_counting, succeeds, target_dir};
 
 fn e2e_dir() -> PathBuf {
     root().join("tests/e2e")
@@ -75,7 +75,7 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
 /// target/e2e-shots.
 pub fn test() -> Result<(u64, u64), String> {
     let base = prepare(Profile::Dev)?;
-    let shots = root().join("target/e2e-shots");
+    let shots = target_dir().join("e2e-shots");
     let shots = shots.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
     for script in ["app.test.mjs", "embed.test.mjs"] {

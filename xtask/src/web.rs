@@ -10,7 +10,7 @@ use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{cargo, root, run};
+use crate::{cargo, root, run, target_dir};
 
 /// Which build: a quick one for tests, or the optimised one users get.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,8 +63,8 @@ pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
         profile.cargo_profile(),
     ]);
     run(build)?;
-    let wasm = root()
-        .join("target/wasm32-unknown-unknown")
+    let wasm = target_dir()
+        .join("wasm32-unknown-unknown")
         .join(profile.cargo_profile())
         .join("stereoflight.wasm");
     let out = web_dir().join("pkg");
