@@ -94,8 +94,16 @@ fn every_view_and_ui_mode_is_steady() {
 }
 
 #[test]
-fn the_phone_layout_is_steady() {
+fn the_phone_layout_is_steady_and_fits_the_width() {
     for view in ["overview", "compare", "threshold", "sphere"] {
-        assert_steady(&format!("view={view}"), egui::vec2(390.0, 844.0));
+        let rects = assert_steady(&format!("view={view}"), egui::vec2(390.0, 844.0));
+        // The top bar wraps its sliders onto new rows rather than running off the screen.
+        assert!(rects.iter().any(|(k, _)| k == "scrub"), "no time scrubber");
+        for (name, r) in &rects {
+            assert!(
+                r.right() <= 390.5,
+                "view={view}: '{name}' runs off a 390-point screen: {r:?}"
+            );
+        }
     }
 }

@@ -610,7 +610,13 @@ impl Workbench {
             (avail.y - 200.0).max(140.0)
         };
         let scheme = lab.settings().scheme.name();
-        ui.horizontal_wrapped(|ui| {
+        // Side by side, or stacked on a phone (a wrapping row cannot wrap whole columns).
+        let layout = if narrow {
+            egui::Layout::top_down(egui::Align::Min)
+        } else {
+            egui::Layout::left_to_right(egui::Align::Min)
+        };
+        ui.with_layout(layout, |ui| {
             ui.vertical(|ui| {
                 ui.set_width(col);
                 self.view(

@@ -21,6 +21,14 @@ pub fn play_pause(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
     }
 }
 
+/// Starts a new row of a wrapping bar when less than `width` points are left on this one: a
+/// slider with its label is laid out as one group, which the bar cannot wrap by itself.
+fn room_for(ui: &mut egui::Ui, width: f32) {
+    if ui.available_size_before_wrap().x < width {
+        ui.end_row();
+    }
+}
+
 pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
     play_pause(ui, lab, bench);
     let paused = lab.paused();
@@ -32,6 +40,7 @@ pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
         lab.single_step();
     }
     let mut scale = lab.sim().time_scale();
+    room_for(ui, 200.0);
     if ui
         .add(
             egui::Slider::new(&mut scale, 0.1..=4.0)
@@ -48,6 +57,7 @@ pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
     if len > 1 {
         let mut index = lab.scrub().unwrap_or(len - 1);
         let first = lab.sim().history().front().map_or(0.0, |s| s.t);
+        room_for(ui, 200.0);
         let r = ui
             .add(
                 egui::Slider::new(&mut index, 0..=len - 1)
@@ -58,6 +68,7 @@ pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
                 "Scrub back through the last {:.0} s; Play flies on from the moment shown",
                 lab.readout().t - first
             ));
+        bench.record_rect("scrub", r.rect);
         if r.changed() {
             lab.scrub_to((index < len - 1).then_some(index));
         }
