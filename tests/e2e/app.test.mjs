@@ -109,6 +109,44 @@ try {
       assert(stats.variance > 200 && stats.colours > 80, `blank after the rebuild: ${JSON.stringify(stats)}`);
     });
   }
+  if (variant === 'webgpu') {
+    await check('a lost WebGPU device is rebuilt without losing the flight', async () => {
+      // The page's devices are kept as they are created, so the test can destroy the app's one:
+      // the same loss a driver reset or a GPU process crash gives.
+      const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+      await context.addInitScript(() => {
+        window.__devices = [];
+        const request = GPUAdapter.prototype.requestDevice;
+        GPUAdapter.prototype.requestDevice = async function (...args) {
+          const device = await request.apply(this, args);
+          window.__devices.push(device);
+          return device;
+        };
+      });
+      const p = await context.newPage();
+      await p.goto(`${base}/index.html?maneuver=loop`);
+      await waitForApp(p);
+      await p.waitForTimeout(1500);
+      const before = await state(p);
+      const devices = await p.evaluate(() => {
+        window.__devices.at(-1).destroy();
+        return window.__devices.length;
+      });
+      await p.waitForFunction((n) => window.__devices.length > n, devices,
+        { timeout: 30_000, polling: 100 });
+      // Right after the rebuild the flight is where it was (a fresh start would be at t = 0).
+      const rebuilt = await state(p);
+      assert(rebuilt.t >= before.t && rebuilt.maneuver === before.maneuver,
+        `the flight was lost: before ${JSON.stringify(before)}, after ${JSON.stringify(rebuilt)}`);
+      await until(p, (s) => s.t > rebuilt.t + 0.3, 'the clock to run on after the rebuild', 30_000);
+      assert(await p.evaluate(() => window.stereoflight.backend()) === 'WebGPU', 'still on WebGPU');
+      await p.waitForTimeout(1500);
+      const buffer = await shot(p, '5-device-restored');
+      const stats = pixelStats(buffer);
+      assert(stats.variance > 200 && stats.colours > 80, `blank after the rebuild: ${JSON.stringify(stats)}`);
+      await context.close();
+    });
+  }
   await page.context().close();
 
   await check('a bad URL parameter shows its notice and the app runs on defaults', async () => {
