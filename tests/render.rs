@@ -30,7 +30,8 @@ fn regime(euler: Euler) -> Chart {
         .regime_chart(Attitude::Euler(euler).theta())
 }
 
-fn picture(view: View, euler: Euler, parts: Parts) -> (image::RgbaImage, scene::Scene) {
+/// The scene of `view` at a still attitude, 1500 m up, with no trails.
+fn scene_at(view: View, euler: Euler, parts: Parts) -> scene::Scene {
     let input = SceneInput {
         earth_from_body: euler.earth_from_body(),
         chart: regime(euler),
@@ -42,7 +43,11 @@ fn picture(view: View, euler: Euler, parts: Parts) -> (image::RgbaImage, scene::
     };
     let mut settings = ViewSettings::new(view);
     settings.parts = parts;
-    let scene = scene::build(&input, &settings);
+    scene::build(&input, &settings)
+}
+
+fn picture(view: View, euler: Euler, parts: Parts) -> (image::RgbaImage, scene::Scene) {
+    let scene = scene_at(view, euler, parts);
     let mut guard = gpu().lock().unwrap();
     let (gpu, renderer) = &mut *guard;
     let picture = offscreen::render_picture(gpu, renderer, &scene, WIDTH, HEIGHT).unwrap();
@@ -301,18 +306,7 @@ fn a_batch_draws_each_picture_as_alone() {
     ];
     let scenes: Vec<_> = views
         .iter()
-        .map(|(view, ..)| {
-            let input = SceneInput {
-                earth_from_body: euler.earth_from_body(),
-                chart: regime(euler),
-                threshold: SwitchingConfig::default().threshold(),
-                trail_nadir: &[],
-                trail_zenith: &[],
-                position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
-                flight_path: &[],
-            };
-            scene::build(&input, &ViewSettings::new(*view))
-        })
+        .map(|(view, ..)| scene_at(*view, euler, ViewSettings::new(*view).parts))
         .collect();
     let mut guard = gpu().lock().unwrap();
     let (gpu, renderer) = &mut *guard;
