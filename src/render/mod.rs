@@ -87,6 +87,86 @@ struct Plan {
     overlay: Range<u32>,
 }
 
+/// A uniform buffer of blocks `UNIFORM_STRIDE` apart, bound one block at a time by a dynamic
+/// offset (one frame block per picture of a batch, one draw block per mesh draw); it grows to
+/// the next power of two when a batch needs more blocks.
+struct UniformBlocks {
+    layout: wgpu::BindGroupLayout,
+    buffer: wgpu::Buffer,
+    group: wgpu::BindGroup,
+    /// The size of one block's data, bytes.
+    block: u64,
+    capacity: u64,
+}
+
+impl UniformBlocks {
+    fn new(device: &wgpu::Device, label: &str, block: usize, capacity: u64) -> Self {
+        let block = block as u64;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(label),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(block),
+                },
+                count: None,
+            }],
+        });
+        let (buffer, group) = Self::resources(device, &layout, block, capacity);
+        Self {
+            layout,
+            buffer,
+            group,
+            block,
+            capacity,
+        }
+    }
+
+    fn resources(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        block: u64,
+        capacity: u64,
+    ) -> (wgpu::Buffer, wgpu::BindGroup) {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniform blocks"),
+            size: capacity * UNIFORM_STRIDE,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("uniform blocks"),
+            layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(block),
+                }),
+            }],
+        });
+        (buffer, group)
+    }
+
+    /// Room for `count` blocks.
+    fn reserve(&mut self, device: &wgpu::Device, count: usize) {
+        if count as u64 > self.capacity {
+            self.capacity = (count as u64).next_power_of_two();
+            (self.buffer, self.group) =
+                Self::resources(device, &self.layout, self.block, self.capacity);
+        }
+    }
+
+    /// The dynamic offset of block `index`.
+    fn offset(index: usize) -> u32 {
+        (index as u64 * UNIFORM_STRIDE) as u32
+    }
+}
+
 struct Targets {
     size: (u32, u32),
     color: wgpu::TextureView,
@@ -98,14 +178,8 @@ pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
     format: wgpu::TextureFormat,
-    frame_layout: wgpu::BindGroupLayout,
-    frame_buffer: wgpu::Buffer,
-    frame_group: wgpu::BindGroup,
-    frame_capacity: u64,
-    draw_layout: wgpu::BindGroupLayout,
-    draw_buffer: wgpu::Buffer,
-    draw_group: wgpu::BindGroup,
-    draw_capacity: u64,
+    frame_blocks: UniformBlocks,
+    draw_blocks: UniformBlocks,
     line_buffer: wgpu::Buffer,
     line_capacity: u64,
     meshes: HashMap<MeshKind, GpuMesh>,
@@ -125,31 +199,10 @@ const KEPT_TARGETS: usize = 6;
 impl Renderer {
     /// A renderer for targets of `format` (an sRGB format gives correct blending).
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
-        // Both uniform blocks are indexed by dynamic offsets: one frame block per picture of a
-        // batch, one draw block per mesh draw.
-        let uniform_layout = |label: &str, block: usize| {
-            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(label),
-                entries: &[wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: true,
-                        min_binding_size: wgpu::BufferSize::new(block as u64),
-                    },
-                    count: None,
-                }],
-            })
-        };
-        let frame_layout = uniform_layout("frame", std::mem::size_of::<FrameUniform>());
-        let draw_layout = uniform_layout("draw", std::mem::size_of::<DrawUniform>());
-        let frame_capacity = 4;
-        let (frame_buffer, frame_group) =
-            Self::uniform_resources::<FrameUniform>(device, &frame_layout, frame_capacity);
-        let draw_capacity = 64;
-        let (draw_buffer, draw_group) =
-            Self::uniform_resources::<DrawUniform>(device, &draw_layout, draw_capacity);
+        let frame_blocks =
+            UniformBlocks::new(device, "frame", std::mem::size_of::<FrameUniform>(), 4);
+        let draw_blocks =
+            UniformBlocks::new(device, "draw", std::mem::size_of::<DrawUniform>(), 64);
         let line_capacity = 4096;
         let line_buffer = Self::line_resources(device, line_capacity);
 
@@ -163,12 +216,12 @@ impl Renderer {
         });
         let mesh_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("mesh"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&draw_layout)],
+            bind_group_layouts: &[Some(&frame_blocks.layout), Some(&draw_blocks.layout)],
             immediate_size: 0,
         });
         let line_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("lines"),
-            bind_group_layouts: &[Some(&frame_layout)],
+            bind_group_layouts: &[Some(&frame_blocks.layout)],
             immediate_size: 0,
         });
         let mesh_vertex = wgpu::VertexBufferLayout {
@@ -315,14 +368,8 @@ impl Renderer {
             device: device.clone(),
             queue: queue.clone(),
             format,
-            frame_layout,
-            frame_buffer,
-            frame_group,
-            frame_capacity,
-            draw_layout,
-            draw_buffer,
-            draw_group,
-            draw_capacity,
+            frame_blocks,
+            draw_blocks,
             line_buffer,
             line_capacity,
             meshes,
@@ -338,34 +385,6 @@ impl Renderer {
     /// The format of the textures this renderer draws into.
     pub fn format(&self) -> wgpu::TextureFormat {
         self.format
-    }
-
-    /// A buffer of `capacity` uniform blocks of `T`, and its bind group (one block at a time,
-    /// chosen by a dynamic offset).
-    fn uniform_resources<T>(
-        device: &wgpu::Device,
-        layout: &wgpu::BindGroupLayout,
-        capacity: u64,
-    ) -> (wgpu::Buffer, wgpu::BindGroup) {
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("uniform blocks"),
-            size: capacity * UNIFORM_STRIDE,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("uniform blocks"),
-            layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<T>() as u64),
-                }),
-            }],
-        });
-        (buffer, group)
     }
 
     fn line_resources(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
@@ -529,23 +548,10 @@ impl Renderer {
             });
         }
 
-        if jobs.len() as u64 > self.frame_capacity {
-            self.frame_capacity = (jobs.len() as u64).next_power_of_two();
-            (self.frame_buffer, self.frame_group) = Self::uniform_resources::<FrameUniform>(
-                &self.device,
-                &self.frame_layout,
-                self.frame_capacity,
-            );
-        }
-        self.queue.write_buffer(&self.frame_buffer, 0, &frames);
-        if draws.len() as u64 > self.draw_capacity {
-            self.draw_capacity = (draws.len() as u64).next_power_of_two();
-            (self.draw_buffer, self.draw_group) = Self::uniform_resources::<DrawUniform>(
-                &self.device,
-                &self.draw_layout,
-                self.draw_capacity,
-            );
-        }
+        self.frame_blocks.reserve(&self.device, jobs.len());
+        self.queue
+            .write_buffer(&self.frame_blocks.buffer, 0, &frames);
+        self.draw_blocks.reserve(&self.device, draws.len());
         if !draws.is_empty() {
             let mut bytes = vec![0u8; draws.len() * block];
             for (k, d) in draws.iter().enumerate() {
@@ -556,7 +562,7 @@ impl Renderer {
                 bytes[k * block..][..std::mem::size_of::<DrawUniform>()]
                     .copy_from_slice(bytemuck::bytes_of(&uniform));
             }
-            self.queue.write_buffer(&self.draw_buffer, 0, &bytes);
+            self.queue.write_buffer(&self.draw_blocks.buffer, 0, &bytes);
         }
         if instances.len() as u64 > self.line_capacity {
             self.line_capacity = (instances.len() as u64).next_power_of_two();
@@ -612,11 +618,11 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_bind_group(0, &self.frame_group, &[(j as u64 * UNIFORM_STRIDE) as u32]);
+            pass.set_bind_group(0, &self.frame_blocks.group, &[UniformBlocks::offset(j)]);
             let draw_meshes = |pass: &mut wgpu::RenderPass, range: Range<usize>| {
                 for k in range {
                     let mesh = &self.meshes[&draws[k].kind];
-                    pass.set_bind_group(1, &self.draw_group, &[(k as u64 * UNIFORM_STRIDE) as u32]);
+                    pass.set_bind_group(1, &self.draw_blocks.group, &[UniformBlocks::offset(k)]);
                     pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                     pass.draw(0..mesh.count, 0..1);
                 }
