@@ -55,6 +55,15 @@ const STYLE = `
 const live = new Set();
 const all = new Set();
 
+/// Wakes start one at a time, two frames apart. Starting a context blocks the page (on WebGL2
+/// the shader programs are compiled and linked synchronously): four instances scrolled into view
+/// together held a software-rendered page 2–3 s between two frames, and 1 s when staggered. A
+/// start does not wait for the one before it to finish: WebGPU's device requests are
+/// asynchronous, and waiting for each in turn left the instance in the middle of the view
+/// blank for up to 12 s.
+let wakeTurn = Promise.resolve();
+const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+
 function queryOf(options) {
   const params = new URLSearchParams();
   for (const [key, value] of Object.entries(options)) {
@@ -176,7 +185,7 @@ export class Instance {
     if (!this.isLive) return;
     if (this.handle.gpuLost()) {
       this.park();
-      this.wake();
+      this.wake(true);
       return;
     }
     const running = !this.handle.paused();
@@ -206,9 +215,28 @@ export class Instance {
   }
 
   /// Takes a GPU context (parking the least recently seen hidden instance if the page is at
-  /// its limit) and draws on a fresh canvas.
-  async wake() {
-    if (this.isLive || this.destroyed || this.waking) return this.waking;
+  /// its limit) and draws on a fresh canvas. Wakes take turns (see `wakeTurn`); a
+  /// wake asked for because the instance came into view is dropped if it has left the view
+  /// by its turn, unless a reader's click or a lost device asked for it too (`force`).
+  wake(force = false) {
+    if (this.isLive || this.destroyed) return Promise.resolve();
+    this.wakeForced ||= force;
+    if (!this.waking) {
+      let attached;
+      const turn = wakeTurn.then(() => {
+        const wanted = this.wakeForced || this.visible;
+        this.wakeForced = false;
+        if (!this.isLive && !this.destroyed && wanted) attached = this.attachNow();
+      });
+      wakeTurn = turn.then(nextFrame).then(nextFrame);
+      this.waking = turn.then(() => attached).finally(() => {
+        this.waking = null;
+      });
+    }
+    return this.waking;
+  }
+
+  async attachNow() {
     if (live.size >= MAX_LIVE) {
       const hidden = [...live].filter((i) => !i.visible).sort((a, b) => a.lastUsed - b.lastUsed);
       const victim = hidden[0] ?? [...live].sort((a, b) => a.lastUsed - b.lastUsed)[0];
@@ -231,7 +259,9 @@ export class Instance {
     });
     this.frame.append(canvas, shield);
     this.canvas = canvas;
-    this.waking = this.handle.attach(canvas).catch((e) => {
+    try {
+      await this.handle.attach(canvas);
+    } catch (e) {
       live.delete(this);
       this.frame.innerHTML = '';
       const failed = document.createElement('div');
@@ -239,10 +269,7 @@ export class Instance {
       failed.textContent = `stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`;
       this.frame.append(failed);
       this.emit('error', String(e));
-    }).finally(() => {
-      this.waking = null;
-    });
-    return this.waking;
+    }
   }
 
   /// Gives up the GPU context; the flight is kept, paused.
@@ -259,7 +286,7 @@ export class Instance {
     this.frame.innerHTML = '<div class="parked">paused — scroll here or click to resume</div>';
     this.frame.firstChild.addEventListener('click', () => {
       this.lastUsed = performance.now();
-      this.wake().then(() => this.handle.play());
+      this.wake(true).then(() => this.handle.play());
     });
   }
 

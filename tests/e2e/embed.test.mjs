@@ -24,6 +24,13 @@ const live = (id) => {
   return el && el.instance && el.instance.isLive && el.instance.handle.backend() !== '';
 };
 
+/// Scrolls an element into the middle of the view. Not Playwright's scrollIntoViewIfNeeded: that
+/// first waits for the element to keep its box over two animation frames, and a page drawing
+/// several instances in software gets a frame a second or slower, so it ran out of time in CI.
+async function bringIntoView(page, selector) {
+  await page.evaluate((s) => document.querySelector(s).scrollIntoView({ block: 'center' }), selector);
+}
+
 /// Screenshot statistics of one element.
 async function elementStats(page, selector, name) {
   const box = await page.locator(selector).boundingBox();
@@ -43,7 +50,7 @@ try {
 
   await check('the docs page renders every instance as it is scrolled into view', async () => {
     for (const id of ['fig1', 'nadir-loop', 'hammerhead', 'compare']) {
-      await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+      await bringIntoView(page, `#${id}`);
       await until(page, live, id, `#${id} to draw`);
       await page.waitForTimeout(1200);
       const stats = await elementStats(page, `#${id}`, `docs-${id}`);
@@ -54,7 +61,7 @@ try {
   });
 
   await check('scrolling away pauses an instance and scrolling back resumes it', async () => {
-    await page.locator('#hammerhead').scrollIntoViewIfNeeded();
+    await bringIntoView(page, '#hammerhead');
     const t0 = await page.evaluate(() => document.getElementById('hammerhead').instance.state().t);
     await until(page, (t) => document.getElementById('hammerhead').instance.state().t > t + 0.3, t0,
       'the hammerhead to run while in view');
@@ -65,13 +72,13 @@ try {
     await page.waitForTimeout(800);
     const tLater = await page.evaluate(() => document.getElementById('hammerhead').instance.state().t);
     assert(tLater === tPaused, `the clock ran out of view: ${tPaused} → ${tLater}`);
-    await page.locator('#hammerhead').scrollIntoViewIfNeeded();
+    await bringIntoView(page, '#hammerhead');
     await until(page, (t) => document.getElementById('hammerhead').instance.state().t > t + 0.2, tPaused,
       'the hammerhead to run again in view', 20_000);
   });
 
   await check('the JS API calls take effect and events arrive', async () => {
-    await page.locator('#fig1').scrollIntoViewIfNeeded();
+    await bringIntoView(page, '#fig1');
     await until(page, live, 'fig1', '#fig1 to draw');
     const euler = await page.evaluate(() => {
       const v = document.getElementById('fig1').instance;
@@ -112,7 +119,7 @@ try {
   });
 
   await check('the iframe answers validated messages and ignores others', async () => {
-    await page.locator('#iframe-demo').scrollIntoViewIfNeeded();
+    await bringIntoView(page, '#iframe-demo');
     const got = await page.evaluate(() => new Promise((resolve) => {
       const frame = document.getElementById('iframe-demo');
       const seen = { replies: [], states: 0 };
@@ -234,7 +241,7 @@ try {
     // Scroll down the page in steps; each step's instance must draw (its neighbours on screen
     // start too). Waking every one of the 20 in turn would only repeat the same check slowly.
     for (const i of [0, 4, 8, 12, 16, 19]) {
-      await p.locator(`#m${i}`).scrollIntoViewIfNeeded();
+      await bringIntoView(p, `#m${i}`);
       await until(p, live, `m${i}`, `#m${i} to draw`, 60_000);
     }
     await p.waitForTimeout(500);
@@ -269,7 +276,7 @@ try {
       return { live: v.isLive, t: v.state().t };
     });
     assert(!first.live, 'the first instance should have been parked by now');
-    await p.locator('#m0').scrollIntoViewIfNeeded();
+    await bringIntoView(p, '#m0');
     await until(p, live, 'm0', 'the parked instance to wake');
     const woke = await p.evaluate(() => document.getElementById('m0').instance.state().t);
     assert(woke >= first.t, `the parked flight was lost: t ${first.t} → ${woke}`);

@@ -102,7 +102,10 @@ export function suite(script, label) {
   }
   fs.mkdirSync(shots, { recursive: true });
   const results = [];
+  // E2E_ONLY=text runs only the checks whose name contains it (for working on one check).
+  const only = process.env.E2E_ONLY;
   async function check(name, body) {
+    if (only && !name.includes(only)) return;
     const t0 = Date.now();
     try {
       await body();
