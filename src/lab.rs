@@ -6,8 +6,6 @@
 //! instance, so it stays pure: no egui, no wgpu, no browser. The UI turns keys and clicks into
 //! calls here; the scene and the readouts are computed from here.
 
-use std::collections::VecDeque;
-
 use nalgebra::{Vector2, Vector3};
 use serde::Serialize;
 
@@ -17,6 +15,7 @@ use crate::attitude::{
     SwitchingConfig,
 };
 use crate::autopilot::Figure;
+use crate::history_memo::{self, Memo};
 use crate::options::{AppOptions, AppView, Notice};
 use crate::sim::{START_ALTITUDE, Sample, SimConfig, Simulation};
 use crate::sphere::{Plane, Symbol};
@@ -87,6 +86,10 @@ pub struct Readout {
     pub altitude: f64,
 }
 
+/// A's projection on the nadir and on the zenith plane at one sample (where it is finite and
+/// near enough to draw).
+type TrailPoint = (Option<Vector2<f64>>, Option<Vector2<f64>>);
+
 /// One point of a plotted series.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlotPoint {
@@ -111,6 +114,10 @@ pub struct Lab {
     /// Inputs the keyboard pilot flies about (the trim of the moment the keys took over).
     manual_base: ControlInputs,
     throttle: f64,
+    /// A's projections on the nadir and zenith planes, per trail pick, from the last frame.
+    trail_memo: Memo<TrailPoint>,
+    plot_memo: Memo<PlotPoint>,
+    twin_plot_memo: Memo<PlotPoint>,
 }
 
 fn notice(key: &str, message: String) -> Notice {
@@ -175,6 +182,9 @@ impl Lab {
             twin,
             scrub: None,
             throttle,
+            trail_memo: Memo::new(),
+            plot_memo: Memo::new(),
+            twin_plot_memo: Memo::new(),
         };
         if let Some(euler) = options.attitude {
             lab.set_attitude(euler);
@@ -475,42 +485,44 @@ impl Lab {
         Some(readout_of(self.twin_shown()?, self.twin.as_ref()?))
     }
 
-    fn recent(&self, seconds: f64, max_points: usize) -> impl Iterator<Item = &Sample> {
+    /// Picks of the last `seconds` up to the shown moment (see [`history_memo::picks`]).
+    fn recent(&self, seconds: f64, max_points: usize) -> impl Iterator<Item = (u64, &Sample)> {
         let history = self.sim.history();
         let end = self.shown_index() + 1;
         let t_end = self.shown().t;
         let start = history.partition_point(|s| s.t < t_end - seconds);
-        evenly(history, start, end, max_points)
+        history_memo::picks(history, self.sim.dropped(), start, end, max_points)
     }
 
     /// The last [`TRAIL_SECONDS`] of A's projection on the nadir and on the zenith plane, oldest
     /// first (points where it is finite, within 50 of the centre): one attitude matrix per
-    /// sample serves both planes.
+    /// sample serves both planes, and a sample's points are kept for the next frame.
     pub fn trails(&self) -> (Vec<Vector2<f64>>, Vec<Vector2<f64>>) {
-        let (mut nadir, mut zenith) = (Vec::new(), Vec::new());
-        for s in self.recent(TRAIL_SECONDS, MAX_POINTS) {
+        let project = |s: &Sample| {
             let a = Symbol::from_matrix(&s.state.attitude.earth_from_body()).a;
-            for (plane, trail) in [(Plane::Nadir, &mut nadir), (Plane::Zenith, &mut zenith)] {
-                if let Some(p) = plane.project(&a).filter(|p| p.norm() < 50.0) {
-                    trail.push(p);
-                }
-            }
-        }
-        (nadir, zenith)
+            let on = |plane: Plane| plane.project(&a).filter(|p| p.norm() < 50.0);
+            (on(Plane::Nadir), on(Plane::Zenith))
+        };
+        let points = self
+            .trail_memo
+            .values(self.recent(TRAIL_SECONDS, MAX_POINTS), project);
+        (
+            points.iter().filter_map(|p| p.0).collect(),
+            points.iter().filter_map(|p| p.1).collect(),
+        )
     }
 
     /// The path flown so far (NED, m), oldest first.
     pub fn flight_path(&self) -> Vec<Vector3<f64>> {
         self.recent(f64::INFINITY, MAX_POINTS)
-            .map(|s| s.state.position_ned)
+            .map(|(_, s)| s.state.position_ned)
             .collect()
     }
 
     /// The history as plot points, up to the shown moment.
     pub fn plot_points(&self) -> Vec<PlotPoint> {
-        self.recent(f64::INFINITY, PLOT_POINTS)
-            .map(plot_point)
-            .collect()
+        self.plot_memo
+            .values(self.recent(f64::INFINITY, PLOT_POINTS), plot_point)
     }
 
     /// The twin's history as plot points.
@@ -521,9 +533,8 @@ impl Lab {
         let t_end = self.shown().t;
         let history = twin.history();
         let end = history.partition_point(|s| s.t <= t_end + 1e-9);
-        evenly(history, 0, end, PLOT_POINTS)
-            .map(plot_point)
-            .collect()
+        let picks = history_memo::picks(history, twin.dropped(), 0, end, PLOT_POINTS);
+        self.twin_plot_memo.values(picks, plot_point)
     }
 
     /// Geodesic distance between the two runs' attitudes at the shown moment, rad.
@@ -536,18 +547,6 @@ impl Lab {
             .min(1.0);
         Some(2.0 * dot.acos())
     }
-}
-
-/// Samples `start..end` of `history`, at most `max_points` of them, evenly spaced.
-fn evenly(
-    history: &VecDeque<Sample>,
-    start: usize,
-    end: usize,
-    max_points: usize,
-) -> impl Iterator<Item = &Sample> {
-    let end = end.min(history.len());
-    let stride = end.saturating_sub(start).div_ceil(max_points).max(1);
-    history.range(start.min(end)..end).step_by(stride)
 }
 
 fn plot_point(s: &Sample) -> PlotPoint {

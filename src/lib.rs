@@ -14,6 +14,7 @@ pub mod autopilot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
+pub mod history_memo;
 pub mod lab;
 pub mod options;
 pub mod scenario;

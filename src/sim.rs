@@ -78,6 +78,8 @@ pub struct Simulation {
     paused: bool,
     time_scale: f64,
     history: VecDeque<Sample>,
+    /// Samples the ring buffer has dropped from its front since the last reset.
+    dropped: u64,
     start: FlightState,
     start_surfaces: Surfaces,
     blew_up: bool,
@@ -122,6 +124,7 @@ impl Simulation {
             paused: false,
             time_scale: 1.0,
             history: VecDeque::with_capacity(config.history_capacity.min(1 << 20)),
+            dropped: 0,
             blew_up: false,
         };
         sim.record();
@@ -158,6 +161,13 @@ impl Simulation {
 
     pub fn history(&self) -> &VecDeque<Sample> {
         &self.history
+    }
+
+    /// How many samples the ring buffer has dropped from its front since the last reset: the
+    /// history's sample `i` is the flight's sample number `dropped() + i`, a number that stays
+    /// with it as the ring moves on (what [`crate::history_memo`] keys its work on).
+    pub fn dropped(&self) -> u64 {
+        self.dropped
     }
 
     pub fn paused(&self) -> bool {
@@ -226,6 +236,7 @@ impl Simulation {
         self.pilot = Pilot::Manual;
         self.accumulator = 0.0;
         self.history.clear();
+        self.dropped = 0;
         self.blew_up = false;
         self.record();
     }
@@ -341,6 +352,7 @@ impl Simulation {
         }
         if self.history.len() >= self.config.history_capacity {
             self.history.pop_front();
+            self.dropped += 1;
         }
         let state = *self.integrator.state();
         self.history.push_back(Sample {

@@ -28,7 +28,10 @@ fn frames(query: &str, size: egui::Vec2, frames: usize) -> Vec<Vec<(String, egui
             time: Some(i as f64 / 60.0),
             ..Default::default()
         };
-        let _ = ctx.run_ui(input, |ui| bench.ui(ui, &mut lab, None, 1.0 / 60.0));
+        // No painter takes the font atlas here: drop its update knowingly (egui asserts that
+        // in debug builds).
+        let mut output = ctx.run_ui(input, |ui| bench.ui(ui, &mut lab, None, 1.0 / 60.0));
+        output.textures_delta.clear();
         let mut rects: Vec<_> = bench.rects.iter().map(|(k, r)| (k.clone(), *r)).collect();
         rects.sort_by(|a, b| a.0.cmp(&b.0));
         out.push(rects);

@@ -8,12 +8,14 @@
 //
 // Both paths draw with SwiftShader here, in Chromium's GPU process on the same CPU cores as the
 // page: on a 2-core machine that process keeps about 1.6 cores busy and the page's frame waits
-// for a core, which performance.now() counts too. So the frame is measured twice: as it is, and
-// with the GPU process's threads at the lowest priority (nice 19), when the page's time is close
-// to its own CPU time. A third figure is the page's renderer process's CPU time (all threads,
-// from /proc) per frame.
+// for a core, which performance.now() counts too. So the frame is measured twice: steady (see
+// STEADY_FLAGS below: all wasm optimised, the page's renderer alone on a core), and as it is, in
+// a plain browser 9 s after load. Beside each, from /proc, the CPU time per frame of the page's
+// main thread (the thread that runs the app: time it ran, not time it waited) and of its whole
+// renderer process (with the compositor's threads).
 import { execSync } from 'node:child_process';
 import fs from 'node:fs';
+import os from 'node:os';
 import zlib from 'node:zlib';
 import { launch, waitForApp, EXPECTED_BACKEND } from './lib.mjs';
 
@@ -51,11 +53,18 @@ function cpuSeconds(type) {
   return out;
 }
 
-// All threads of the GPU process at nice 19 (only the software rasteriser lives there).
-function niceGpuProcess() {
-  for (const pid of Object.keys(cpuSeconds('gpu-process'))) {
-    for (const tid of fs.readdirSync(`/proc/${pid}/task`)) execSync(`renice -n 19 -p ${tid} >/dev/null`);
+// CPU seconds so far of the main thread (where the page's JavaScript and wasm run) of each
+// renderer process, by pid: time the thread ran, not time it waited for a core.
+function mainThreadSeconds() {
+  const out = {};
+  for (const pid of Object.keys(cpuSeconds('renderer'))) {
+    try {
+      // The main thread is the one whose id is the process's.
+      const fields = fs.readFileSync(`/proc/${pid}/task/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
+      out[pid] = (Number(fields[11]) + Number(fields[12])) / 100;
+    } catch { /* the process ended */ }
   }
+  return out;
 }
 
 // The frame's CPU time over `seconds` of the running hammerhead: eframe's measure and the app's
@@ -63,24 +72,80 @@ function niceGpuProcess() {
 async function measure(page, seconds) {
   await page.evaluate(() => window.stereoflight.resetFrameStats());
   const cpu0 = cpuSeconds('renderer');
+  const main0 = mainThreadSeconds();
   const t0 = await page.evaluate(() => [performance.now(), JSON.parse(window.stereoflight.frameStats()).frames]);
   await page.waitForTimeout(seconds * 1000);
   const t1 = await page.evaluate(() => [performance.now(), JSON.parse(window.stereoflight.frameStats()).frames]);
   const cpu1 = cpuSeconds('renderer');
+  const main1 = mainThreadSeconds();
   const stats = await page.evaluate(() => JSON.parse(window.stereoflight.frameStats()));
   const frames = t1[1] - t0[1];
   // The page's renderer is the one that worked hardest meanwhile.
-  const rendererS = Math.max(0, ...Object.keys(cpu1).map((p) => cpu1[p] - (cpu0[p] ?? cpu1[p])));
+  const busiest = Object.keys(cpu1).sort((a, b) => (cpu1[b] - (cpu0[b] ?? cpu1[b])) - (cpu1[a] - (cpu0[a] ?? cpu1[a])))[0];
+  const rendererS = busiest ? cpu1[busiest] - (cpu0[busiest] ?? cpu1[busiest]) : 0;
+  const mainS = busiest && main1[busiest] !== undefined ? main1[busiest] - (main0[busiest] ?? main1[busiest]) : NaN;
+  const perFrame = (s) => (frames > 0 ? (s * 1000) / frames : NaN);
   return {
     mean: stats.mean_ms, app: stats.app_ms, fps: frames / ((t1[0] - t0[0]) / 1000),
-    rendererMs: frames > 0 ? (rendererS * 1000) / frames : NaN, frames,
+    rendererMs: perFrame(rendererS), mainMs: perFrame(mainS), frames,
   };
 }
 
+// The frame as a user gets it once the page has run a few seconds. V8 first runs wasm as its
+// baseline compiler's code and optimises each function once it is hot; at 60 frames/s that takes
+// a second or two, but at the 1–5 frames/s SwiftShader allows here it had not finished after 40 s
+// (the frame kept 6.5–11 ms, against 4.8 ms with every function optimised at once). So the
+// steady frame is measured in a browser that optimises all of the wasm before it runs
+// (--no-wasm-dynamic-tiering), with the page's renderer process on core 0 and the rest of
+// Chromium (the GPU process's software rasteriser above all) on the other cores.
+const STEADY_FLAGS = ['--js-flags=--no-wasm-dynamic-tiering'];
+
+// Pins Chromium's renderer processes to core 0 and its other processes to the other cores.
+function pinRenderer() {
+  const cores = os.cpus().length;
+  if (cores < 2) return false;
+  for (const pid of fs.readdirSync('/proc').filter((d) => /^[0-9]+$/.test(d))) {
+    let cmdline;
+    try {
+      cmdline = fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8');
+    } catch {
+      continue;
+    }
+    if (!cmdline.includes('chrom') || cmdline.includes('node')) continue;
+    const list = cmdline.includes('--type=renderer') ? '0' : `1-${cores - 1}`;
+    try {
+      execSync(`taskset -a -p -c ${list} ${pid} >/dev/null 2>&1`);
+    } catch { /* the process ended */ }
+  }
+  return true;
+}
+
+// Opens the app, waits `settle` ms, starts the hammerhead and measures `seconds` of it.
+async function hammerheadFrame(browser, variant, settle, before) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(`${base}/index.html`);
+  const backend = await waitForApp(page);
+  if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`${variant}: backend ${backend}`);
+  const note = before ? before() : '';
+  await page.waitForTimeout(settle);
+  await page.evaluate(() => window.stereoflight.runManeuver('hammerhead'));
+  await page.waitForTimeout(1000);
+  const m = await measure(page, 10);
+  m.phase = (await page.evaluate(() => JSON.parse(window.stereoflight.state()))).phase;
+  m.note = note;
+  await context.close();
+  return { backend, m };
+}
+
+const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (lab, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}')${m.note}`;
+
 for (const variant of ['webgpu', 'webgl']) {
-  const browser = await launch(variant);
+  const loads = [];
+  let backend;
+  let plain;
+  let browser = await launch(variant);
   try {
-    const loads = [];
     for (let i = 0; i < 5; i++) {
       const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
       await context.addInitScript(FIRST_FRAME);
@@ -89,28 +154,20 @@ for (const variant of ['webgpu', 'webgl']) {
       loads.push(await page.evaluate(() => window.__firstFrame));
       await context.close();
     }
-    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-    const page = await context.newPage();
-    await page.goto(`${base}/index.html`);
-    const backend = await waitForApp(page);
-    if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`${variant}: backend ${backend}`);
-    // V8 compiles the wasm first with its baseline compiler and optimises it in the background
-    // for some seconds (on two cores, beside the software GPU): the steady frame comes after.
-    await page.waitForTimeout(8000);
-    await page.evaluate(() => window.stereoflight.runManeuver('hammerhead'));
-    await page.waitForTimeout(1000);
-    const plain = await measure(page, 6);
-    niceGpuProcess();
-    const niced = await measure(page, 6);
-    const state = await page.evaluate(() => JSON.parse(window.stereoflight.state()));
-    console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${loads.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 1000 ms)`);
-    const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (lab, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; renderer process CPU ${m.rendererMs.toFixed(1)} ms a frame; ${m.fps.toFixed(1)} frames/s (${m.frames} frames)`;
-    console.log(`${backend}: CPU time per frame during the hammerhead, all views (goal ≤ 4 ms):`);
-    console.log(`  as it is:                    ${line(plain)}`);
-    console.log(`  GPU process at nice 19:      ${line(niced)}`);
-    console.log(`  (phase at the end: '${state.phase}')`);
-    await context.close();
+    ({ backend, m: plain } = await hammerheadFrame(browser, variant, 8000));
   } finally {
     await browser.close();
   }
+  browser = await launch(variant, STEADY_FLAGS);
+  let steady;
+  try {
+    ({ m: steady } = await hammerheadFrame(browser, variant, 3000,
+      () => (pinRenderer() ? '' : '; one core: not pinned')));
+  } finally {
+    await browser.close();
+  }
+  console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${loads.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 1000 ms)`);
+  console.log(`${backend}: CPU time per frame during the hammerhead, all views (goal ≤ 4 ms):`);
+  console.log(`  steady (all wasm optimised, page on its own core): ${line(steady)}`);
+  console.log(`  as it is, 9 s after load:                          ${line(plain)}`);
 }

@@ -18,11 +18,11 @@ export const VARIANTS = {
 
 export const EXPECTED_BACKEND = { webgpu: 'WebGPU', webgl: 'WebGL2' };
 
-export async function launch(variant) {
+export async function launch(variant, extraArgs = []) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
-    args: [...BASE, ...VARIANTS[variant]],
+    args: [...BASE, ...VARIANTS[variant], ...extraArgs],
   });
 }
 
