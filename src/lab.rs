@@ -22,8 +22,12 @@ use crate::sphere::{Plane, Symbol};
 
 /// Seconds of trail shown on the nadir and zenith planes.
 pub const TRAIL_SECONDS: f64 = 30.0;
-/// At most this many points in a trail or the flight path (the rest are skipped evenly).
+/// At most this many points in the flight path (the rest are skipped evenly).
 pub const MAX_POINTS: usize = 1200;
+/// At most this many points in a trail: 30 s of 240 Hz samples come to 450 (every 16th), 15 a
+/// second, whose chords stray from a loop's arc on the plane by well under a pixel, and each
+/// is a segment drawn in three views every frame.
+pub const TRAIL_POINTS: usize = 600;
 /// At most this many points in a plotted series: a plot is a few hundred pixels wide, and each
 /// point costs egui_plot time every frame.
 pub const PLOT_POINTS: usize = 400;
@@ -505,7 +509,7 @@ impl Lab {
         };
         let points = self
             .trail_memo
-            .values(self.recent(TRAIL_SECONDS, MAX_POINTS), project);
+            .values(self.recent(TRAIL_SECONDS, TRAIL_POINTS), project);
         (
             points.iter().filter_map(|p| p.0).collect(),
             points.iter().filter_map(|p| p.1).collect(),

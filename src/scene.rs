@@ -738,17 +738,14 @@ fn add_plane_lines(
             Plane::Nadir => input.trail_nadir,
             Plane::Zenith => input.trail_zenith,
         };
-        let inside: Vec<(usize, Vec3)> = trail
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.norm() <= extent * 1.2)
-            .map(|(i, p)| (i, to_world(*p)))
-            .collect();
+        // A segment between each two neighbours that are both near enough to draw; older
+        // segments fainter.
         let n = trail.len().max(1) as f32;
-        for w in inside.windows(2) {
-            let ((i0, a), (i1, b)) = (w[0], w[1]);
-            if i1 == i0 + 1 {
-                let age = 0.15 + 0.85 * (i1 as f32 / n);
+        let mut previous = None;
+        for (i, p) in trail.iter().enumerate() {
+            let here = (p.norm() <= extent * 1.2).then(|| to_world(*p));
+            if let (Some(a), Some(b)) = (previous, here) {
+                let age = 0.15 + 0.85 * (i as f32 / n);
                 scene.lines.push(Segment {
                     a,
                     b,
@@ -756,6 +753,7 @@ fn add_plane_lines(
                     width: 2.5 * scale,
                 });
             }
+            previous = here;
         }
     }
 }

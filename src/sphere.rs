@@ -172,14 +172,21 @@ pub fn meridian(psi: f64, n: usize) -> Vec<Vector3<f64>> {
         .collect()
 }
 
-/// A closed circle of `radius` about the plane's origin, (north, east).
+/// A closed circle of `radius` about the plane's origin, (north, east): `n + 1` points, the
+/// last equal to the first. The views draw several every frame, so each point is the last one
+/// turned by one step (a complex product; after 360 steps it is off by about 1e-13 of the
+/// radius) instead of a sine and a cosine of its own.
 pub fn plane_circle(radius: f64, n: usize) -> Vec<Vector2<f64>> {
-    (0..=n)
-        .map(|k| {
-            let a = std::f64::consts::TAU * k as f64 / n as f64;
-            Vector2::new(a.cos(), a.sin()) * radius
-        })
-        .collect()
+    let n = n.max(1);
+    let (sin, cos) = (std::f64::consts::TAU / n as f64).sin_cos();
+    let mut p = Vector2::new(radius, 0.0);
+    let mut points = Vec::with_capacity(n + 1);
+    for _ in 0..n {
+        points.push(p);
+        p = Vector2::new(p.x * cos - p.y * sin, p.x * sin + p.y * cos);
+    }
+    points.push(points[0]);
+    points
 }
 
 /// Bearing of a (north, east) vector, measured from north toward east, in (−π, π].

@@ -98,3 +98,22 @@ fn circles_map_where_the_paper_says() {
     );
     assert!(arc.iter().all(|p| (p.norm() - 0.5).abs() < 1e-15));
 }
+
+/// The circles drawn on the planes: every point on the circle and where its angle puts it, to
+/// 1e-12 of the radius, and the last point closes it.
+#[test]
+fn plane_circles_lie_on_their_circle_at_even_angles() {
+    for (radius, n) in [(1.0, 128), (2.7, 120), (29_000.0, 360), (0.5, 3)] {
+        let points = stereoflight::sphere::plane_circle(radius, n);
+        assert_eq!(points.len(), n + 1);
+        for (k, p) in points.iter().enumerate() {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            let want = nalgebra::Vector2::new(a.cos(), a.sin()) * radius;
+            assert!(
+                (p - want).norm() <= 1e-12 * radius,
+                "r {radius}, n {n}, point {k}: {p:?} against {want:?}"
+            );
+        }
+        assert_eq!(points[n], points[0]);
+    }
+}
