@@ -39,29 +39,32 @@ const FIRST_FRAME = `
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-// CPU seconds so far of each Chromium process of a type ('renderer', 'gpu-process'), by pid.
-function cpuSeconds(type) {
-  const out = {};
+// Every process's pid and command line (those that end meanwhile are left out).
+function processes() {
+  const out = [];
   for (const pid of fs.readdirSync('/proc').filter((d) => /^[0-9]+$/.test(d))) {
     try {
-      const cmdline = fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8');
-      if (!cmdline.includes(`--type=${type}`)) continue;
-      const fields = fs.readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
-      out[pid] = (Number(fields[11]) + Number(fields[12])) / 100; // utime + stime, in ticks of 10 ms
+      out.push({ pid, cmdline: fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8') });
     } catch { /* the process ended */ }
   }
   return out;
 }
 
-// CPU seconds so far of the main thread (where the page's JavaScript and wasm run) of each
-// renderer process, by pid: time the thread ran, not time it waited for a core.
-function mainThreadSeconds() {
+// CPU seconds (utime + stime, in ticks of 10 ms) of a /proc …/stat file.
+function statSeconds(path) {
+  const fields = fs.readFileSync(path, 'utf8').split(') ')[1].split(' ');
+  return (Number(fields[11]) + Number(fields[12])) / 100;
+}
+
+// CPU seconds so far, by pid, of each Chromium process of a type ('renderer', 'gpu-process'):
+// all its threads, or (`mainOnly`) its main thread alone, whose id is the process's (where the
+// page's JavaScript and wasm run: time the thread ran, not time it waited for a core).
+function cpuSeconds(type, mainOnly = false) {
   const out = {};
-  for (const pid of Object.keys(cpuSeconds('renderer'))) {
+  for (const { pid, cmdline } of processes()) {
+    if (!cmdline.includes(`--type=${type}`)) continue;
     try {
-      // The main thread is the one whose id is the process's.
-      const fields = fs.readFileSync(`/proc/${pid}/task/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
-      out[pid] = (Number(fields[11]) + Number(fields[12])) / 100;
+      out[pid] = statSeconds(mainOnly ? `/proc/${pid}/task/${pid}/stat` : `/proc/${pid}/stat`);
     } catch { /* the process ended */ }
   }
   return out;
@@ -72,18 +75,19 @@ function mainThreadSeconds() {
 async function measure(page, seconds) {
   await page.evaluate(() => window.stereoflight.resetFrameStats());
   const cpu0 = cpuSeconds('renderer');
-  const main0 = mainThreadSeconds();
+  const main0 = cpuSeconds('renderer', true);
   const t0 = await page.evaluate(() => [performance.now(), JSON.parse(window.stereoflight.frameStats()).frames]);
   await page.waitForTimeout(seconds * 1000);
   const t1 = await page.evaluate(() => [performance.now(), JSON.parse(window.stereoflight.frameStats()).frames]);
   const cpu1 = cpuSeconds('renderer');
-  const main1 = mainThreadSeconds();
+  const main1 = cpuSeconds('renderer', true);
   const stats = await page.evaluate(() => JSON.parse(window.stereoflight.frameStats()));
   const frames = t1[1] - t0[1];
   // The page's renderer is the one that worked hardest meanwhile.
-  const busiest = Object.keys(cpu1).sort((a, b) => (cpu1[b] - (cpu0[b] ?? cpu1[b])) - (cpu1[a] - (cpu0[a] ?? cpu1[a])))[0];
-  const rendererS = busiest ? cpu1[busiest] - (cpu0[busiest] ?? cpu1[busiest]) : 0;
-  const mainS = busiest && main1[busiest] !== undefined ? main1[busiest] - (main0[busiest] ?? main1[busiest]) : NaN;
+  const spent = (before, after, pid) => (after[pid] === undefined ? NaN : after[pid] - (before[pid] ?? after[pid]));
+  const busiest = Object.keys(cpu1).sort((a, b) => spent(cpu0, cpu1, b) - spent(cpu0, cpu1, a))[0];
+  const rendererS = busiest ? spent(cpu0, cpu1, busiest) : 0;
+  const mainS = busiest ? spent(main0, main1, busiest) : NaN;
   const perFrame = (s) => (frames > 0 ? (s * 1000) / frames : NaN);
   return {
     mean: stats.mean_ms, app: stats.app_ms, fps: frames / ((t1[0] - t0[0]) / 1000),
@@ -104,13 +108,7 @@ const STEADY_FLAGS = ['--js-flags=--no-wasm-dynamic-tiering'];
 function pinRenderer() {
   const cores = os.cpus().length;
   if (cores < 2) return false;
-  for (const pid of fs.readdirSync('/proc').filter((d) => /^[0-9]+$/.test(d))) {
-    let cmdline;
-    try {
-      cmdline = fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8');
-    } catch {
-      continue;
-    }
+  for (const { pid, cmdline } of processes()) {
     if (!cmdline.includes('chrom') || cmdline.includes('node')) continue;
     const list = cmdline.includes('--type=renderer') ? '0' : `1-${cores - 1}`;
     try {
