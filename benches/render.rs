@@ -1,5 +1,7 @@
 //! Offscreen frame time at 1280×720 on whatever adapter exists (lavapipe without a GPU): scene
-//! building alone, and build + render + wait for the GPU, for the sphere and overview views.
+//! building alone, and build + render + wait for the GPU, for the sphere, overview and nadir
+//! views, multisampled (as on a GPU) and with one sample a pixel (as the app draws on a software
+//! adapter).
 //!
 //! cargo bench --bench render        (or: cargo xtask bench)
 
@@ -21,6 +23,7 @@ fn main() {
     };
     println!("adapter: {} ({:?})", gpu.adapter.name, gpu.adapter.backend);
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);
+    let mut single = Renderer::with_samples(&gpu.device, &gpu.queue, offscreen::FORMAT, 1);
     let (width, height) = (1280, 720);
     let target = offscreen::target_texture(&gpu, offscreen::FORMAT, width, height);
     let view = target.create_view(&Default::default());
@@ -52,16 +55,21 @@ fn main() {
                 black_box(scene_for(m, v))
             })
         });
-        group.bench_function(format!("{}_build_render_wait", v.name()), |b| {
-            b.iter(|| {
-                let m = input();
-                let s = scene_for(m, v);
-                renderer.render(&s, &view, width, height);
-                gpu.device
-                    .poll(wgpu::PollType::wait_indefinitely())
-                    .expect("the GPU finishes the frame");
-            })
-        });
+        for (name, renderer) in [
+            ("build_render_wait", &mut renderer),
+            ("build_render_wait_1_sample", &mut single),
+        ] {
+            group.bench_function(format!("{}_{name}", v.name()), |b| {
+                b.iter(|| {
+                    let m = input();
+                    let s = scene_for(m, v);
+                    renderer.render(&s, &view, width, height);
+                    gpu.device
+                        .poll(wgpu::PollType::wait_indefinitely())
+                        .expect("the GPU finishes the frame");
+                })
+            });
+        }
     }
     group.finish();
     criterion.final_summary();

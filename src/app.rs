@@ -94,6 +94,8 @@ pub struct Shared {
     pub gpu_lost: bool,
     /// "WebGPU", "WebGL2", or the native backend and adapter.
     pub backend: String,
+    /// Samples a pixel of the views (1 on a software rasteriser).
+    pub samples: u32,
     /// The running app's context, to ask for a frame after a change from outside (the page).
     pub egui_ctx: Option<egui::Context>,
     /// Canvas pixels per CSS pixel as the page measures them (web only). Where the browser's
@@ -113,6 +115,7 @@ impl Shared {
             stats: FrameStats::default(),
             gpu_lost: false,
             backend: String::new(),
+            samples: 0,
             egui_ctx: None,
             canvas_pixel_ratio: None,
         }
@@ -138,6 +141,7 @@ impl StereoflightApp {
             let mut s = shared.borrow_mut();
             if let Some(gpu) = &gpu {
                 s.backend = gpu.backend.clone();
+                s.samples = gpu.samples();
             }
             s.egui_ctx = Some(cc.egui_ctx.clone());
         }

@@ -150,15 +150,17 @@ impl WebHandle {
         self.shared.borrow().backend.clone()
     }
 
-    /// `{"mean_ms", "app_ms", "frames"}`: eframe's CPU time per frame (the whole frame, egui's
-    /// tessellation and painting included) and the app's own part of it, over the last frames.
+    /// `{"mean_ms", "app_ms", "frames", "samples"}`: eframe's CPU time per frame (the whole
+    /// frame, egui's tessellation and painting included) and the app's own part of it, over the
+    /// last frames, and the samples a pixel of the views.
     #[wasm_bindgen(js_name = frameStats)]
     pub fn frame_stats(&self) -> String {
         let shared = self.shared.borrow();
         serde_json::json!({
             "mean_ms": shared.stats.mean_ms(),
             "app_ms": shared.stats.mean_app_ms(),
-            "frames": shared.stats.frames
+            "frames": shared.stats.frames,
+            "samples": shared.samples
         })
         .to_string()
     }

@@ -348,3 +348,37 @@ fn a_batch_draws_each_picture_as_alone() {
         );
     }
 }
+
+/// Without multisampling (how the app draws on a software adapter) a picture is the
+/// multisampled one but for the smoothing of edges: the pass draws straight into the target,
+/// with nothing to resolve, and keeps what it drew.
+#[test]
+fn one_sample_a_pixel_draws_the_same_picture_with_harder_edges() {
+    let scene = scene_at(
+        View::Sphere,
+        Euler::from_degrees(15.0, 0.0, 35.0),
+        Parts::ALL,
+    );
+    let mut guard = gpu().lock().unwrap();
+    let (gpu, renderer) = &mut *guard;
+    let multisampled = offscreen::render_picture(gpu, renderer, &scene, WIDTH, HEIGHT).unwrap();
+    let mut single = Renderer::with_samples(&gpu.device, &gpu.queue, offscreen::FORMAT, 1);
+    assert_eq!((renderer.samples(), single.samples()), (4, 1));
+    let picture = offscreen::render_picture(gpu, &mut single, &scene, WIDTH, HEIGHT).unwrap();
+    let clear = srgb(scene.clear);
+    let drawn = picture.pixels().filter(|p| !close(p, clear, 8)).count();
+    assert!(
+        drawn > (WIDTH * HEIGHT) as usize / 20,
+        "only {drawn} pixels drawn over the background"
+    );
+    // Edges differ by at most a pixel's coverage; anywhere else the two agree.
+    let differing = multisampled
+        .pixels()
+        .zip(picture.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
+        .count();
+    assert!(
+        differing < (WIDTH * HEIGHT) as usize / 50,
+        "{differing} pixels differ between 4 samples and 1"
+    );
+}

@@ -21,7 +21,7 @@ use wgpu::util::DeviceExt;
 use crate::scene::{MeshKind, Scene, Segment};
 use mesh::{Mesh, Vertex};
 
-/// Multisampling of every pass.
+/// Multisampling of every pass on a GPU.
 pub const SAMPLE_COUNT: u32 = 4;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// How much of a line shows through the surface of S or a plane in front of it.
@@ -169,7 +169,9 @@ impl UniformBlocks {
 
 struct Targets {
     size: (u32, u32),
-    color: wgpu::TextureView,
+    /// The multisampled colour buffer; none without multisampling, where a pass draws into its
+    /// job's target directly.
+    color: Option<wgpu::TextureView>,
     depth: wgpu::TextureView,
 }
 
@@ -178,6 +180,7 @@ pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
     format: wgpu::TextureFormat,
+    samples: u32,
     frame_blocks: UniformBlocks,
     draw_blocks: UniformBlocks,
     line_buffer: wgpu::Buffer,
@@ -197,8 +200,19 @@ pub struct Renderer {
 const KEPT_TARGETS: usize = 6;
 
 impl Renderer {
-    /// A renderer for targets of `format` (an sRGB format gives correct blending).
+    /// A renderer for targets of `format` (an sRGB format gives correct blending), multisampled
+    /// `SAMPLE_COUNT` times.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, format: wgpu::TextureFormat) -> Self {
+        Self::with_samples(device, queue, format, SAMPLE_COUNT)
+    }
+
+    /// A renderer whose passes take `samples` samples a pixel (1: no multisampling).
+    pub fn with_samples(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
         let frame_blocks =
             UniformBlocks::new(device, "frame", std::mem::size_of::<FrameUniform>(), 4);
         let draw_blocks =
@@ -268,7 +282,7 @@ impl Renderer {
                     bias: Default::default(),
                 }),
                 multisample: wgpu::MultisampleState {
-                    count: SAMPLE_COUNT,
+                    count: samples,
                     ..Default::default()
                 },
                 fragment: Some(wgpu::FragmentState {
@@ -368,6 +382,7 @@ impl Renderer {
             device: device.clone(),
             queue: queue.clone(),
             format,
+            samples,
             frame_blocks,
             draw_blocks,
             line_buffer,
@@ -380,6 +395,11 @@ impl Renderer {
             overlay_pipeline,
             targets: Vec::new(),
         }
+    }
+
+    /// Samples a pixel of every pass.
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// The format of the textures this renderer draws into.
@@ -411,7 +431,7 @@ impl Renderer {
                             depth_or_array_layers: 1,
                         },
                         mip_level_count: 1,
-                        sample_count: SAMPLE_COUNT,
+                        sample_count: self.samples,
                         dimension: wgpu::TextureDimension::D2,
                         format,
                         usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -421,7 +441,7 @@ impl Renderer {
             };
             let targets = Targets {
                 size,
-                color: texture("multisampled colour", self.format),
+                color: (self.samples > 1).then(|| texture("multisampled colour", self.format)),
                 depth: texture("depth", DEPTH_FORMAT),
             };
             if self.targets.len() >= KEPT_TARGETS {
@@ -593,9 +613,9 @@ impl Renderer {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &color,
+                    view: color.as_ref().unwrap_or(job.target),
                     depth_slice: None,
-                    resolve_target: Some(job.target),
+                    resolve_target: color.as_ref().map(|_| job.target),
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color {
                             r: linear(clear[0]),
@@ -603,7 +623,12 @@ impl Renderer {
                             b: linear(clear[2]),
                             a: clear[3] as f64,
                         }),
-                        store: wgpu::StoreOp::Discard,
+                        // Multisampled: only the resolved picture is kept.
+                        store: if color.is_some() {
+                            wgpu::StoreOp::Discard
+                        } else {
+                            wgpu::StoreOp::Store
+                        },
                     },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {

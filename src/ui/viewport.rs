@@ -41,6 +41,19 @@ pub struct GpuViews {
     pub backend: String,
 }
 
+/// Samples a pixel of the views on an adapter: multisampled on a GPU; not on a software
+/// rasteriser (SwiftShader in the browser, lavapipe, WARP), where four samples cost more than
+/// they show. On lavapipe at 1280×720 (`cargo bench --bench render`) the sphere view takes 77 ms
+/// with them and 27 ms without, the nadir view 47 and 9 ms. The lines are anti-aliased by their
+/// own shader either way; only the edges of the meshes lose their smoothing.
+fn samples_for(info: &wgpu::AdapterInfo) -> u32 {
+    if info.device_type == wgpu::DeviceType::Cpu {
+        1
+    } else {
+        crate::render::SAMPLE_COUNT
+    }
+}
+
 impl GpuViews {
     pub fn new(state: &egui_wgpu::RenderState) -> Self {
         let lost = Arc::new(AtomicBool::new(false));
@@ -54,9 +67,10 @@ impl GpuViews {
             wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => "WebGL2".to_string(),
             other => format!("{other:?} ({})", info.name),
         };
+        let samples = samples_for(&info);
         Self {
             device: state.device.clone(),
-            renderer: Renderer::new(&state.device, &state.queue, FORMAT),
+            renderer: Renderer::with_samples(&state.device, &state.queue, FORMAT, samples),
             egui_renderer: state.renderer.clone(),
             textures: HashMap::new(),
             pending: Vec::new(),
@@ -68,6 +82,11 @@ impl GpuViews {
     /// Whether these resources still belong to `state`'s live device.
     pub fn is_current(&self, state: &egui_wgpu::RenderState) -> bool {
         self.device == state.device && !self.lost.load(Ordering::Relaxed)
+    }
+
+    /// Samples a pixel of the views.
+    pub fn samples(&self) -> u32 {
+        self.renderer.samples()
     }
 
     /// Whether the device was lost (the page must rebuild its GPU context).
