@@ -63,19 +63,41 @@ fn main() {
     lab.play();
     let ctx = egui::Context::default();
     let mut frame = 0u64;
+    let mut run = |frame: u64, lab: &mut Lab| {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(
+                egui::Pos2::ZERO,
+                egui::vec2(1280.0, 720.0),
+            )),
+            time: Some(frame as f64 / 60.0),
+            ..Default::default()
+        };
+        let out = ctx.run_ui(input, |ui| bench.ui(ui, lab, None, 1.0 / 60.0));
+        ctx.tessellate(out.shapes, out.pixels_per_point)
+    };
+    // What one frame hands the GPU: each mesh is a draw call, and its vertices and indices are
+    // uploaded every frame (in the browser, copied through a call into the page).
+    for _ in 0..3 {
+        frame += 1;
+        run(frame, &mut lab);
+    }
+    let primitives = run(frame + 1, &mut lab);
+    let (mut meshes, mut vertices, mut indices) = (0, 0, 0);
+    for p in &primitives {
+        if let egui::epaint::Primitive::Mesh(m) = &p.primitive {
+            meshes += 1;
+            vertices += m.vertices.len();
+            indices += m.indices.len();
+        }
+    }
+    println!(
+        "one frame: {meshes} meshes, {vertices} vertices, {indices} indices ({:.0} kB to upload)",
+        (vertices * std::mem::size_of::<egui::epaint::Vertex>() + indices * 4) as f64 / 1e3
+    );
     group.bench_function("full_layout_ui_and_tessellation", |b| {
         b.iter(|| {
             frame += 1;
-            let input = egui::RawInput {
-                screen_rect: Some(egui::Rect::from_min_size(
-                    egui::Pos2::ZERO,
-                    egui::vec2(1280.0, 720.0),
-                )),
-                time: Some(frame as f64 / 60.0),
-                ..Default::default()
-            };
-            let out = ctx.run_ui(input, |ui| bench.ui(ui, &mut lab, None, 1.0 / 60.0));
-            black_box(ctx.tessellate(out.shapes, out.pixels_per_point))
+            black_box(run(frame, &mut lab))
         })
     });
     group.finish();

@@ -9,7 +9,7 @@
 // Both paths draw with SwiftShader here, in Chromium's GPU process on the same CPU cores as the
 // page: on a 2-core machine that process keeps about 1.6 cores busy and the page's frame waits
 // for a core, which performance.now() counts too. So the frame is measured twice: steady (see
-// STEADY_FLAGS below: all wasm optimised, the page's renderer alone on a core), and as it is, in
+// STEADY_FLAGS below: all wasm optimised, the page's main thread alone on a core), and as it is, in
 // a plain browser 9 s after load. Beside each, from /proc, the CPU time per frame of the page's
 // main thread (the thread that runs the app: time it ran, not time it waited) and of its whole
 // renderer process (with the compositor's threads).
@@ -50,6 +50,20 @@ function processes() {
   return out;
 }
 
+// The machine's CPU time so far by kind, from /proc/stat (user, nice, system, idle, iowait, irq,
+// softirq, steal…, in ticks).
+function machineTicks() {
+  return fs.readFileSync('/proc/stat', 'utf8').split('\n')[0].trim().split(/\s+/).slice(1).map(Number);
+}
+
+// The share of the machine's CPU time between two machineTicks() that the virtual machine's
+// host took for itself (steal): while it is high, every figure here is slower than the code.
+function stealShare(before, after) {
+  const d = after.map((x, i) => x - before[i]);
+  const total = d.reduce((a, b) => a + b, 0);
+  return total > 0 ? d[7] / total : 0;
+}
+
 // CPU seconds (utime + stime, in ticks of 10 ms) of a /proc …/stat file.
 function statSeconds(path) {
   const fields = fs.readFileSync(path, 'utf8').split(') ')[1].split(' ');
@@ -74,12 +88,14 @@ function cpuSeconds(type, mainOnly = false) {
 // part (both performance.now()), the renderer process's CPU time per frame, and frames/s.
 async function measure(page, seconds) {
   await page.evaluate(() => window.stereoflight.resetFrameStats());
+  const ticks0 = machineTicks();
   const cpu0 = cpuSeconds('renderer');
   const main0 = cpuSeconds('renderer', true);
   const t0 = await page.evaluate(() => [performance.now(), JSON.parse(window.stereoflight.frameStats()).frames]);
   await page.waitForTimeout(seconds * 1000);
   const t1 = await page.evaluate(() => [performance.now(), JSON.parse(window.stereoflight.frameStats()).frames]);
   const cpu1 = cpuSeconds('renderer');
+  const steal = stealShare(ticks0, machineTicks());
   const main1 = cpuSeconds('renderer', true);
   const stats = await page.evaluate(() => JSON.parse(window.stereoflight.frameStats()));
   const frames = t1[1] - t0[1];
@@ -91,7 +107,7 @@ async function measure(page, seconds) {
   const perFrame = (s) => (frames > 0 ? (s * 1000) / frames : NaN);
   return {
     mean: stats.mean_ms, app: stats.app_ms, fps: frames / ((t1[0] - t0[0]) / 1000),
-    rendererMs: perFrame(rendererS), mainMs: perFrame(mainS), frames,
+    rendererMs: perFrame(rendererS), mainMs: perFrame(mainS), frames, steal,
   };
 }
 
@@ -100,19 +116,26 @@ async function measure(page, seconds) {
 // a second or two, but at the 1–5 frames/s SwiftShader allows here it had not finished after 40 s
 // (the frame kept 6.5–11 ms, against 4.8 ms with every function optimised at once). So the
 // steady frame is measured in a browser that optimises all of the wasm before it runs
-// (--no-wasm-dynamic-tiering), with the page's renderer process on core 0 and the rest of
-// Chromium (the GPU process's software rasteriser above all) on the other cores.
+// (--no-wasm-dynamic-tiering), with the page's main thread alone on core 0 and everything else
+// (the GPU process's software rasteriser above all, and the renderer's own compositor and I/O
+// threads) on the other cores: performance.now() then counts the frame's CPU time, not time
+// spent waiting for a core. What no pinning removes: this machine is a virtual machine whose
+// host takes a varying share of its CPU (steal, 6 to 25% over eight 10 s windows in a row), and
+// the same build's steady frame measured 3.6 to 9.4 ms over those windows; so each figure is
+// printed with the host's steal share meanwhile.
 const STEADY_FLAGS = ['--js-flags=--no-wasm-dynamic-tiering'];
 
-// Pins Chromium's renderer processes to core 0 and its other processes to the other cores.
+// Pins the main thread of Chromium's renderer processes to core 0, and every other thread of
+// Chromium to the other cores.
 function pinRenderer() {
   const cores = os.cpus().length;
   if (cores < 2) return false;
   for (const { pid, cmdline } of processes()) {
     if (!cmdline.includes('chrom') || cmdline.includes('node')) continue;
-    const list = cmdline.includes('--type=renderer') ? '0' : `1-${cores - 1}`;
     try {
-      execSync(`taskset -a -p -c ${list} ${pid} >/dev/null 2>&1`);
+      execSync(`taskset -a -p -c 1-${cores - 1} ${pid} >/dev/null 2>&1`);
+      // A process's main thread has the process's id.
+      if (cmdline.includes('--type=renderer')) execSync(`taskset -p -c 0 ${pid} >/dev/null 2>&1`);
     } catch { /* the process ended */ }
   }
   return true;
@@ -136,10 +159,12 @@ async function hammerheadFrame(browser, variant, settle, before) {
   return { backend, m };
 }
 
-const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (lab, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}')${m.note}`;
+const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (lab, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}'); host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
 
 for (const variant of ['webgpu', 'webgl']) {
   const loads = [];
+  const loadTicks = machineTicks();
+  let loadSteal = 0;
   let backend;
   let plain;
   let browser = await launch(variant);
@@ -152,6 +177,7 @@ for (const variant of ['webgpu', 'webgl']) {
       loads.push(await page.evaluate(() => window.__firstFrame));
       await context.close();
     }
+    loadSteal = stealShare(loadTicks, machineTicks());
     ({ backend, m: plain } = await hammerheadFrame(browser, variant, 8000));
   } finally {
     await browser.close();
@@ -164,8 +190,8 @@ for (const variant of ['webgpu', 'webgl']) {
   } finally {
     await browser.close();
   }
-  console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${loads.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 1000 ms)`);
+  console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${loads.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 1000 ms; host's steal ${(100 * loadSteal).toFixed(0)}%)`);
   console.log(`${backend}: CPU time per frame during the hammerhead, all views (goal ≤ 4 ms):`);
-  console.log(`  steady (all wasm optimised, page on its own core): ${line(steady)}`);
-  console.log(`  as it is, 9 s after load:                          ${line(plain)}`);
+  console.log(`  steady (all wasm optimised, main thread on its own core): ${line(steady)}`);
+  console.log(`  as it is, 9 s after load:                                ${line(plain)}`);
 }
