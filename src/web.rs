@@ -89,6 +89,19 @@ impl WebHandle {
         self.shared.borrow_mut().lab.pause();
     }
 
+    /// The message of the panic that stopped the app, if one did. A panic in the wasm build
+    /// aborts where it happens, so the app's state may be left borrowed and every later call
+    /// that reads it fails too: the page asks this first, and shows the message instead of a
+    /// frozen canvas.
+    #[wasm_bindgen(js_name = panicMessage)]
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner
+            .try_borrow()
+            .ok()?
+            .panic_summary()
+            .map(|p| p.message())
+    }
+
     /// Whether the GPU device was lost (the page then calls [`Self::restart`]).
     #[wasm_bindgen(js_name = gpuLost)]
     pub fn gpu_lost(&self) -> bool {

@@ -44,10 +44,22 @@ async function main() {
   // A lost GPU device or WebGL context is rebuilt from the simulation's CPU state.
   canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
   canvas.addEventListener('webglcontextrestored', () => handle.restart());
-  setInterval(() => {
-    if (handle.gpuLost()) {
-      handle.restart().catch((e) => fail(`the GPU was lost and could not be rebuilt: ${e}`));
+  const watch = setInterval(() => {
+    // After a panic the app is stopped and its state may be unreadable: say so, once.
+    let stopped = handle.panicMessage();
+    if (!stopped) {
+      try {
+        if (handle.gpuLost()) {
+          handle.restart().catch((e) => fail(`the GPU was lost and could not be rebuilt: ${e}`));
+        }
+        return;
+      } catch (e) {
+        stopped = String(e);
+      }
     }
+    clearInterval(watch);
+    fail(`stereoflight stopped on an internal error (${stopped.trim()}). ` +
+      'Reload the page to start again; the browser console has the details.');
   }, 500);
 }
 

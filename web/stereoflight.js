@@ -142,7 +142,7 @@ export class Instance {
   }
 
   /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
-  /// 'switch' (each chart switch: t, from, to, theta_deg), 'error' (a GPU or start failure).
+  /// 'switch' (each chart switch: t, from, to, theta_deg), 'error' (a GPU or start failure, or an internal error that stopped it).
   /// Returns a function that removes the listener.
   on(event, callback) {
     const set = this.listeners.get(event);
@@ -180,9 +180,29 @@ export class Instance {
   }
 
   tick() {
-    if (this.destroyed) return;
+    if (this.destroyed || this.stopped) return;
     this.frameRequest = requestAnimationFrame(this.tick);
     if (!this.isLive) return;
+    try {
+      // A panic in the wasm aborts where it happens, without unwinding, and can leave the app's
+      // state unreadable; the instances on a page share the module, and each one's runner
+      // records every panic in it. So after one, every instance stops with its message, read
+      // before anything else is called (a second panic would replace it).
+      const panic = this.handle.panicMessage();
+      if (panic) throw new Error(panic.trim());
+      this.follow();
+    } catch (e) {
+      const why = e instanceof Error ? e.message : String(e);
+      this.stopped = true;
+      cancelAnimationFrame(this.frameRequest);
+      live.delete(this);
+      this.showFailure(`stereoflight stopped on an internal error (${why}). Reload the page to start it again.`);
+      this.emit('error', why);
+    }
+  }
+
+  /// One frame's bookkeeping: a lost device, and the 'state' and 'switch' events.
+  follow() {
     if (this.handle.gpuLost()) {
       this.park();
       this.wake(true);
@@ -219,7 +239,7 @@ export class Instance {
   /// wake asked for because the instance came into view is dropped if it has left the view
   /// by its turn, unless a reader's click or a lost device asked for it too (`force`).
   wake(force = false) {
-    if (this.isLive || this.destroyed) return Promise.resolve();
+    if (this.isLive || this.destroyed || this.stopped) return Promise.resolve();
     this.wakeForced ||= force;
     if (!this.waking) {
       let attached;
@@ -263,13 +283,18 @@ export class Instance {
       await this.handle.attach(canvas);
     } catch (e) {
       live.delete(this);
-      this.frame.innerHTML = '';
-      const failed = document.createElement('div');
-      failed.className = 'failed';
-      failed.textContent = `stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`;
-      this.frame.append(failed);
+      this.showFailure(`stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`);
       this.emit('error', String(e));
     }
+  }
+
+  /// Replaces the picture with a readable message.
+  showFailure(text) {
+    this.frame.innerHTML = '';
+    const failed = document.createElement('div');
+    failed.className = 'failed';
+    failed.textContent = text;
+    this.frame.append(failed);
   }
 
   /// Gives up the GPU context; the flight is kept, paused.
