@@ -1,6 +1,6 @@
 //! The wgpu renderer: `Renderer::render(&Scene, target)` draws one frame into a texture it is
-//! given, with its own multisampled colour and depth buffers, so the same code serves the
-//! browser, the native window and the offscreen tests. `Renderer::render_all` draws several
+//! given, with its own depth buffer (and colour buffer, when multisampled), so the same code
+//! serves the browser, the native window and the offscreen tests. `Renderer::render_all` draws several
 //! pictures (the app's views of one frame) with one upload per buffer and one submission.
 //!
 //! Order of drawing: opaque meshes, translucent meshes (both write depth), the lines twice — dimmed
@@ -191,7 +191,7 @@ pub struct Renderer {
     line_pipeline: wgpu::RenderPipeline,
     hidden_line_pipeline: wgpu::RenderPipeline,
     overlay_pipeline: wgpu::RenderPipeline,
-    /// Multisampled colour and depth per picture size, most recently used last: one renderer
+    /// Depth (and multisampled colour) per picture size, most recently used last: one renderer
     /// draws several views of different sizes each frame without recreating them.
     targets: Vec<Targets>,
 }
