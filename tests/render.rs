@@ -54,6 +54,14 @@ fn picture(view: View, euler: Euler, parts: Parts) -> (image::RgbaImage, scene::
     (picture, scene)
 }
 
+/// The pixels of two same-sized pictures where some channel differs by more than 40 of 255.
+fn differing_pixels(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
+    a.pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
+        .count()
+}
+
 /// Compares with `tests/golden/NAME.png`. The tolerance (a pixel differs when a channel moves
 /// by more than 40 of 255; at most 0.05% of the pixels may differ) absorbs rounding between
 /// builds of the same lavapipe; a line moved by one pixel changes ~0.3% and fails.
@@ -72,11 +80,7 @@ fn assert_matches_golden(name: &str, actual: &image::RgbaImage) {
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .to_rgba8();
     assert_eq!(golden.dimensions(), actual.dimensions(), "{name}");
-    let differing = golden
-        .pixels()
-        .zip(actual.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
-        .count();
+    let differing = differing_pixels(&golden, actual);
     let allowed = (WIDTH * HEIGHT) as usize / 2000;
     if differing > allowed {
         let failed = std::env::temp_dir().join(format!("{name}-actual.png"));
@@ -372,11 +376,7 @@ fn one_sample_a_pixel_draws_the_same_picture_with_harder_edges() {
         "only {drawn} pixels drawn over the background"
     );
     // Edges differ by at most a pixel's coverage; anywhere else the two agree.
-    let differing = multisampled
-        .pixels()
-        .zip(picture.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
-        .count();
+    let differing = differing_pixels(&multisampled, &picture);
     assert!(
         differing < (WIDTH * HEIGHT) as usize / 50,
         "{differing} pixels differ between 4 samples and 1"

@@ -142,7 +142,8 @@ export class Instance {
   }
 
   /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
-  /// 'switch' (each chart switch: t, from, to, theta_deg), 'error' (a GPU or start failure, or an internal error that stopped it).
+  /// 'switch' (each chart switch: t, from, to, theta_deg), 'error' (a GPU or start failure, or
+  /// an internal error that stopped the instance).
   /// Returns a function that removes the listener.
   on(event, callback) {
     const set = this.listeners.get(event);
