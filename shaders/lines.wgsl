@@ -1,7 +1,8 @@
 // Thick anti-aliased lines with round caps, expanded in screen space.
 //
-// Each instance is one segment (a, b) with a width in pixels of a 720-pixel-high picture. The
-// vertex shader builds a quad around the segment, one pixel wider than the line on every side;
+// Each segment (a, b), with a width in pixels of a 720-pixel-high picture, is an indexed quad of
+// four vertices that all carry the segment and their corner. The vertex shader places its corner
+// of a quad around the segment, one pixel wider than the line on every side;
 // the fragment shader measures the pixel's distance to the segment and turns it into coverage, so
 // the edges are smooth and the ends (and zero-length segments: dots) are round.
 
@@ -21,7 +22,7 @@ override visibility: f32 = 1.0;
 
 struct Segment {
     @location(0) a: vec4<f32>,     // xyz, width
-    @location(1) b: vec4<f32>,     // xyz, unused
+    @location(1) b: vec4<f32>,     // xyz, corner (0, 1 at a; 2, 3 at b; odd, even: either side)
     @location(2) color: vec4<f32>, // sRGB colour, straight alpha
 };
 
@@ -39,7 +40,7 @@ fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
 }
 
 @vertex
-fn vs_main(@builtin(vertex_index) vertex: u32, segment: Segment) -> VertexOut {
+fn vs_main(segment: Segment) -> VertexOut {
     var out: VertexOut;
     let clip_a = frame.clip_from_world * vec4<f32>(segment.a.xyz, 1.0);
     let clip_b = frame.clip_from_world * vec4<f32>(segment.b.xyz, 1.0);
@@ -62,8 +63,7 @@ fn vs_main(@builtin(vertex_index) vertex: u32, segment: Segment) -> VertexOut {
         along = vec2<f32>(1.0, 0.0);
     }
     let across = vec2<f32>(-along.y, along.x);
-    var corners = array<u32, 6>(0u, 1u, 2u, 2u, 1u, 3u);
-    let corner = corners[vertex];
+    let corner = u32(segment.b.w + 0.5);
     let at_b = corner >= 2u;
     let side = select(-1.0, 1.0, (corner % 2u) == 1u);
     let extend = select(1.0, reach, length_px < 1e-4);

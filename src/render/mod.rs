@@ -45,23 +45,32 @@ struct DrawUniform {
     color: [f32; 4],
 }
 
+/// One corner of a segment's quad: the whole segment, and which corner (0, 1 at `a`; 2, 3 at
+/// `b`; odd and even on opposite sides). Segments are plain indexed quads, not instances of one quad: software
+/// rasterisers (SwiftShader, behind both browser paths here) run each instance of an instanced
+/// draw as a draw of its own, and a frame has thousands of segments.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct SegmentInstance {
+struct LineVertex {
+    /// xyz, width.
     a: [f32; 4],
+    /// xyz, corner.
     b: [f32; 4],
     color: [f32; 4],
 }
 
-impl From<&Segment> for SegmentInstance {
-    fn from(s: &Segment) -> Self {
-        Self {
+impl LineVertex {
+    fn corners(s: &Segment) -> [Self; 4] {
+        [0.0, 1.0, 2.0, 3.0].map(|corner| Self {
             a: [s.a.x, s.a.y, s.a.z, s.width],
-            b: [s.b.x, s.b.y, s.b.z, 0.0],
+            b: [s.b.x, s.b.y, s.b.z, corner],
             color: s.color,
-        }
+        })
     }
 }
+
+/// The two triangles of segment quad `k`, whose corners are vertices 4k..4k+4.
+const QUAD_INDICES: [u32; 6] = [0, 1, 2, 2, 1, 3];
 
 struct GpuMesh {
     vertices: wgpu::Buffer,
@@ -183,7 +192,9 @@ pub struct Renderer {
     samples: u32,
     frame_blocks: UniformBlocks,
     draw_blocks: UniformBlocks,
-    line_buffer: wgpu::Buffer,
+    /// Four vertices a segment, and the indices of `line_capacity` segment quads.
+    line_vertices: wgpu::Buffer,
+    line_indices: wgpu::Buffer,
     line_capacity: u64,
     meshes: HashMap<MeshKind, GpuMesh>,
     opaque_pipeline: wgpu::RenderPipeline,
@@ -218,7 +229,7 @@ impl Renderer {
         let draw_blocks =
             UniformBlocks::new(device, "draw", std::mem::size_of::<DrawUniform>(), 64);
         let line_capacity = 4096;
-        let line_buffer = Self::line_resources(device, line_capacity);
+        let (line_vertices, line_indices) = Self::line_resources(device, line_capacity);
 
         let mesh_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mesh.wgsl"),
@@ -243,9 +254,9 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
         };
-        let segment_instance = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<SegmentInstance>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
+        let line_vertex = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<LineVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4],
         };
         let pipeline = |label: &str,
@@ -330,7 +341,7 @@ impl Renderer {
             "hidden lines",
             &line_layout,
             &line_shader,
-            &segment_instance,
+            &line_vertex,
             false,
             Greater,
             None,
@@ -341,7 +352,7 @@ impl Renderer {
             "lines",
             &line_layout,
             &line_shader,
-            &segment_instance,
+            &line_vertex,
             false,
             LessEqual,
             None,
@@ -352,7 +363,7 @@ impl Renderer {
             "overlay",
             &line_layout,
             &line_shader,
-            &segment_instance,
+            &line_vertex,
             false,
             Always,
             None,
@@ -385,7 +396,8 @@ impl Renderer {
             samples,
             frame_blocks,
             draw_blocks,
-            line_buffer,
+            line_vertices,
+            line_indices,
             line_capacity,
             meshes,
             opaque_pipeline,
@@ -407,13 +419,23 @@ impl Renderer {
         self.format
     }
 
-    fn line_resources(device: &wgpu::Device, capacity: u64) -> wgpu::Buffer {
-        device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("segments"),
-            size: capacity * std::mem::size_of::<SegmentInstance>() as u64,
+    /// Vertex and index buffers for `capacity` segments.
+    fn line_resources(device: &wgpu::Device, capacity: u64) -> (wgpu::Buffer, wgpu::Buffer) {
+        let vertices = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("segment corners"),
+            size: capacity * 4 * std::mem::size_of::<LineVertex>() as u64,
             usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
-        })
+        });
+        let indices: Vec<u32> = (0..capacity as u32)
+            .flat_map(|k| QUAD_INDICES.map(|i| 4 * k + i))
+            .collect();
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("segment quads"),
+            contents: bytemuck::cast_slice(&indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        (vertices, indices)
     }
 
     fn targets(&mut self, size: (u32, u32)) -> &Targets {
@@ -524,7 +546,7 @@ impl Renderer {
         let block = UNIFORM_STRIDE as usize;
         let mut frames = vec![0u8; jobs.len() * block];
         let mut draws: Vec<&crate::scene::MeshDraw> = Vec::new();
-        let mut instances: Vec<SegmentInstance> = Vec::new();
+        let mut segments: Vec<LineVertex> = Vec::new();
         let mut plans = Vec::with_capacity(jobs.len());
         for (j, job) in jobs.iter().enumerate() {
             let scene = job.scene;
@@ -548,15 +570,16 @@ impl Renderer {
                 .copy_from_slice(bytemuck::bytes_of(&frame));
             let first_draw = draws.len();
             draws.extend(scene.opaque.iter().chain(scene.translucent.iter()));
-            let first_line = instances.len() as u32;
-            instances.extend(scene.lines.iter().map(SegmentInstance::from));
-            let first_overlay = instances.len() as u32;
-            instances.extend(scene.overlay.iter().map(SegmentInstance::from));
+            let count = |segments: &Vec<LineVertex>| segments.len() as u32 / 4;
+            let first_line = count(&segments);
+            segments.extend(scene.lines.iter().flat_map(LineVertex::corners));
+            let first_overlay = count(&segments);
+            segments.extend(scene.overlay.iter().flat_map(LineVertex::corners));
             if scene.draw_labels {
-                instances.extend(
+                segments.extend(
                     Self::label_segments(scene, width, height)
                         .iter()
-                        .map(SegmentInstance::from),
+                        .flat_map(LineVertex::corners),
                 );
             }
             plans.push(Plan {
@@ -564,7 +587,7 @@ impl Renderer {
                 draws: first_draw..draws.len(),
                 opaque: scene.opaque.len(),
                 lines: first_line..first_overlay,
-                overlay: first_overlay..instances.len() as u32,
+                overlay: first_overlay..count(&segments),
             });
         }
 
@@ -584,13 +607,15 @@ impl Renderer {
             }
             self.queue.write_buffer(&self.draw_blocks.buffer, 0, &bytes);
         }
-        if instances.len() as u64 > self.line_capacity {
-            self.line_capacity = (instances.len() as u64).next_power_of_two();
-            self.line_buffer = Self::line_resources(&self.device, self.line_capacity);
+        let segment_count = segments.len() as u64 / 4;
+        if segment_count > self.line_capacity {
+            self.line_capacity = segment_count.next_power_of_two();
+            (self.line_vertices, self.line_indices) =
+                Self::line_resources(&self.device, self.line_capacity);
         }
-        if !instances.is_empty() {
+        if !segments.is_empty() {
             self.queue
-                .write_buffer(&self.line_buffer, 0, bytemuck::cast_slice(&instances));
+                .write_buffer(&self.line_vertices, 0, bytemuck::cast_slice(&segments));
         }
 
         let mut encoder = self
@@ -657,17 +682,20 @@ impl Renderer {
             draw_meshes(&mut pass, plan.draws.start..split);
             pass.set_pipeline(&self.translucent_pipeline);
             draw_meshes(&mut pass, split..plan.draws.end);
+            let quads = |segments: &Range<u32>| 6 * segments.start..6 * segments.end;
+            if !plan.lines.is_empty() || !plan.overlay.is_empty() {
+                pass.set_vertex_buffer(0, self.line_vertices.slice(..));
+                pass.set_index_buffer(self.line_indices.slice(..), wgpu::IndexFormat::Uint32);
+            }
             if !plan.lines.is_empty() {
-                pass.set_vertex_buffer(0, self.line_buffer.slice(..));
                 pass.set_pipeline(&self.hidden_line_pipeline);
-                pass.draw(0..6, plan.lines.clone());
+                pass.draw_indexed(quads(&plan.lines), 0, 0..1);
                 pass.set_pipeline(&self.line_pipeline);
-                pass.draw(0..6, plan.lines.clone());
+                pass.draw_indexed(quads(&plan.lines), 0, 0..1);
             }
             if !plan.overlay.is_empty() {
                 pass.set_pipeline(&self.overlay_pipeline);
-                pass.set_vertex_buffer(0, self.line_buffer.slice(..));
-                pass.draw(0..6, plan.overlay.clone());
+                pass.draw_indexed(quads(&plan.overlay), 0, 0..1);
             }
         }
         self.queue.submit([encoder.finish()]);
