@@ -1,0 +1,186 @@
+//! The GPU's part of one app frame: the full layout at 1280×720 mid-hammerhead, painted as the
+//! app paints it (the views' render passes, then egui's pass over them) into a texture, waiting
+//! until the GPU has finished. On a machine without a GPU this is the software rasteriser's
+//! time: lavapipe by default, or the SwiftShader that the browser tests draw with, from
+//! Chromium's copy of it:
+//!
+//! VK_ICD_FILENAMES=/usr/lib/chromium/vk_swiftshader_icd.json cargo bench --bench paint
+//!
+//! Three cases: the views alone, egui's pass alone (over the views as they were last drawn), and
+//! both, as one frame.
+
+use std::hint::black_box;
+use std::sync::Arc;
+
+use criterion::Criterion;
+use eframe::{egui, egui_wgpu};
+use stereoflight::autopilot::Figure;
+use stereoflight::lab::Lab;
+use stereoflight::options::AppOptions;
+use stereoflight::ui::Workbench;
+use stereoflight::ui::viewport::GpuViews;
+
+const SIZE: [u32; 2] = [1280, 720];
+/// What egui draws into in the browser: a plain RGBA8 canvas.
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+fn render_state() -> Option<egui_wgpu::RenderState> {
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends: wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY),
+        ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+    });
+    let adapter = pollster::block_on(instance.request_adapter(&Default::default())).ok()?;
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        required_limits:
+            wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+        ..Default::default()
+    }))
+    .ok()?;
+    println!(
+        "adapter: {} ({:?})",
+        adapter.get_info().name,
+        adapter.get_info().backend
+    );
+    let renderer = egui_wgpu::Renderer::new(&device, FORMAT, Default::default());
+    Some(egui_wgpu::RenderState {
+        adapter,
+        available_adapters: vec![],
+        instance,
+        device,
+        queue,
+        target_format: FORMAT,
+        renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
+    })
+}
+
+fn main() {
+    let Some(state) = render_state() else {
+        println!("no GPU adapter: nothing to measure (install mesa-vulkan-drivers)");
+        return;
+    };
+    let mut criterion = Criterion::default().configure_from_args().sample_size(20);
+    let (mut lab, _) = Lab::new(&AppOptions::default());
+    lab.start_figure(Figure::Hammerhead);
+    for _ in 0..(6 * 60) {
+        lab.advance(1.0 / 60.0);
+    }
+    lab.play();
+    let mut bench = Workbench::new(&AppOptions::default(), vec![]);
+    let mut views = GpuViews::new(&state);
+    let ctx = egui::Context::default();
+    let target = state.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("canvas"),
+        size: wgpu::Extent3d {
+            width: SIZE[0],
+            height: SIZE[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    });
+    let target = target.create_view(&Default::default());
+    let screen = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: SIZE,
+        pixels_per_point: 1.0,
+    };
+    let mut frame = 0u64;
+    // One frame of layout: the views are queued in `views`, egui's output returned tessellated.
+    let mut layout = |views: &mut GpuViews, lab: &mut Lab| {
+        frame += 1;
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(
+                egui::Pos2::ZERO,
+                egui::vec2(SIZE[0] as f32, SIZE[1] as f32),
+            )),
+            time: Some(frame as f64 / 60.0),
+            ..Default::default()
+        };
+        let out = ctx.run_ui(input, |ui| bench.ui(ui, lab, Some(views), 1.0 / 60.0));
+        let mut renderer = state.renderer.write();
+        for (id, deltas) in &out.textures_delta.set {
+            for delta in deltas {
+                renderer.update_texture(&state.device, &state.queue, *id, delta);
+            }
+        }
+        ctx.tessellate(out.shapes, out.pixels_per_point)
+    };
+    let paint_egui = |primitives: &[egui::ClippedPrimitive]| {
+        let mut encoder = state.device.create_command_encoder(&Default::default());
+        let mut renderer = state.renderer.write();
+        let extra = renderer.update_buffers(
+            &state.device,
+            &state.queue,
+            &mut encoder,
+            primitives,
+            &screen,
+        );
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("egui"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &target,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                })
+                .forget_lifetime();
+            renderer.render(&mut pass, primitives, &screen);
+        }
+        state
+            .queue
+            .submit(extra.into_iter().chain([encoder.finish()]));
+    };
+    let wait = || {
+        state
+            .device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .expect("the GPU finishes");
+    };
+    // A few frames first: fonts, textures and pipelines are made on the first.
+    for _ in 0..3 {
+        let primitives = layout(&mut views, &mut lab);
+        views.flush();
+        paint_egui(&primitives);
+        wait();
+    }
+    let primitives = layout(&mut views, &mut lab);
+    views.flush();
+    wait();
+    let mut group = criterion.benchmark_group("paint_1280x720");
+    group.bench_function("views", |b| {
+        b.iter(|| {
+            layout(&mut views, &mut lab);
+            views.flush();
+            wait();
+        })
+    });
+    group.bench_function("egui_pass", |b| {
+        b.iter(|| {
+            paint_egui(black_box(&primitives));
+            wait();
+        })
+    });
+    group.bench_function("frame", |b| {
+        b.iter(|| {
+            let primitives = layout(&mut views, &mut lab);
+            views.flush();
+            paint_egui(&primitives);
+            wait();
+        })
+    });
+    group.finish();
+    criterion.final_summary();
+}
