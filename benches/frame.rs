@@ -51,6 +51,14 @@ fn main() {
         position_ned: shown.state.position_ned,
         flight_path: &path,
     };
+    let segments: usize = [View::Flight, View::Sphere, View::Nadir, View::Zenith]
+        .iter()
+        .map(|&v| {
+            let s = scene::build(&input, &ViewSettings::new(v));
+            s.lines.len() + s.overlay.len()
+        })
+        .sum();
+    println!("the four views: {segments} line segments");
     group.bench_function("four_scenes", |b| {
         b.iter(|| {
             for v in [View::Flight, View::Sphere, View::Nadir, View::Zenith] {

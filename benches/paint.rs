@@ -159,6 +159,15 @@ fn main() {
     let primitives = layout(&mut views, &mut lab);
     views.flush();
     wait();
+    layout(&mut views, &mut lab);
+    views.flush();
+    wait();
+    let (written, drawn_from) = views.renderer().segment_bytes();
+    println!(
+        "one frame writes {:.0} kB of line segments, of the {:.0} kB it draws from",
+        written as f64 / 1e3,
+        drawn_from as f64 / 1e3
+    );
     let mut group = criterion.benchmark_group("paint_1280x720");
     group.bench_function("views", |b| {
         b.iter(|| {

@@ -21,9 +21,10 @@ struct Frame {
 override visibility: f32 = 1.0;
 
 struct Segment {
-    @location(0) a: vec4<f32>,     // xyz, width
-    @location(1) b: vec4<f32>,     // xyz, corner (0, 1 at a; 2, 3 at b; odd, even: either side)
-    @location(2) color: vec4<f32>, // sRGB colour, straight alpha
+    @location(0) a: vec3<f32>,
+    @location(1) b: vec3<f32>,
+    @location(2) color: vec4<f32>,        // sRGB colour, straight alpha
+    @location(3) width_corner: vec2<u32>, // width in 1/256 pixel; corner (0, 1 at a; 2, 3 at b)
 };
 
 struct VertexOut {
@@ -42,8 +43,8 @@ fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
 @vertex
 fn vs_main(segment: Segment) -> VertexOut {
     var out: VertexOut;
-    let clip_a = frame.clip_from_world * vec4<f32>(segment.a.xyz, 1.0);
-    let clip_b = frame.clip_from_world * vec4<f32>(segment.b.xyz, 1.0);
+    let clip_a = frame.clip_from_world * vec4<f32>(segment.a, 1.0);
+    let clip_b = frame.clip_from_world * vec4<f32>(segment.b, 1.0);
     if (clip_a.w <= 0.0 || clip_b.w <= 0.0) {
         // Behind the camera: nothing to draw (outside the clip volume).
         out.position = vec4<f32>(2.0, 2.0, 2.0, 1.0);
@@ -51,7 +52,7 @@ fn vs_main(segment: Segment) -> VertexOut {
     }
     let a = to_pixels(clip_a);
     let b = to_pixels(clip_b);
-    let half_width = 0.5 * segment.a.w * frame.viewport.z;
+    let half_width = 0.5 * f32(segment.width_corner.x) / 256.0 * frame.viewport.z;
     let reach = half_width + 1.0;
     // Butt ends (plus the anti-aliasing pixel) so that the segments of a polyline do not
     // overlap and double their alpha at the joints; a dot (a zero-length segment) is round.
@@ -63,7 +64,7 @@ fn vs_main(segment: Segment) -> VertexOut {
         along = vec2<f32>(1.0, 0.0);
     }
     let across = vec2<f32>(-along.y, along.x);
-    let corner = u32(segment.b.w + 0.5);
+    let corner = segment.width_corner.y;
     let at_b = corner >= 2u;
     let side = select(-1.0, 1.0, (corner % 2u) == 1u);
     let extend = select(1.0, reach, length_px < 1e-4);

@@ -302,24 +302,97 @@ fn a_batch_draws_each_picture_as_alone() {
         theta: 1.2,
         phi: -0.3,
     };
-    let views = [
-        (View::Flight, WIDTH, HEIGHT),
-        (View::Sphere, 320, 240),
-        (View::Nadir, WIDTH, HEIGHT),
-        (View::Zenith, 320, 240),
-    ];
-    let scenes: Vec<_> = views
-        .iter()
-        .map(|(view, ..)| scene_at(*view, euler, ViewSettings::new(*view).parts))
-        .collect();
+    let scenes = batch_scenes(euler);
     let mut guard = gpu().lock().unwrap();
     let (gpu, renderer) = &mut *guard;
     let alone: Vec<_> = scenes
         .iter()
-        .zip(&views)
+        .zip(&BATCH)
         .map(|(s, (_, w, h))| offscreen::render_picture(gpu, renderer, s, *w, *h).unwrap())
         .collect();
-    let textures: Vec<_> = views
+    let batched = draw_batch(gpu, renderer, &scenes);
+    for (k, ((view, ..), (batched, alone))) in
+        BATCH.iter().zip(batched.iter().zip(&alone)).enumerate()
+    {
+        assert!(
+            batched.pixels().any(|p| p.0 != alone.get_pixel(0, 0).0),
+            "{view:?}: the picture is one colour"
+        );
+        assert!(
+            batched == alone,
+            "picture {k} ({view:?}) of the batch differs from the picture drawn alone"
+        );
+    }
+}
+
+/// The renderer writes only the segments that changed since its last batch: a batch drawn after
+/// another, whose pictures have other lines, and other numbers of them, writes part of its
+/// segments and draws what a fresh renderer draws; the same batch again writes none.
+#[test]
+fn a_batch_after_another_draws_what_a_fresh_renderer_draws() {
+    let before = Euler {
+        psi: -1.0,
+        theta: 0.3,
+        phi: 0.8,
+    };
+    let after = Euler {
+        psi: 0.4,
+        theta: 1.2,
+        phi: -0.3,
+    };
+    let mut first = batch_scenes(before);
+    // Fewer segments in the first picture than the second batch has there.
+    let half = first[0].lines.len() / 2;
+    first[0].lines.truncate(half);
+    let second = batch_scenes(after);
+    let mut guard = gpu().lock().unwrap();
+    let (gpu, renderer) = &mut *guard;
+    draw_batch(gpu, renderer, &first);
+    let drawn = draw_batch(gpu, renderer, &second);
+    let (written, drawn_from) = renderer.segment_bytes();
+    assert!(
+        written > 0 && written < drawn_from,
+        "{written} of {drawn_from} bytes written"
+    );
+    draw_batch(gpu, renderer, &second);
+    assert_eq!(
+        renderer.segment_bytes(),
+        (0, drawn_from),
+        "the same batch again"
+    );
+    let mut fresh = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);
+    let want = draw_batch(gpu, &mut fresh, &second);
+    for (k, ((view, ..), (drawn, want))) in BATCH.iter().zip(drawn.iter().zip(&want)).enumerate() {
+        assert!(
+            drawn == want,
+            "picture {k} ({view:?}) differs from a fresh renderer's in {} pixels",
+            differing_pixels(drawn, want)
+        );
+    }
+}
+
+/// The app's four views, at two sizes.
+const BATCH: [(View, u32, u32); 4] = [
+    (View::Flight, WIDTH, HEIGHT),
+    (View::Sphere, 320, 240),
+    (View::Nadir, WIDTH, HEIGHT),
+    (View::Zenith, 320, 240),
+];
+
+fn batch_scenes(euler: Euler) -> Vec<scene::Scene> {
+    BATCH
+        .iter()
+        .map(|(view, ..)| scene_at(*view, euler, ViewSettings::new(*view).parts))
+        .collect()
+}
+
+/// Draws `scenes` (of [`BATCH`]'s views and sizes) in one batch and reads the pictures back.
+fn draw_batch(
+    gpu: &offscreen::Gpu,
+    renderer: &mut Renderer,
+    scenes: &[scene::Scene],
+) -> Vec<image::RgbaImage> {
+    let textures: Vec<_> = BATCH
         .iter()
         .map(|(_, w, h)| offscreen::target_texture(gpu, renderer.format(), *w, *h))
         .collect();
@@ -330,7 +403,7 @@ fn a_batch_draws_each_picture_as_alone() {
     let jobs: Vec<_> = scenes
         .iter()
         .zip(&targets)
-        .zip(&views)
+        .zip(&BATCH)
         .map(|((scene, target), (_, width, height))| Job {
             scene,
             target,
@@ -339,18 +412,11 @@ fn a_batch_draws_each_picture_as_alone() {
         })
         .collect();
     renderer.render_all(&jobs);
-    for (k, ((texture, (view, w, h)), alone)) in textures.iter().zip(&views).zip(&alone).enumerate()
-    {
-        let batched = offscreen::read_texture(gpu, texture, *w, *h).unwrap();
-        assert!(
-            batched.pixels().any(|p| p.0 != alone.get_pixel(0, 0).0),
-            "{view:?}: the picture is one colour"
-        );
-        assert!(
-            batched == *alone,
-            "picture {k} ({view:?}) of the batch differs from the picture drawn alone"
-        );
-    }
+    textures
+        .iter()
+        .zip(&BATCH)
+        .map(|(texture, (_, w, h))| offscreen::read_texture(gpu, texture, *w, *h).unwrap())
+        .collect()
 }
 
 /// Without multisampling (how the app draws on a software adapter) a picture is the

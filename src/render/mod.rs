@@ -46,31 +46,47 @@ struct DrawUniform {
 }
 
 /// One corner of a segment's quad: the whole segment, and which corner (0, 1 at `a`; 2, 3 at
-/// `b`; odd and even on opposite sides). Segments are plain indexed quads, not instances of one quad: software
-/// rasterisers (SwiftShader, behind both browser paths here) run each instance of an instanced
-/// draw as a draw of its own, and a frame has thousands of segments.
+/// `b`; odd and even on opposite sides). Segments are plain indexed quads, not instances of one
+/// quad: software rasterisers (SwiftShader, behind both browser paths here) run each instance of
+/// an instanced draw as a draw of its own, and a frame has thousands of segments. 32 bytes: the
+/// app writes a few hundred kB of them a frame, which the browser copies again on their way to
+/// its GPU process.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct LineVertex {
-    /// xyz, width.
-    a: [f32; 4],
-    /// xyz, corner.
-    b: [f32; 4],
-    color: [f32; 4],
+    a: [f32; 3],
+    b: [f32; 3],
+    /// sRGB, straight alpha, 8 bits a channel.
+    color: [u8; 4],
+    /// Width in 1/256 pixel (of a 720-pixel-high picture), and the corner.
+    width_corner: [u16; 2],
 }
+
+/// Widths are stored in this fraction of a pixel.
+const WIDTH_UNITS: f32 = 256.0;
 
 impl LineVertex {
     fn corners(s: &Segment) -> [Self; 4] {
-        [0.0, 1.0, 2.0, 3.0].map(|corner| Self {
-            a: [s.a.x, s.a.y, s.a.z, s.width],
-            b: [s.b.x, s.b.y, s.b.z, corner],
-            color: s.color,
+        let color = s.color.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+        // Saturating: 255 pixels is wider than any line drawn.
+        let width = (s.width * WIDTH_UNITS).round() as u16;
+        [0, 1, 2, 3].map(|corner| Self {
+            a: s.a.to_array(),
+            b: s.b.to_array(),
+            color,
+            width_corner: [width, corner],
         })
     }
 }
 
 /// The two triangles of segment quad `k`, whose corners are vertices 4k..4k+4.
 const QUAD_INDICES: [u32; 6] = [0, 1, 2, 2, 1, 3];
+/// Each picture's segments start at a multiple of this many segments in the batch's buffer, so
+/// that a picture whose segment count changes (a growing trail) does not move the next ones.
+const PICTURE_ALIGN: usize = 256;
+/// Segments are compared with what the buffer holds, and written when they differ, in blocks of
+/// this many.
+const UPLOAD_BLOCK: usize = 64;
 
 struct GpuMesh {
     vertices: wgpu::Buffer,
@@ -196,6 +212,15 @@ pub struct Renderer {
     line_vertices: wgpu::Buffer,
     line_indices: wgpu::Buffer,
     line_capacity: u64,
+    /// What `line_vertices` holds: the last batch's segment corners. Most of a frame's lines
+    /// (grids, circles, labels) are the frame before's, and in the browser every byte written
+    /// is copied again on its way to the GPU process, so only the blocks that changed are
+    /// written.
+    uploaded: Vec<LineVertex>,
+    /// The batch before last's, kept for its allocation.
+    spare: Vec<LineVertex>,
+    /// Bytes of segment corners the last batch wrote, and the bytes it drew from.
+    segment_bytes: (usize, usize),
     meshes: HashMap<MeshKind, GpuMesh>,
     opaque_pipeline: wgpu::RenderPipeline,
     translucent_pipeline: wgpu::RenderPipeline,
@@ -257,7 +282,9 @@ impl Renderer {
         let line_vertex = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<LineVertex>() as u64,
             step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4],
+            attributes: &wgpu::vertex_attr_array![
+                0 => Float32x3, 1 => Float32x3, 2 => Unorm8x4, 3 => Uint16x2
+            ],
         };
         let pipeline = |label: &str,
                         layout: &wgpu::PipelineLayout,
@@ -399,6 +426,9 @@ impl Renderer {
             line_vertices,
             line_indices,
             line_capacity,
+            uploaded: Vec::new(),
+            spare: Vec::new(),
+            segment_bytes: (0, 0),
             meshes,
             opaque_pipeline,
             translucent_pipeline,
@@ -407,6 +437,12 @@ impl Renderer {
             overlay_pipeline,
             targets: Vec::new(),
         }
+    }
+
+    /// The bytes of segment data the last batch wrote to the GPU, and the bytes its segments
+    /// take (what it would write without comparing with the batch before).
+    pub fn segment_bytes(&self) -> (usize, usize) {
+        self.segment_bytes
     }
 
     /// Samples a pixel of every pass.
@@ -525,6 +561,40 @@ impl Renderer {
         segments
     }
 
+    /// Writes the blocks of `segments` that differ from what the buffer holds (runs of them in
+    /// one write each), and keeps `segments` as what it holds.
+    fn upload_segments(&mut self, segments: Vec<LineVertex>) {
+        let block = 4 * UPLOAD_BLOCK;
+        let held = |k: usize, end: usize| {
+            self.uploaded.get(k..end).is_some_and(|old| {
+                bytemuck::cast_slice::<_, u8>(old)
+                    == bytemuck::cast_slice::<_, u8>(&segments[k..end])
+            })
+        };
+        let mut runs: Vec<Range<usize>> = Vec::new();
+        for start in (0..segments.len()).step_by(block) {
+            let end = (start + block).min(segments.len());
+            if held(start, end) {
+                continue;
+            }
+            match runs.last_mut() {
+                Some(run) if run.end == start => run.end = end,
+                _ => runs.push(start..end),
+            }
+        }
+        let size = std::mem::size_of::<LineVertex>();
+        let written = runs.iter().map(|run| run.len() * size).sum();
+        self.segment_bytes = (written, segments.len() * size);
+        for run in runs {
+            self.queue.write_buffer(
+                &self.line_vertices,
+                (run.start * size) as u64,
+                bytemuck::cast_slice(&segments[run]),
+            );
+        }
+        self.spare = std::mem::replace(&mut self.uploaded, segments);
+    }
+
     /// Draws `scene` into `target` (a view of a `width` × `height` texture of this renderer's
     /// format, usable as a render attachment), and submits the work.
     pub fn render(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) {
@@ -546,7 +616,8 @@ impl Renderer {
         let block = UNIFORM_STRIDE as usize;
         let mut frames = vec![0u8; jobs.len() * block];
         let mut draws: Vec<&crate::scene::MeshDraw> = Vec::new();
-        let mut segments: Vec<LineVertex> = Vec::new();
+        let mut segments = std::mem::take(&mut self.spare);
+        segments.clear();
         let mut plans = Vec::with_capacity(jobs.len());
         for (j, job) in jobs.iter().enumerate() {
             let scene = job.scene;
@@ -571,6 +642,8 @@ impl Renderer {
             let first_draw = draws.len();
             draws.extend(scene.opaque.iter().chain(scene.translucent.iter()));
             let count = |segments: &Vec<LineVertex>| segments.len() as u32 / 4;
+            let aligned = segments.len().next_multiple_of(4 * PICTURE_ALIGN);
+            segments.resize(aligned, bytemuck::Zeroable::zeroed());
             let first_line = count(&segments);
             segments.extend(scene.lines.iter().flat_map(LineVertex::corners));
             let first_overlay = count(&segments);
@@ -612,11 +685,9 @@ impl Renderer {
             self.line_capacity = segment_count.next_power_of_two();
             (self.line_vertices, self.line_indices) =
                 Self::line_resources(&self.device, self.line_capacity);
+            self.uploaded.clear();
         }
-        if !segments.is_empty() {
-            self.queue
-                .write_buffer(&self.line_vertices, 0, bytemuck::cast_slice(&segments));
-        }
+        self.upload_segments(segments);
 
         let mut encoder = self
             .device

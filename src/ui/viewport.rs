@@ -84,6 +84,11 @@ impl GpuViews {
         self.device == state.device && !self.lost.load(Ordering::Relaxed)
     }
 
+    /// The renderer that draws the views.
+    pub fn renderer(&self) -> &Renderer {
+        &self.renderer
+    }
+
     /// Samples a pixel of the views.
     pub fn samples(&self) -> u32 {
         self.renderer.samples()
