@@ -51,7 +51,7 @@ struct DrawUniform {
 /// an instanced draw as a draw of its own, and a frame has thousands of segments. 32 bytes: the
 /// app writes a few hundred kB of them a frame, which the browser copies again on their way to
 /// its GPU process.
-#[repr(C)]
+#[repr(C, align(8))]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct LineVertex {
     a: [f32; 3],
@@ -565,10 +565,13 @@ impl Renderer {
     /// one write each), and keeps `segments` as what it holds.
     fn upload_segments(&mut self, segments: Vec<LineVertex>) {
         let block = 4 * UPLOAD_BLOCK;
+        // Word by word: a slice comparison would call `memcmp`, which the wasm build has only
+        // as a byte-at-a-time loop.
         let held = |k: usize, end: usize| {
             self.uploaded.get(k..end).is_some_and(|old| {
-                bytemuck::cast_slice::<_, u8>(old)
-                    == bytemuck::cast_slice::<_, u8>(&segments[k..end])
+                let old: &[u64] = bytemuck::cast_slice(old);
+                let new: &[u64] = bytemuck::cast_slice(&segments[k..end]);
+                old.iter().zip(new).all(|(a, b)| a == b)
             })
         };
         let mut runs: Vec<Range<usize>> = Vec::new();
