@@ -43,8 +43,8 @@ pub struct GpuViews {
 
 /// Samples a pixel of the views on an adapter: multisampled on a GPU; not on a software
 /// rasteriser (SwiftShader in the browser, lavapipe), where four samples cost more than
-/// they show. On lavapipe at 1280×720 (`cargo bench --bench render`) the sphere view takes 77 ms
-/// with them and 27 ms without, the nadir view 47 and 9 ms. The lines are anti-aliased by their
+/// they show. On lavapipe at 1280×720 (`cargo bench --bench render`) the sphere view takes 68 ms
+/// with them and 24 ms without, the nadir view 40 and 7 ms. The lines are anti-aliased by their
 /// own shader either way; only the edges of the meshes lose their smoothing.
 fn samples_for(info: &wgpu::AdapterInfo) -> u32 {
     if info.device_type == wgpu::DeviceType::Cpu {

@@ -113,8 +113,9 @@ async function measure(page, seconds) {
 
 // The frame as a user gets it once the page has run a few seconds. V8 first runs wasm as its
 // baseline compiler's code and optimises each function once it is hot; at 60 frames/s that takes
-// a second or two, but at the 1–5 frames/s SwiftShader allows here it had not finished after 40 s
-// (the frame kept 6.5–11 ms, against 4.8 ms with every function optimised at once). So the
+// a second or two, but at the 1–10 frames/s SwiftShader allows here it had not finished after
+// 40 s at 1–5 frames/s (the frame kept 6.5–11 ms, against 4.8 ms with every function optimised
+// at once), nor 9 s after load at 10 frames/s (10.4 against 3.9 ms). So the
 // steady frame is measured in a browser that optimises all of the wasm before it runs
 // (--no-wasm-dynamic-tiering), with the page's main thread alone on core 0 and everything else
 // (the GPU process's software rasteriser above all, and the renderer's own compositor and I/O
