@@ -75,8 +75,9 @@ try {
     await page.mouse.click(button.x + button.w / 2, button.y + button.h / 2);
     const started = await until(page, (s) => s.maneuver === 'hammerhead', 'the hammerhead to start', 10_000);
     assert(started.chart === 'euler', `the figure starts level, chart ${started.chart}`);
-    // A frame advances the flight at most 0.1 s, so at SwiftShader's 1–5 frames/s the up line
-    // comes after 10–50 s and the down line after 30–150 s: the limits leave room for both.
+    // A frame advances the flight at most 0.1 s, so at 1–5 frames/s (SwiftShader, on a slow
+    // day) the up line comes after 10–50 s and the down line after 30–150 s: the limits leave
+    // room for both.
     const up = await until(page, (s) => s.chart === 'zenith', 'the zenith chart (the up line)', 300_000);
     assert(up.euler_deg[1] > 60, `zenith chart below Θ: θ = ${up.euler_deg[1]}`);
     await page.waitForTimeout(700);
