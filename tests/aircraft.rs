@@ -149,7 +149,7 @@ fn bad_aircraft_definitions_are_named() {
     let err = Aircraft::builtin("cessna").unwrap_err();
     assert_eq!(err, AircraftError::Unknown("cessna".into()));
     assert!(err.to_string().contains("extra300") && err.to_string().contains("aerosonde"));
-    let text = stereoflight::aircraft::definition::BUILTIN[0].1;
+    let text = include_str!("../assets/aircraft/extra300.toml");
     let broken = text.replace("mass_kg = 870.0", "mass_kg = -870.0");
     let err = Aircraft::from_toml(&broken, "broken.toml")
         .unwrap_err()
@@ -163,4 +163,16 @@ fn bad_aircraft_definitions_are_named() {
     assert!(!err.contains('\n'));
     let err = Aircraft::load("missing.toml").unwrap_err().to_string();
     assert!(err.contains("missing.toml"), "{err}");
+}
+
+/// The built-in aircraft are embedded as JSON that build.rs converts from `assets/aircraft/`;
+/// each must be exactly what its TOML file says.
+#[test]
+fn each_builtin_aircraft_is_its_asset_file() {
+    for name in builtin_names() {
+        let path = format!("{}/assets/aircraft/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let from_file = Aircraft::from_toml(&text, &path).unwrap();
+        assert_eq!(Aircraft::builtin(name).unwrap(), from_file, "{name}");
+    }
 }

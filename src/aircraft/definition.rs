@@ -7,15 +7,19 @@ use serde::Deserialize;
 
 use crate::dynamics::MassProperties;
 
-/// The aircraft shipped with the program, embedded so the web build needs no files.
+/// The aircraft shipped with the program, embedded so the web build needs no files: the files
+/// of `assets/aircraft/` (where each number has its source), converted to JSON by `build.rs`.
+/// The program reads them with serde_json, which it has anyway, so the web build carries no
+/// TOML parser; and in the page, parsing TOML was slow enough on the first frame that V8 spent
+/// 137–256 ms optimising the parser for a parse that runs once.
 pub const BUILTIN: [(&str, &str); 2] = [
     (
         "extra300",
-        include_str!("../../assets/aircraft/extra300.toml"),
+        include_str!(concat!(env!("OUT_DIR"), "/aircraft/extra300.json")),
     ),
     (
         "aerosonde",
-        include_str!("../../assets/aircraft/aerosonde.toml"),
+        include_str!(concat!(env!("OUT_DIR"), "/aircraft/aerosonde.json")),
     ),
 ];
 
@@ -161,11 +165,15 @@ pub struct Aircraft {
 impl Aircraft {
     /// One of the aircraft shipped with the program, by name.
     pub fn builtin(name: &str) -> Result<Self, AircraftError> {
-        let (_, text) = BUILTIN
+        let (_, json) = BUILTIN
             .iter()
             .find(|(n, _)| *n == name)
             .ok_or_else(|| AircraftError::Unknown(name.to_string()))?;
-        Self::from_toml(text, name)
+        let file = serde_json::from_str(json).map_err(|e| AircraftError::Invalid {
+            name: name.to_string(),
+            message: e.to_string(),
+        })?;
+        Self::validated(file, name)
     }
 
     /// A built-in name, or else a path to a TOML file.
@@ -186,12 +194,19 @@ impl Aircraft {
 
     /// Parses and validates TOML text; `origin` names it in errors.
     pub fn from_toml(text: &str, origin: &str) -> Result<Self, AircraftError> {
+        let file = toml::from_str(text).map_err(|e| AircraftError::Invalid {
+            name: origin.to_string(),
+            message: one_line(&e.to_string()),
+        })?;
+        Self::validated(file, origin)
+    }
+
+    /// Checks what the file says; `origin` names it in errors.
+    fn validated(file: AircraftFile, origin: &str) -> Result<Self, AircraftError> {
         let invalid = |message: String| AircraftError::Invalid {
             name: origin.to_string(),
             message,
         };
-        let file: AircraftFile =
-            toml::from_str(text).map_err(|e| invalid(one_line(&e.to_string())))?;
         let m = file.mass;
         let mass =
             MassProperties::symmetric(m.mass_kg, m.ixx_kgm2, m.iyy_kgm2, m.izz_kgm2, m.ixz_kgm2)
