@@ -5,6 +5,9 @@
 //!
 //! cargo bench --bench frame
 
+#[path = "support/app_input.rs"]
+mod app_input;
+
 use std::hint::black_box;
 
 use criterion::Criterion;
@@ -72,14 +75,7 @@ fn main() {
     let ctx = egui::Context::default();
     let mut frame = 0u64;
     let mut run = |frame: u64, lab: &mut Lab| {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(
-                egui::Pos2::ZERO,
-                egui::vec2(1280.0, 720.0),
-            )),
-            time: Some(frame as f64 / 60.0),
-            ..Default::default()
-        };
+        let input = app_input::frame_input(frame, 1280.0, 720.0);
         let out = ctx.run_ui(input, |ui| bench.ui(ui, lab, None, 1.0 / 60.0));
         ctx.tessellate(out.shapes, out.pixels_per_point)
     };

@@ -6,8 +6,12 @@
 //!
 //! VK_ICD_FILENAMES=/usr/lib/chromium/vk_swiftshader_icd.json cargo bench --bench paint
 //!
-//! Three cases: the views alone, egui's pass alone (over the views as they were last drawn), and
-//! both, as one frame.
+//! Three cases: the views (with the frame's layout on the CPU, which queues them: about 1 ms
+//! natively, `cargo bench --bench frame`), egui's pass alone (over the views as they were last
+//! drawn), and both, as one frame.
+
+#[path = "support/app_input.rs"]
+mod app_input;
 
 use std::hint::black_box;
 use std::sync::Arc;
@@ -91,14 +95,7 @@ fn main() {
     // One frame of layout: the views are queued in `views`, egui's output returned tessellated.
     let mut layout = |views: &mut GpuViews, lab: &mut Lab| {
         frame += 1;
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(
-                egui::Pos2::ZERO,
-                egui::vec2(SIZE[0] as f32, SIZE[1] as f32),
-            )),
-            time: Some(frame as f64 / 60.0),
-            ..Default::default()
-        };
+        let input = app_input::frame_input(frame, SIZE[0] as f32, SIZE[1] as f32);
         let out = ctx.run_ui(input, |ui| bench.ui(ui, lab, Some(views), 1.0 / 60.0));
         let mut renderer = state.renderer.write();
         for (id, deltas) in &out.textures_delta.set {
