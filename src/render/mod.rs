@@ -66,16 +66,28 @@ struct LineVertex {
 const WIDTH_UNITS: f32 = 256.0;
 
 impl LineVertex {
-    fn corners(s: &Segment) -> [Self; 4] {
-        let color = s.color.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
-        // Saturating: 255 pixels is wider than any line drawn.
-        let width = (s.width * WIDTH_UNITS).round() as u16;
-        [0, 1, 2, 3].map(|corner| Self {
-            a: s.a.to_array(),
-            b: s.b.to_array(),
-            color,
-            width_corner: [width, corner],
-        })
+    /// Appends the four corners of each of `segments` to `out` (the views write about 19 000
+    /// corners a frame).
+    fn push_corners(out: &mut Vec<Self>, segments: &[Segment]) {
+        out.reserve(4 * segments.len());
+        for s in segments {
+            // Rounded by adding one half before the (saturating) cast: wasm has no instruction
+            // for `f32::round`, which is a call into a software `roundf` there, five a segment.
+            // In the page's steady WebGL2 frame, building the views' corners went from about
+            // 0.35 to 0.27 ms.
+            let color = s.color.map(|c| (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8);
+            // Saturating: 255 pixels is wider than any line drawn.
+            let width = (s.width.max(0.0) * WIDTH_UNITS + 0.5) as u16;
+            let (a, b) = (s.a.to_array(), s.b.to_array());
+            for corner in 0..4 {
+                out.push(Self {
+                    a,
+                    b,
+                    color,
+                    width_corner: [width, corner],
+                });
+            }
+        }
     }
 }
 
@@ -87,6 +99,13 @@ const PICTURE_ALIGN: usize = 256;
 /// Segments are compared with what the buffer holds, and written when they differ, in blocks of
 /// this many.
 const UPLOAD_BLOCK: usize = 64;
+/// What fills the gaps between pictures in the line buffer: drawn by nobody.
+const PADDING: Segment = Segment {
+    a: glam::Vec3::ZERO,
+    b: glam::Vec3::ZERO,
+    color: [0.0; 4],
+    width: 0.0,
+};
 
 struct GpuMesh {
     vertices: wgpu::Buffer,
@@ -212,13 +231,15 @@ pub struct Renderer {
     line_vertices: wgpu::Buffer,
     line_indices: wgpu::Buffer,
     line_capacity: u64,
-    /// What `line_vertices` holds: the last batch's segment corners. Most of a frame's lines
-    /// (grids, circles, labels) are the frame before's, and in the browser every byte written
-    /// is copied again on its way to the GPU process, so only the blocks that changed are
-    /// written.
-    uploaded: Vec<LineVertex>,
+    /// What `line_vertices` holds: the last batch's segments, one a quad (padding included).
+    /// Most of a frame's lines (grids, circles, labels) are the frame before's, and in the
+    /// browser every byte written is copied again on its way to the GPU process, so only the
+    /// blocks that changed are turned into corners and written.
+    uploaded: Vec<Segment>,
     /// The batch before last's, kept for its allocation.
-    spare: Vec<LineVertex>,
+    spare: Vec<Segment>,
+    /// The corners of the blocks being written (kept for its allocation).
+    corners: Vec<LineVertex>,
     /// Bytes of segment corners the last batch wrote, and the bytes it drew from.
     segment_bytes: (usize, usize),
     meshes: HashMap<MeshKind, GpuMesh>,
@@ -428,6 +449,7 @@ impl Renderer {
             line_capacity,
             uploaded: Vec::new(),
             spare: Vec::new(),
+            corners: Vec::new(),
             segment_bytes: (0, 0),
             meshes,
             opaque_pipeline,
@@ -562,21 +584,15 @@ impl Renderer {
     }
 
     /// Writes the blocks of `segments` that differ from what the buffer holds (runs of them in
-    /// one write each), and keeps `segments` as what it holds.
-    fn upload_segments(&mut self, segments: Vec<LineVertex>) {
-        let block = 4 * UPLOAD_BLOCK;
-        // Word by word: a slice comparison would call `memcmp`, which the wasm build has only
-        // as a byte-at-a-time loop.
-        let held = |k: usize, end: usize| {
-            self.uploaded.get(k..end).is_some_and(|old| {
-                let old: &[u64] = bytemuck::cast_slice(old);
-                let new: &[u64] = bytemuck::cast_slice(&segments[k..end]);
-                old.iter().zip(new).all(|(a, b)| a == b)
-            })
-        };
+    /// one write each), and keeps `segments` as what it holds. Segments are compared before
+    /// they become corners: a segment is 44 bytes and its four corners 128, and most blocks
+    /// are unchanged, so they are never expanded. In the page's steady WebGL2 frame the views'
+    /// corner building and comparing went from about 0.27 + 0.17 to 0.04 + 0.26 ms.
+    fn upload_segments(&mut self, segments: Vec<Segment>) {
+        let held = |k: usize, end: usize| self.uploaded.get(k..end) == Some(&segments[k..end]);
         let mut runs: Vec<Range<usize>> = Vec::new();
-        for start in (0..segments.len()).step_by(block) {
-            let end = (start + block).min(segments.len());
+        for start in (0..segments.len()).step_by(UPLOAD_BLOCK) {
+            let end = (start + UPLOAD_BLOCK).min(segments.len());
             if held(start, end) {
                 continue;
             }
@@ -585,14 +601,16 @@ impl Renderer {
                 _ => runs.push(start..end),
             }
         }
-        let size = std::mem::size_of::<LineVertex>();
+        let size = 4 * std::mem::size_of::<LineVertex>();
         let written = runs.iter().map(|run| run.len() * size).sum();
         self.segment_bytes = (written, segments.len() * size);
         for run in runs {
+            self.corners.clear();
+            LineVertex::push_corners(&mut self.corners, &segments[run.clone()]);
             self.queue.write_buffer(
                 &self.line_vertices,
                 (run.start * size) as u64,
-                bytemuck::cast_slice(&segments[run]),
+                bytemuck::cast_slice(&self.corners),
             );
         }
         self.spare = std::mem::replace(&mut self.uploaded, segments);
@@ -644,19 +662,15 @@ impl Renderer {
                 .copy_from_slice(bytemuck::bytes_of(&frame));
             let first_draw = draws.len();
             draws.extend(scene.opaque.iter().chain(scene.translucent.iter()));
-            let count = |segments: &Vec<LineVertex>| segments.len() as u32 / 4;
-            let aligned = segments.len().next_multiple_of(4 * PICTURE_ALIGN);
-            segments.resize(aligned, bytemuck::Zeroable::zeroed());
+            let count = |segments: &Vec<Segment>| segments.len() as u32;
+            let aligned = segments.len().next_multiple_of(PICTURE_ALIGN);
+            segments.resize(aligned, PADDING);
             let first_line = count(&segments);
-            segments.extend(scene.lines.iter().flat_map(LineVertex::corners));
+            segments.extend_from_slice(&scene.lines);
             let first_overlay = count(&segments);
-            segments.extend(scene.overlay.iter().flat_map(LineVertex::corners));
+            segments.extend_from_slice(&scene.overlay);
             if scene.draw_labels {
-                segments.extend(
-                    Self::label_segments(scene, width, height)
-                        .iter()
-                        .flat_map(LineVertex::corners),
-                );
+                segments.extend_from_slice(&Self::label_segments(scene, width, height));
             }
             plans.push(Plan {
                 size: (width, height),
@@ -683,7 +697,7 @@ impl Renderer {
             }
             self.queue.write_buffer(&self.draw_blocks.buffer, 0, &bytes);
         }
-        let segment_count = segments.len() as u64 / 4;
+        let segment_count = segments.len() as u64;
         if segment_count > self.line_capacity {
             self.line_capacity = segment_count.next_power_of_two();
             (self.line_vertices, self.line_indices) =

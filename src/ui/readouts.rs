@@ -155,18 +155,21 @@ pub fn attitude_panel(ui: &mut egui::Ui, lab: &Lab) {
     } else {
         "∞".into()
     };
-    ui.label(format!(
-        "Euler error amplification max(sec²θ, |tan θ sec θ|) = {amp}: {:.2} digits lost (Eqs. (3), (5))",
-        r.digits_lost
-    ))
-    .on_hover_text(
-        "In the Euler chart an error in θ is multiplied by these factors on its way into ψ̇ and φ̇: \
-         one decimal digit is lost at |θ| ≈ 72°, two at ≈ 84°, all of them at 90°.",
-    );
-    ui.label(format!(
-        "distance from the quaternion reference: {:.2e} rad",
-        r.shadow_error
-    ));
+    // The words and the numbers are separate labels: a text that changes is laid out (shaped
+    // and wrapped) anew each frame, and a text that does not is taken from egui's cache.
+    ui.label("Euler error amplification max(sec²θ, |tan θ sec θ|)")
+        .on_hover_text(
+            "In the Euler chart an error in θ is multiplied by these factors on its way into ψ̇ \
+             and φ̇: one decimal digit is lost at |θ| ≈ 72°, two at ≈ 84°, all of them at 90°.",
+        );
+    ui.horizontal(|ui| {
+        ui.label(RichText::new(format!("= {amp}: {:.2} digits lost", r.digits_lost)).monospace());
+        ui.label("(Eqs. (3), (5))");
+    });
+    ui.horizontal(|ui| {
+        ui.label("distance from the quaternion reference:");
+        ui.label(RichText::new(format!("{:.2e} rad", r.shadow_error)).monospace());
+    });
 }
 
 pub fn switch_log(ui: &mut egui::Ui, lab: &Lab) {
