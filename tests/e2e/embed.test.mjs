@@ -31,10 +31,12 @@ async function bringIntoView(page, selector) {
   await page.evaluate((s) => document.querySelector(s).scrollIntoView({ block: 'center' }), selector);
 }
 
-/// Screenshot statistics of one element.
+/// Screenshot statistics of one element. A screenshot waits for the compositor's next frame,
+/// which on two cores with several instances drawing in software took over Playwright's default
+/// 30 s in CI once; so it gets longer.
 async function elementStats(page, selector, name) {
   const box = await page.locator(selector).boundingBox();
-  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png` });
+  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png`, timeout: 120_000 });
   const viewport = page.viewportSize();
   const rect = { x: box.x, y: box.y, w: Math.min(box.width, viewport.width), h: Math.min(box.height, viewport.height - box.y) };
   return pixelStats(buffer, rect);
@@ -280,7 +282,14 @@ try {
     await until(p, live, 'm0', 'the parked instance to wake');
     const woke = await p.evaluate(() => document.getElementById('m0').instance.state().t);
     assert(woke >= first.t, `the parked flight was lost: t ${first.t} → ${woke}`);
-    await elementStats(p, '#m0', 'many-woken');
+    // The others are paused (a paused instance asks for no frames), so the screenshot waits
+    // on one instance's drawing, not eight.
+    await p.evaluate(() => {
+      for (const e of document.querySelectorAll('#many stereo-flight')) if (e.id !== 'm0') e.instance.pause();
+    });
+    await p.waitForTimeout(1200);
+    const stats = await elementStats(p, '#m0', 'many-woken');
+    assert(stats.variance > 100 && stats.colours > 30, `the woken #m0 looks blank: ${JSON.stringify(stats)}`);
     assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
     await p.context().close();
   });
