@@ -6,7 +6,7 @@
 // button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
 // notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
 // resize in a loop; and (WebGL2) a lost context is rebuilt without losing the flight.
-import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
+import { launch, newContext, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
   assert, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('app.test.mjs', '');
@@ -114,7 +114,7 @@ try {
     await check('a lost WebGPU device is rebuilt without losing the flight', async () => {
       // The page's devices are kept as they are created, so the test can destroy the app's one:
       // the same loss a driver reset or a GPU process crash gives.
-      const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+      const context = await newContext(browser);
       await context.addInitScript(() => {
         window.__devices = [];
         const request = GPUAdapter.prototype.requestDevice;

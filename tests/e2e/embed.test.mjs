@@ -5,7 +5,7 @@
 // effect and events arrive; a page with 20 instances stays responsive and none crashes (at most
 // MAX_LIVE hold a context, the rest are parked); bad attributes show their notices; the iframe
 // path works; and the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds.
-import { launch, openPage, pixelStats, suite, assert, EXPECTED_BACKEND } from './lib.mjs';
+import { launch, newContext, openPage, pixelStats, suite, assert, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('embed.test.mjs', 'embed ');
 
@@ -31,12 +31,10 @@ async function bringIntoView(page, selector) {
   await page.evaluate((s) => document.querySelector(s).scrollIntoView({ block: 'center' }), selector);
 }
 
-/// Screenshot statistics of one element. A screenshot waits for the compositor's next frame,
-/// which on two cores with several instances drawing in software took over Playwright's default
-/// 30 s in CI once; so it gets longer.
+/// Screenshot statistics of one element.
 async function elementStats(page, selector, name) {
   const box = await page.locator(selector).boundingBox();
-  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png`, timeout: 120_000 });
+  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png`});
   const viewport = page.viewportSize();
   const rect = { x: box.x, y: box.y, w: Math.min(box.width, viewport.width), h: Math.min(box.height, viewport.height - box.y) };
   return pixelStats(buffer, rect);
@@ -170,7 +168,7 @@ try {
     await docs.context().close();
     for (const [i, snippet] of snippets.entries()) {
       // An author's site: /site/page.html holds the snippet, /site/web/ is the built web/ folder.
-      const context = await browser.newContext({ viewport: { width: 1000, height: 700 } });
+      const context = await newContext(browser, { viewport: { width: 1000, height: 700 } });
       await context.route(`${base}/site/**`, async (route) => {
         const path = new URL(route.request().url()).pathname;
         if (path === '/site/page.html') {
