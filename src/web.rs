@@ -2,8 +2,11 @@
 //! options and is the page's (and the tests') handle on the running lab.
 //!
 //! One build draws through WebGPU where the browser has an adapter and through WebGL2
-//! otherwise (eframe's wgpu setup asks for WebGPU first). The lab lives in the handle, outside
-//! the eframe app, so a lost GPU device is rebuilt from it ([`WebHandle::restart`]).
+//! otherwise; the instances on a page share one WebGPU device ([`shared_device`]). The lab lives
+//! in the handle, outside the eframe app, so a lost GPU device is rebuilt from it
+//! ([`WebHandle::restart`]).
+
+mod shared_device;
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -24,8 +27,10 @@ pub struct WebHandle {
     canvas: RefCell<Option<web_sys::HtmlCanvasElement>>,
 }
 
-fn web_options() -> eframe::WebOptions {
-    eframe::WebOptions::default()
+async fn web_options() -> eframe::WebOptions {
+    let mut options = eframe::WebOptions::default();
+    options.wgpu_options.wgpu_setup = shared_device::wgpu_setup().await;
+    options
 }
 
 #[wasm_bindgen]
@@ -57,7 +62,7 @@ impl WebHandle {
         runner
             .start(
                 canvas,
-                web_options(),
+                web_options().await,
                 Box::new(move |cc| Ok(Box::new(StereoflightApp::new(cc, shared)))),
             )
             .await

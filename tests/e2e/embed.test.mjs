@@ -227,7 +227,18 @@ try {
   });
 
   await check('20 instances on one page stay responsive and none crashes', async () => {
-    const p = await openPage(browser, `${base}/docs/index.html`);
+    // Every device the page asks for is counted: the instances share one (src/web/
+    // shared_device.rs). With a device each, Chromium collecting the parked instances' devices
+    // deadlocked the page in most runs of this check.
+    const p = await openPage(browser, `${base}/docs/index.html`, {}, () => {
+      window.__devicesRequested = 0;
+      if (typeof GPUAdapter === 'undefined') return;
+      const request = GPUAdapter.prototype.requestDevice;
+      GPUAdapter.prototype.requestDevice = function (...args) {
+        window.__devicesRequested++;
+        return request.apply(this, args);
+      };
+    });
     await p.evaluate(() => {
       const main = document.querySelector('main');
       const views = ['sphere', 'nadir', 'zenith', 'overview', 'flight'];
@@ -280,6 +291,9 @@ try {
     await until(p, live, 'm0', 'the parked instance to wake');
     const woke = await p.evaluate(() => document.getElementById('m0').instance.state().t);
     assert(woke >= first.t, `the parked flight was lost: t ${first.t} → ${woke}`);
+    const devices = await p.evaluate(() => window.__devicesRequested);
+    const most = variant === 'webgpu' ? 1 : 0;
+    assert(devices === most, `the page asked for ${devices} WebGPU devices (expected ${most}: one shared)`);
     // The others are paused (a paused instance asks for no frames), so the screenshot waits
     // on one instance's drawing, not eight.
     await p.evaluate(() => {

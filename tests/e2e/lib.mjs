@@ -36,8 +36,10 @@ export async function newContext(browser, options = {}) {
   return context;
 }
 
-export async function openPage(browser, url, options = {}) {
+/// `init`, if given, runs in the page before its own scripts (Playwright's addInitScript).
+export async function openPage(browser, url, options = {}, init = null) {
   const context = await newContext(browser, options);
+  if (init) await context.addInitScript(init);
   const page = await context.newPage();
   page.errors = [];
   page.on('console', (m) => {
