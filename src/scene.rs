@@ -321,6 +321,28 @@ pub struct Orbit {
     pub elevation: f32,
     /// Multiplies the view's default distance (or visible size for the planes).
     pub zoom: f32,
+    /// The plane views only: the point of the plane at the picture's centre, (north, east) in
+    /// plane units, so a student can look at A where it has run far from the origin.
+    pub pan: Vec2,
+}
+
+impl Orbit {
+    /// How far a plane view may be panned: as far as A is drawn on the plane (`PLANE_EXTENT`);
+    /// farther out there is only the grid.
+    pub const PAN_LIMIT: f32 = PLANE_EXTENT as f32;
+
+    /// Half the height of a plane view's picture, in plane units.
+    pub fn plane_half_height(self) -> f32 {
+        1.9 * self.zoom
+    }
+
+    /// Moves a plane view's centre by `by` (north, east), kept within `PAN_LIMIT`.
+    pub fn panned(self, by: Vec2) -> Self {
+        Self {
+            pan: (self.pan + by).clamp(Vec2::splat(-Self::PAN_LIMIT), Vec2::splat(Self::PAN_LIMIT)),
+            ..self
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -348,28 +370,33 @@ impl ViewSettings {
                 azimuth: (-115f32).to_radians(),
                 elevation: 16f32.to_radians(),
                 zoom: 1.0,
+                pan: Vec2::ZERO,
             },
             View::Overview => Orbit {
                 azimuth: (-120f32).to_radians(),
                 elevation: 12f32.to_radians(),
                 zoom: 1.0,
+                pan: Vec2::ZERO,
             },
             // Behind the aircraft and a little above (relative to its heading, added in `build`).
             View::Flight => Orbit {
                 azimuth: 180f32.to_radians(),
                 elevation: 12f32.to_radians(),
                 zoom: 1.0,
+                pan: Vec2::ZERO,
             },
             // Relative to the aircraft's heading (added in `build`).
             View::Aircraft => Orbit {
                 azimuth: 140f32.to_radians(),
                 elevation: 25f32.to_radians(),
                 zoom: 1.0,
+                pan: Vec2::ZERO,
             },
             View::Nadir | View::Zenith => Orbit {
                 azimuth: 0.0,
                 elevation: 90f32.to_radians(),
                 zoom: 1.0,
+                pan: Vec2::ZERO,
             },
         }
     }
@@ -400,8 +427,9 @@ const UP: Vec3 = Vec3::new(0.0, 0.0, -1.0);
 /// How far the planes are drawn in their own views, in plane units (the horizon is the unit
 /// circle).
 pub const PLANE_EXTENT: f64 = 2.5;
-/// How far the grid of a plane view runs (past the picture's edges at 16:9).
-pub const PLANE_EXTENT_VIEW: f64 = 4.0;
+/// How far the grid of a plane view runs: past the picture's edges at 16:9 and the default zoom
+/// however far the view is panned (`Orbit::PAN_LIMIT` + 1.9 × 16/9 < 6).
+pub const PLANE_EXTENT_VIEW: f64 = 6.0;
 /// How far the planes are drawn in the 3-D views.
 pub const PLANE_EXTENT_3D: f64 = 1.5;
 
@@ -423,13 +451,14 @@ fn orbit_camera(centre: Vec3, distance: f32, orbit: Orbit) -> Camera {
 
 fn plane_camera(plane: Plane, orbit: Orbit) -> Camera {
     let height = plane.height() as f32;
+    let (north, east) = (orbit.pan.x, orbit.pan.y);
     Camera {
-        eye: Vec3::new(0.0, 0.0, height - 10.0),
-        target: Vec3::new(0.0, 0.0, height),
+        eye: Vec3::new(north, east, height - 10.0),
+        target: Vec3::new(north, east, height),
         // North is up in the picture, east to the right: a map.
         up: Vec3::new(1.0, 0.0, 0.0),
         projection: Projection::Orthographic {
-            half_height: 1.9 * orbit.zoom,
+            half_height: orbit.plane_half_height(),
         },
         near: 0.1,
         far: 50.0,

@@ -29,7 +29,10 @@ pub const HELP: [(&str, &str); 12] = [
         "1 … 6",
         "loop, hammerhead, vertical roll, Immelmann, split-S, Cuban eight",
     ),
-    ("Shift + arrows", "orbit the view under the mouse"),
+    (
+        "Shift + arrows",
+        "orbit the view under the mouse (move a plane)",
+    ),
     ("PgUp / PgDn, wheel", "zoom the view under the mouse"),
     ("H / ?", "this help"),
 ];

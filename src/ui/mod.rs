@@ -121,6 +121,11 @@ impl Workbench {
         }
     }
 
+    /// The camera settings of one view slot ("main", "sphere", "nadir", …), once it has drawn.
+    pub fn view_settings(&self, slot: &str) -> Option<&ViewSettings> {
+        self.views.get(slot)
+    }
+
     pub fn record_rect(&mut self, name: &str, rect: egui::Rect) {
         self.rects.insert(name.to_string(), rect);
     }

@@ -2,8 +2,8 @@
 //! pictures, into a texture of the view's size in physical pixels, and shown as an egui image;
 //! the labels are drawn by egui on top, so text is crisp at any pixel ratio.
 //!
-//! Mouse drag orbits, the wheel or a pinch zooms, a double click resets the camera; in teach
-//! mode a drag on the sphere moves the nose point A instead.
+//! Mouse drag orbits (and slides a plane view like a map), the wheel or a pinch zooms, a double
+//! click resets the camera; in teach mode a drag on the sphere moves the nose point A instead.
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -270,13 +270,17 @@ pub fn show(
             dragged_on_sphere = true;
         }
     }
-    if response.dragged()
-        && !dragged_on_sphere
-        && !matches!(settings.view, View::Nadir | View::Zenith)
-    {
+    let on_plane = matches!(settings.view, View::Nadir | View::Zenith);
+    // A plane view is a map (north up, east right): a drag slides it under the pointer.
+    let plane_units_per_point = 2.0 * orbit.plane_half_height() / rect.height();
+    if response.dragged() && !dragged_on_sphere {
         let d = response.drag_delta();
-        orbit.azimuth -= d.x * 0.008;
-        orbit.elevation = (orbit.elevation + d.y * 0.008).clamp(-1.5, 1.5);
+        if on_plane {
+            orbit = orbit.panned(Vec2::new(d.y, -d.x) * plane_units_per_point);
+        } else {
+            orbit.azimuth -= d.x * 0.008;
+            orbit.elevation = (orbit.elevation + d.y * 0.008).clamp(-1.5, 1.5);
+        }
         settings.orbit = Some(orbit);
     }
     if response.hovered() {
@@ -296,8 +300,14 @@ pub fn show(
             )
         });
         if keys.0 != 0 || keys.1 != 0 || keys.2 != 0 {
-            orbit.azimuth += keys.0 as f32 * 1.5 * keys.3;
-            orbit.elevation = (orbit.elevation + keys.1 as f32 * 1.5 * keys.3).clamp(-1.5, 1.5);
+            if on_plane {
+                // Shift + arrows move the picture's centre, at a third of its height a second.
+                let step = keys.3 * orbit.plane_half_height() * 0.67;
+                orbit = orbit.panned(Vec2::new(keys.1 as f32, -keys.0 as f32) * step);
+            } else {
+                orbit.azimuth += keys.0 as f32 * 1.5 * keys.3;
+                orbit.elevation = (orbit.elevation + keys.1 as f32 * 1.5 * keys.3).clamp(-1.5, 1.5);
+            }
             orbit.zoom = (orbit.zoom * (keys.2 as f32 * 1.5 * keys.3).exp()).clamp(0.15, 6.0);
             settings.orbit = Some(orbit);
         }
