@@ -13,9 +13,10 @@ use std::process::{Command, ExitCode};
 const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
-  test    the whole test suite: cargo fmt --check, clippy -D warnings, every test (and the
-          core's alone, without the renderer), a build of the benchmarks, and the browser
-          tests on WebGPU and WebGL2 (installs what it needs first)
+  test    the whole test suite: cargo fmt --check, clippy -D warnings (natively and for the
+          wasm build), every test (and the core's alone, without the renderer), a build of
+          the benchmarks, and the browser tests on WebGPU and WebGL2 (installs what it
+          needs first)
   bench   run the benchmarks (criterion) and print their figures
   build-web [--release]
           build the browser app into web/pkg (wasm-bindgen as a library; release adds LTO
@@ -202,6 +203,19 @@ fn test() -> Result<(), String> {
         "warnings",
     ]);
     run(clippy)?;
+    // The browser entry point (src/web.rs, src/web/) builds only for wasm: lint it there too.
+    web::ensure_wasm_target()?;
+    let mut wasm_clippy = cargo();
+    wasm_clippy.args([
+        "clippy",
+        "--lib",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--",
+        "-D",
+        "warnings",
+    ]);
+    run(wasm_clippy)?;
     let mut tests = cargo();
     tests.args(["test", "--workspace", "--release"]);
     let (mut passed, mut failed) = run_counting_tests(tests)?;

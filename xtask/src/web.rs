@@ -32,7 +32,7 @@ pub fn web_dir() -> PathBuf {
     root().join("web")
 }
 
-fn ensure_wasm_target() -> Result<(), String> {
+pub fn ensure_wasm_target() -> Result<(), String> {
     let installed = Command::new("rustup")
         .args(["target", "list", "--installed"])
         .output()
