@@ -271,11 +271,11 @@ pub fn show(
         }
     }
     let on_plane = matches!(settings.view, View::Nadir | View::Zenith);
-    // A plane view is a map (north up, east right): a drag slides it under the pointer.
-    let plane_units_per_point = 2.0 * orbit.plane_half_height() / rect.height();
     if response.dragged() && !dragged_on_sphere {
         let d = response.drag_delta();
         if on_plane {
+            // A plane view is a map (north up, east right): a drag slides it under the pointer.
+            let plane_units_per_point = 2.0 * orbit.plane_half_height() / rect.height();
             orbit = orbit.panned(Vec2::new(d.y, -d.x) * plane_units_per_point);
         } else {
             orbit.azimuth -= d.x * 0.008;

@@ -6,7 +6,7 @@
 // button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
 // notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
 // resize in a loop; and (WebGL2) a lost context is rebuilt without losing the flight.
-import { launch, newContext, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
+import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
   assert, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('app.test.mjs', '');
@@ -114,8 +114,7 @@ try {
     await check('a lost WebGPU device is rebuilt without losing the flight', async () => {
       // The page's devices are kept as they are created, so the test can destroy the app's one:
       // the same loss a driver reset or a GPU process crash gives.
-      const context = await newContext(browser);
-      await context.addInitScript(() => {
+      const p = await openPage(browser, `${base}/index.html?maneuver=loop`, {}, () => {
         window.__devices = [];
         const request = GPUAdapter.prototype.requestDevice;
         GPUAdapter.prototype.requestDevice = async function (...args) {
@@ -124,8 +123,6 @@ try {
           return device;
         };
       });
-      const p = await context.newPage();
-      await p.goto(`${base}/index.html?maneuver=loop`);
       await waitForApp(p);
       await p.waitForTimeout(1500);
       const before = await state(p);
@@ -145,7 +142,7 @@ try {
       const buffer = await shot(p, '5-device-restored');
       const stats = pixelStats(buffer);
       assert(stats.variance > 200 && stats.colours > 80, `blank after the rebuild: ${JSON.stringify(stats)}`);
-      await context.close();
+      await p.context().close();
     });
   }
   await page.context().close();

@@ -34,7 +34,7 @@ async function bringIntoView(page, selector) {
 /// Screenshot statistics of one element.
 async function elementStats(page, selector, name) {
   const box = await page.locator(selector).boundingBox();
-  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png`});
+  const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png` });
   const viewport = page.viewportSize();
   const rect = { x: box.x, y: box.y, w: Math.min(box.width, viewport.width), h: Math.min(box.height, viewport.height - box.y) };
   return pixelStats(buffer, rect);

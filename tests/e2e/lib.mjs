@@ -26,7 +26,6 @@ export async function launch(variant, extraArgs = []) {
   });
 }
 
-/// Opens a page that records console errors and uncaught exceptions.
 /// A browser context whose actions (screenshots above all) wait up to 120 s, not Playwright's
 /// 30 s: a screenshot waits for the compositor's next frame, and on CI's two cores with several
 /// instances drawing in software one once took longer than 30 s.
@@ -36,7 +35,8 @@ export async function newContext(browser, options = {}) {
   return context;
 }
 
-/// `init`, if given, runs in the page before its own scripts (Playwright's addInitScript).
+/// Opens a page that records console errors and uncaught exceptions. `init`, if given, runs in
+/// the page before its own scripts (Playwright's addInitScript).
 export async function openPage(browser, url, options = {}, init = null) {
   const context = await newContext(browser, options);
   if (init) await context.addInitScript(init);
