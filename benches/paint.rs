@@ -92,20 +92,28 @@ fn main() {
         pixels_per_point: 1.0,
     };
     let mut frame = 0u64;
-    // One frame of layout: the views are queued in `views`, egui's output returned tessellated.
+    // One frame of layout, as the app runs it: the views are drawn into their atlas at the end
+    // of the pass; egui's output is returned tessellated, with the views' commands.
     let mut layout = |views: &mut GpuViews, lab: &mut Lab| {
         frame += 1;
         let input = app_input::frame_input(frame, SIZE[0] as f32, SIZE[1] as f32);
-        let out = ctx.run_ui(input, |ui| bench.ui(ui, lab, Some(views), 1.0 / 60.0));
+        let mut commands = None;
+        let out = ctx.run_ui(input, |ui| {
+            bench.ui(ui, lab, Some(&mut *views), 1.0 / 60.0);
+            commands = views.flush();
+        });
         let mut renderer = state.renderer.write();
         for (id, deltas) in &out.textures_delta.set {
             for delta in deltas {
                 renderer.update_texture(&state.device, &state.queue, *id, delta);
             }
         }
-        ctx.tessellate(out.shapes, out.pixels_per_point)
+        (ctx.tessellate(out.shapes, out.pixels_per_point), commands)
     };
-    let paint_egui = |primitives: &[egui::ClippedPrimitive]| {
+    let submit = |commands: Option<wgpu::CommandBuffer>| {
+        state.queue.submit(commands);
+    };
+    let paint_egui = |primitives: &[egui::ClippedPrimitive], views: Option<wgpu::CommandBuffer>| {
         let mut encoder = state.device.create_command_encoder(&Default::default());
         let mut renderer = state.renderer.write();
         let extra = renderer.update_buffers(
@@ -138,7 +146,7 @@ fn main() {
         }
         state
             .queue
-            .submit(extra.into_iter().chain([encoder.finish()]));
+            .submit(views.into_iter().chain(extra).chain([encoder.finish()]));
     };
     let wait = || {
         state
@@ -148,16 +156,14 @@ fn main() {
     };
     // A few frames first: fonts, textures and pipelines are made on the first.
     for _ in 0..3 {
-        let primitives = layout(&mut views, &mut lab);
-        views.flush();
-        paint_egui(&primitives);
+        let (primitives, commands) = layout(&mut views, &mut lab);
+        paint_egui(&primitives, commands);
         wait();
     }
-    let primitives = layout(&mut views, &mut lab);
-    views.flush();
+    let (primitives, commands) = layout(&mut views, &mut lab);
+    submit(commands);
     wait();
-    layout(&mut views, &mut lab);
-    views.flush();
+    submit(layout(&mut views, &mut lab).1);
     wait();
     let (written, drawn_from) = views.renderer().segment_bytes();
     println!(
@@ -168,22 +174,20 @@ fn main() {
     let mut group = criterion.benchmark_group("paint_1280x720");
     group.bench_function("views", |b| {
         b.iter(|| {
-            layout(&mut views, &mut lab);
-            views.flush();
+            submit(layout(&mut views, &mut lab).1);
             wait();
         })
     });
     group.bench_function("egui_pass", |b| {
         b.iter(|| {
-            paint_egui(black_box(&primitives));
+            paint_egui(black_box(&primitives), None);
             wait();
         })
     });
     group.bench_function("frame", |b| {
         b.iter(|| {
-            let primitives = layout(&mut views, &mut lab);
-            views.flush();
-            paint_egui(&primitives);
+            let (primitives, commands) = layout(&mut views, &mut lab);
+            paint_egui(&primitives, commands);
             wait();
         })
     });

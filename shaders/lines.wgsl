@@ -12,13 +12,18 @@ struct Frame {
     // viewport width, height (pixels), line scale (pixels per 720-line pixel), and 1 where the
     // target is not an sRGB texture (the UI's images), so the shader must encode gamma itself
     viewport: vec4<f32>,
+    // where the picture's top left lies in its target, pixels (xy): fragment positions count
+    // from the target's corner
+    origin: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 
-// Lines are drawn twice: where they are in front of what has been drawn (1.0), and, dimmed,
-// where a surface of S or of a plane hides them (the pipeline overrides this).
-override visibility: f32 = 1.0;
+// Lines are drawn twice: as instance 0 where they are in front of what has been drawn (in full),
+// and as instance 1, dimmed to this, where a surface of S or of a plane hides them. The two
+// pipelines differ in their depth test only, so they share one shader program: in the browser's
+// WebGL2 each program is compiled and linked while the page loads.
+override hidden_visibility: f32 = 0.3;
 
 struct Segment {
     @location(0) a: vec3<f32>,
@@ -33,6 +38,7 @@ struct VertexOut {
     @location(1) @interpolate(flat) a_px: vec2<f32>,
     @location(2) @interpolate(flat) b_px: vec2<f32>,
     @location(3) @interpolate(flat) half_width: f32,
+    @location(4) @interpolate(flat) visibility: f32,
 };
 
 fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
@@ -41,7 +47,7 @@ fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
 }
 
 @vertex
-fn vs_main(segment: Segment) -> VertexOut {
+fn vs_main(segment: Segment, @builtin(instance_index) instance: u32) -> VertexOut {
     var out: VertexOut;
     let clip_a = frame.clip_from_world * vec4<f32>(segment.a, 1.0);
     let clip_b = frame.clip_from_world * vec4<f32>(segment.b, 1.0);
@@ -74,9 +80,10 @@ fn vs_main(segment: Segment) -> VertexOut {
     let ndc = vec2<f32>(pixel.x / frame.viewport.x * 2.0 - 1.0, 1.0 - pixel.y / frame.viewport.y * 2.0);
     out.position = vec4<f32>(ndc * clip.w, clip.z, clip.w);
     out.color = segment.color;
-    out.a_px = a;
-    out.b_px = b;
+    out.a_px = a + frame.origin.xy;
+    out.b_px = b + frame.origin.xy;
     out.half_width = half_width;
+    out.visibility = select(1.0, hidden_visibility, instance == 1u);
     return out;
 }
 
@@ -93,5 +100,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     // Colours are given in sRGB. On an sRGB target, blend in linear light; on a plain one
     // (shown by the UI as an image of gamma-encoded values) write the sRGB values as given.
     let rgb = select(pow(in.color.rgb, vec3<f32>(2.2)), in.color.rgb, frame.viewport.w > 0.5);
-    return vec4<f32>(rgb, in.color.a * coverage * visibility);
+    return vec4<f32>(rgb, in.color.a * coverage * in.visibility);
 }

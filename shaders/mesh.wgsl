@@ -5,6 +5,7 @@ struct Frame {
     clip_from_world: mat4x4<f32>,
     eye: vec4<f32>,
     viewport: vec4<f32>,
+    origin: vec4<f32>,
 };
 
 struct Draw {
@@ -55,4 +56,20 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     // A plain (non-sRGB) target gets gamma-encoded values (see lines.wgsl).
     let out_rgb = select(lit, pow(lit, vec3<f32>(1.0 / 2.2)), frame.viewport.w > 0.5);
     return vec4<f32>(out_rgb, alpha);
+}
+
+// The background of one picture of a tiled batch (the app's views share one texture and one
+// pass, and a pass clears its whole target with one colour): a triangle over the viewport, in
+// the draw's colour, as the pass's clear would have written it.
+@vertex
+fn vs_backdrop(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    let corner = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
+    return vec4<f32>(corner * 2.0 - 1.0, 1.0, 1.0);
+}
+
+@fragment
+fn fs_backdrop() -> @location(0) vec4<f32> {
+    // A clear of an sRGB target is given linear colour; a plain target holds gamma-encoded.
+    let rgb = select(pow(draw.color.rgb, vec3<f32>(2.2)), draw.color.rgb, frame.viewport.w > 0.5);
+    return vec4<f32>(rgb, draw.color.a);
 }

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::sync::{Mutex, OnceLock};
 
 use stereoflight::attitude::{Attitude, Chart, ChartSwitching, Euler, Scheme, SwitchingConfig};
-use stereoflight::render::{Job, Renderer, offscreen};
+use stereoflight::render::{Job, Renderer, Tile, offscreen};
 use stereoflight::scene::{self, Parts, SceneInput, View, ViewSettings, palette};
 use stereoflight::sphere::{Plane, Symbol};
 
@@ -305,11 +305,7 @@ fn a_batch_draws_each_picture_as_alone() {
     let scenes = batch_scenes(euler);
     let mut guard = gpu().lock().unwrap();
     let (gpu, renderer) = &mut *guard;
-    let alone: Vec<_> = scenes
-        .iter()
-        .zip(&BATCH)
-        .map(|(s, (_, w, h))| offscreen::render_picture(gpu, renderer, s, *w, *h).unwrap())
-        .collect();
+    let alone = draw_alone(gpu, renderer, &scenes);
     let batched = draw_batch(gpu, renderer, &scenes);
     for (k, ((view, ..), (batched, alone))) in
         BATCH.iter().zip(batched.iter().zip(&alone)).enumerate()
@@ -321,6 +317,105 @@ fn a_batch_draws_each_picture_as_alone() {
         assert!(
             batched == alone,
             "picture {k} ({view:?}) of the batch differs from the picture drawn alone"
+        );
+    }
+}
+
+/// Where [`BATCH`]'s pictures lie in one texture of [`ATLAS`] when drawn as tiles: at odd
+/// offsets, a few pixels apart.
+const TILE_ORIGINS: [(u32, u32); 4] = [(3, 2), (650, 5), (1, 370), (645, 373)];
+const ATLAS: (u32, u32) = (980, 740);
+
+/// The app draws its views as tiles of one texture in one pass: each tile is the picture drawn
+/// alone at the tile's size, with its own background, and the texture around the tiles keeps
+/// the first tile's background.
+#[test]
+fn tiles_of_one_texture_draw_each_picture_as_alone() {
+    let euler = Euler {
+        psi: 0.4,
+        theta: 1.2,
+        phi: -0.3,
+    };
+    let mut scenes = batch_scenes(euler);
+    // A background of its own, so a tile that drew none would show.
+    scenes[3].clear = [0.5, 0.1, 0.2, 1.0];
+    let mut guard = gpu().lock().unwrap();
+    let (gpu, renderer) = &mut *guard;
+    let alone = draw_alone(gpu, renderer, &scenes);
+    let texture = offscreen::target_texture(gpu, renderer.format(), ATLAS.0, ATLAS.1);
+    let target = texture.create_view(&Default::default());
+    let tiles: Vec<_> = scenes
+        .iter()
+        .zip(BATCH.iter().zip(TILE_ORIGINS))
+        .map(|(scene, ((_, width, height), (x, y)))| Tile {
+            scene,
+            x,
+            y,
+            width: *width,
+            height: *height,
+            margin: 1,
+        })
+        .collect();
+    let commands = renderer.encode_tiles(&target, ATLAS, &tiles);
+    gpu.queue.submit([commands]);
+    let atlas = offscreen::read_texture(gpu, &texture, ATLAS.0, ATLAS.1).unwrap();
+    for (k, (((view, w, h), (x, y)), alone)) in
+        BATCH.iter().zip(TILE_ORIGINS).zip(&alone).enumerate()
+    {
+        let tile = image::imageops::crop_imm(&atlas, x, y, *w, *h).to_image();
+        assert!(
+            tile.pixels().any(|p| p.0 != alone.get_pixel(0, 0).0),
+            "{view:?}: the tile is one colour"
+        );
+        // A line that lies on a surface (the horizon on the ground's far edge) wins or loses
+        // the depth test by rounding, which the tile's place in the target may change; a
+        // background drawn rather than cleared may round a level differently.
+        let changed = tile
+            .pixels()
+            .zip(alone.pixels())
+            .filter(|(a, b)| !close(a, [b[0], b[1], b[2]], 2))
+            .count();
+        let far = differing_pixels(&tile, alone);
+        assert!(
+            far == 0 && changed * 200 <= (w * h) as usize,
+            "tile {k} ({view:?}) differs from the picture drawn alone: {changed} pixels by over 2 \
+             levels, {far} by over 40"
+        );
+    }
+    // The tile of a background of its own has it in its margin too: cleared as a pass clears
+    // an sRGB target to the colour given, its gamma (2.2) undone.
+    let encoded = |c: f32| {
+        let linear = c.powf(2.2);
+        let s = if linear <= 0.003_130_8 {
+            12.92 * linear
+        } else {
+            1.055 * linear.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0).round() as u8
+    };
+    let own = [0, 1, 2].map(|i| encoded(scenes[3].clear[i]));
+    let (x, y) = TILE_ORIGINS[3];
+    for (px, py) in [(x - 1, y - 1), (x + 320, y + 240), (x + 100, y - 1)] {
+        let p = atlas.get_pixel(px, py);
+        assert!(
+            close(p, own, 2),
+            "({px}, {py}) in tile 3's margin is {p:?}, not {own:?}"
+        );
+    }
+    let first_clear = srgb(scenes[0].clear);
+    for (x, y) in [
+        (0, 0),
+        (979, 0),
+        (0, 739),
+        (979, 739),
+        (2, 100),
+        (970, 300),
+        (643, 372),
+    ] {
+        let p = atlas.get_pixel(x, y);
+        assert!(
+            close(p, first_clear, 2),
+            "({x}, {y}) outside every tile is {p:?}, not the first tile's background {first_clear:?}"
         );
     }
 }
@@ -383,6 +478,19 @@ fn batch_scenes(euler: Euler) -> Vec<scene::Scene> {
     BATCH
         .iter()
         .map(|(view, ..)| scene_at(*view, euler, ViewSettings::new(*view).parts))
+        .collect()
+}
+
+/// Draws each of `scenes` (of [`BATCH`]'s views and sizes) alone and reads it back.
+fn draw_alone(
+    gpu: &offscreen::Gpu,
+    renderer: &mut Renderer,
+    scenes: &[scene::Scene],
+) -> Vec<image::RgbaImage> {
+    scenes
+        .iter()
+        .zip(&BATCH)
+        .map(|(s, (_, w, h))| offscreen::render_picture(gpu, renderer, s, *w, *h).unwrap())
         .collect()
 }
 

@@ -1,13 +1,16 @@
 //! The wgpu renderer: `Renderer::render(&Scene, target)` draws one frame into a texture it is
 //! given, with its own depth buffer (and colour buffer, when multisampled), so the same code
-//! serves the browser, the native window and the offscreen tests. `Renderer::render_all` draws several
-//! pictures (the app's views of one frame) with one upload per buffer and one submission.
+//! serves the browser, the native window and the offscreen tests. `Renderer::render_all` draws
+//! several pictures with one upload per buffer and one submission, a pass each;
+//! `Renderer::encode_tiles` draws them as tiles of one texture in one pass (the app's views of
+//! a frame), and leaves the submission to the caller.
 //!
-//! Order of drawing: opaque meshes, translucent meshes (both write depth), the lines twice — dimmed
-//! where a surface hides them, in full where nothing does (lines write no depth, so the segments
-//! of a polyline never cut each other) — and the overlay lines on top. Lines are thick, anti-aliased quads expanded in screen space
-//! (`shaders/lines.wgsl`); meshes are lit two-sided (`shaders/mesh.wgsl`). All GPU resources are
-//! built from CPU data, so a lost device is replaced by building a new `Renderer`.
+//! Order of drawing: opaque meshes, translucent meshes (both write depth), the lines twice —
+//! dimmed where a surface hides them, in full where nothing does (lines write no depth, so the
+//! segments of a polyline never cut each other) — and the overlay lines on top. Lines are
+//! thick, anti-aliased quads expanded in screen space (`shaders/lines.wgsl`); meshes are lit
+//! two-sided (`shaders/mesh.wgsl`). All GPU resources are built from CPU data, so a lost device
+//! is replaced by building a new `Renderer`.
 
 pub mod mesh;
 pub mod offscreen;
@@ -24,8 +27,11 @@ use mesh::{Mesh, Vertex};
 /// Multisampling of every pass on a GPU.
 pub const SAMPLE_COUNT: u32 = 4;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// How much of a line shows through the surface of S or a plane in front of it.
+/// How much of a line shows through the surface of S or a plane in front of it (its second
+/// instance; see `shaders/lines.wgsl`).
 const HIDDEN_LINE_VISIBILITY: f64 = 0.3;
+/// The constants of every line pipeline: the same for all, so that they share a program on GL.
+const LINE_CONSTANTS: &[(&str, f64)] = &[("hidden_visibility", HIDDEN_LINE_VISIBILITY)];
 /// Uniform blocks (per picture and per draw) are this far apart: the minimum dynamic-offset
 /// alignment.
 const UNIFORM_STRIDE: u64 = 256;
@@ -36,6 +42,9 @@ struct FrameUniform {
     clip_from_world: [[f32; 4]; 4],
     eye: [f32; 4],
     viewport: [f32; 4],
+    /// Where the picture's top left lies in its target, pixels (x, y; the rest unused): a
+    /// fragment's position counts from the target's corner, not the viewport's.
+    origin: [f32; 4],
 }
 
 #[repr(C)]
@@ -121,14 +130,68 @@ pub struct Job<'a> {
     pub height: u32,
 }
 
-/// Where one job's data sits in the batch's buffers.
+/// One picture of a tiled batch ([`Renderer::encode_tiles`]): `scene` drawn into the rectangle
+/// at (`x`, `y`), `width` × `height` pixels, of the batch's target, and its background also
+/// over `margin` pixels around it (free pixels a filtered image of the tile may take in).
+pub struct Tile<'a> {
+    pub scene: &'a Scene,
+    pub x: u32,
+    pub y: u32,
+    pub width: u32,
+    pub height: u32,
+    pub margin: u32,
+}
+
+/// Where a picture of a tiled pass goes: (x, y, width, height) of the target, pixels, and the
+/// margin its backdrop covers around that.
+#[derive(Clone, Copy)]
+struct Place {
+    rect: (u32, u32, u32, u32),
+    margin: u32,
+}
+
+/// Where one picture's data sits in the batch's buffers.
 struct Plan {
     size: (u32, u32),
+    /// The index of the picture's backdrop in the batch's draw uniforms (tiled batches only).
+    backdrop: Option<usize>,
     /// Indices into the batch's draw uniforms; the first `opaque` are the opaque meshes.
     draws: Range<usize>,
     opaque: usize,
     lines: Range<u32>,
     overlay: Range<u32>,
+}
+
+/// A picture to draw: its scene, its top left in the target and its size, pixels.
+type Picture<'a> = (&'a Scene, (u32, u32), (u32, u32));
+
+/// A batch's pictures, written to the GPU: where each one's data lies, and the mesh each draw
+/// uniform is for (none: a backdrop).
+struct Batch {
+    plans: Vec<Plan>,
+    kinds: Vec<Option<MeshKind>>,
+}
+
+/// The stages of a picture, in the order they are drawn.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Stage {
+    Backdrop,
+    Opaque,
+    Translucent,
+    HiddenLines,
+    Lines,
+    Overlay,
+}
+
+impl Stage {
+    const ALL: [Stage; 6] = [
+        Stage::Backdrop,
+        Stage::Opaque,
+        Stage::Translucent,
+        Stage::HiddenLines,
+        Stage::Lines,
+        Stage::Overlay,
+    ];
 }
 
 /// A uniform buffer of blocks `UNIFORM_STRIDE` apart, bound one block at a time by a dynamic
@@ -243,6 +306,8 @@ pub struct Renderer {
     /// Bytes of segment corners the last batch wrote, and the bytes it drew from.
     segment_bytes: (usize, usize),
     meshes: HashMap<MeshKind, GpuMesh>,
+    /// Fills one picture of a tiled batch with its background (see [`Renderer::encode_tiles`]).
+    backdrop_pipeline: wgpu::RenderPipeline,
     opaque_pipeline: wgpu::RenderPipeline,
     translucent_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
@@ -307,26 +372,32 @@ impl Renderer {
                 0 => Float32x3, 1 => Float32x3, 2 => Unorm8x4, 3 => Uint16x2
             ],
         };
+        // `buffer`: the vertex layout and the entry points' suffix (`vs_main`, `fs_main`); none:
+        // the backdrop, which makes its triangle from the vertex index.
         let pipeline = |label: &str,
                         layout: &wgpu::PipelineLayout,
                         shader: &wgpu::ShaderModule,
-                        buffer: &wgpu::VertexBufferLayout,
+                        buffer: Option<&wgpu::VertexBufferLayout>,
                         depth_write: bool,
                         depth_compare: wgpu::CompareFunction,
                         cull: Option<wgpu::Face>,
                         blend: Option<wgpu::BlendState>,
                         constants: &[(&str, f64)]| {
+            let (vs, fs) = match buffer {
+                Some(_) => ("vs_main", "fs_main"),
+                None => ("vs_backdrop", "fs_backdrop"),
+            };
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(layout),
                 vertex: wgpu::VertexState {
                     module: shader,
-                    entry_point: Some("vs_main"),
+                    entry_point: Some(vs),
                     compilation_options: wgpu::PipelineCompilationOptions {
                         constants,
                         ..Default::default()
                     },
-                    buffers: &[Some(buffer.clone())],
+                    buffers: &buffer.into_iter().cloned().map(Some).collect::<Vec<_>>(),
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
@@ -346,7 +417,7 @@ impl Renderer {
                 },
                 fragment: Some(wgpu::FragmentState {
                     module: shader,
-                    entry_point: Some("fs_main"),
+                    entry_point: Some(fs),
                     compilation_options: wgpu::PipelineCompilationOptions {
                         constants,
                         ..Default::default()
@@ -367,7 +438,7 @@ impl Renderer {
             "opaque meshes",
             &mesh_layout,
             &mesh_shader,
-            &mesh_vertex,
+            Some(&mesh_vertex),
             true,
             LessEqual,
             None,
@@ -378,45 +449,56 @@ impl Renderer {
             "translucent meshes",
             &mesh_layout,
             &mesh_shader,
-            &mesh_vertex,
+            Some(&mesh_vertex),
             true,
             LessEqual,
             Some(wgpu::Face::Back),
             alpha,
             &[],
         );
+        let backdrop_pipeline = pipeline(
+            "backdrop",
+            &mesh_layout,
+            &mesh_shader,
+            None,
+            false,
+            Always,
+            None,
+            None,
+            &[],
+        );
         let hidden_line_pipeline = pipeline(
             "hidden lines",
             &line_layout,
             &line_shader,
-            &line_vertex,
+            Some(&line_vertex),
             false,
             Greater,
             None,
             alpha,
-            &[("visibility", HIDDEN_LINE_VISIBILITY)],
+            LINE_CONSTANTS,
         );
         let line_pipeline = pipeline(
             "lines",
             &line_layout,
             &line_shader,
-            &line_vertex,
+            Some(&line_vertex),
             false,
             LessEqual,
             None,
             alpha,
-            &[],
+            LINE_CONSTANTS,
         );
         let overlay_pipeline = pipeline(
             "overlay",
             &line_layout,
             &line_shader,
-            &line_vertex,
+            Some(&line_vertex),
             false,
             Always,
             None,
             alpha,
-            &[],
+            LINE_CONSTANTS,
         );
 
         let upload = |mesh: Mesh| GpuMesh {
@@ -452,6 +534,7 @@ impl Renderer {
             corners: Vec::new(),
             segment_bytes: (0, 0),
             meshes,
+            backdrop_pipeline,
             opaque_pipeline,
             translucent_pipeline,
             line_pipeline,
@@ -628,21 +711,93 @@ impl Renderer {
     }
 
     /// Draws every job, in order, with one upload per buffer, one command encoder and one
-    /// submission. In the browser each of those is a call into the page's GPU API, so the app
-    /// draws all the views of a frame together.
+    /// submission (a pass per job).
     pub fn render_all(&mut self, jobs: &[Job]) {
         if jobs.is_empty() {
             return;
         }
+        let pictures: Vec<_> = jobs
+            .iter()
+            .map(|job| (job.scene, (0, 0), (job.width.max(1), job.height.max(1))))
+            .collect();
+        let batch = self.prepare(&pictures, None);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("pictures"),
+            });
+        for (j, job) in jobs.iter().enumerate() {
+            let mut pass = self.begin_pass(
+                &mut encoder,
+                job.target,
+                batch.plans[j].size,
+                job.scene.clear,
+            );
+            self.draw_stages(&mut pass, &batch, &[(j, None)]);
+        }
+        self.queue.submit([encoder.finish()]);
+    }
+
+    /// Records every tile into its rectangle of `target` (a view of a texture of `size` of this
+    /// renderer's format, usable as a render attachment), all in one pass, and returns the
+    /// commands for the caller to submit (the app hands them to egui's submission of the frame).
+    /// Each tile is the picture its scene would be alone at the tile's size. The pass clears
+    /// `target` with the first tile's background and draws each tile's own first; what lies
+    /// outside every tile keeps that clear.
+    ///
+    /// On WebGL2 every pass costs wgpu a framebuffer rebuilt and a dozen state calls, and every
+    /// pipeline bound restates blending, depth, stencil and each vertex attribute; so the app's
+    /// views share one texture and one pass, drawn stage by stage (every tile's backdrop, then
+    /// every tile's opaque meshes, and so on) with each pipeline bound once.
+    pub fn encode_tiles(
+        &mut self,
+        target: &wgpu::TextureView,
+        size: (u32, u32),
+        tiles: &[Tile],
+    ) -> wgpu::CommandBuffer {
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("tiles"),
+            });
+        if let Some(first) = tiles.first() {
+            let pictures: Vec<_> = tiles
+                .iter()
+                .map(|t| (t.scene, (t.x, t.y), (t.width.max(1), t.height.max(1))))
+                .collect();
+            let batch = self.prepare(&pictures, Some(first.scene.clear));
+            let mut pass = self.begin_pass(&mut encoder, target, size, first.scene.clear);
+            let entries: Vec<_> = tiles
+                .iter()
+                .enumerate()
+                .map(|(j, t)| {
+                    let rect = (t.x, t.y, t.width.max(1), t.height.max(1));
+                    (
+                        j,
+                        Some(Place {
+                            rect,
+                            margin: t.margin,
+                        }),
+                    )
+                })
+                .collect();
+            self.draw_stages(&mut pass, &batch, &entries);
+        }
+        encoder.finish()
+    }
+
+    /// Writes the uniforms and segments of `pictures` (scene, top left in the target and size,
+    /// pixels), and says where each picture's data lies. With `cleared` (the colour a tiled
+    /// pass clears its target to), each picture of another background gets a backdrop draw.
+    fn prepare(&mut self, pictures: &[Picture], cleared: Option<[f32; 4]>) -> Batch {
         let block = UNIFORM_STRIDE as usize;
-        let mut frames = vec![0u8; jobs.len() * block];
-        let mut draws: Vec<&crate::scene::MeshDraw> = Vec::new();
+        let mut frames = vec![0u8; pictures.len() * block];
+        let mut uniforms: Vec<DrawUniform> = Vec::new();
+        let mut kinds: Vec<Option<MeshKind>> = Vec::new();
         let mut segments = std::mem::take(&mut self.spare);
         segments.clear();
-        let mut plans = Vec::with_capacity(jobs.len());
-        for (j, job) in jobs.iter().enumerate() {
-            let scene = job.scene;
-            let (width, height) = (job.width.max(1), job.height.max(1));
+        let mut plans = Vec::with_capacity(pictures.len());
+        for (j, &(scene, (x, y), (width, height))) in pictures.iter().enumerate() {
             let frame = FrameUniform {
                 clip_from_world: scene
                     .camera
@@ -657,11 +812,26 @@ impl Renderer {
                     (height as f32 / 720.0).max(0.7),
                     if self.format.is_srgb() { 0.0 } else { 1.0 },
                 ],
+                origin: [x as f32, y as f32, 0.0, 0.0],
             };
             frames[j * block..][..std::mem::size_of::<FrameUniform>()]
                 .copy_from_slice(bytemuck::bytes_of(&frame));
-            let first_draw = draws.len();
-            draws.extend(scene.opaque.iter().chain(scene.translucent.iter()));
+            let backdrop = cleared.filter(|c| *c != scene.clear).map(|_| {
+                uniforms.push(DrawUniform {
+                    world_from_model: glam::Mat4::IDENTITY.to_cols_array_2d(),
+                    color: scene.clear,
+                });
+                kinds.push(None);
+                uniforms.len() - 1
+            });
+            let first_draw = uniforms.len();
+            for d in scene.opaque.iter().chain(scene.translucent.iter()) {
+                uniforms.push(DrawUniform {
+                    world_from_model: d.world_from_model.to_cols_array_2d(),
+                    color: d.color,
+                });
+                kinds.push(Some(d.kind));
+            }
             let count = |segments: &Vec<Segment>| segments.len() as u32;
             let aligned = segments.len().next_multiple_of(PICTURE_ALIGN);
             segments.resize(aligned, PADDING);
@@ -674,26 +844,23 @@ impl Renderer {
             }
             plans.push(Plan {
                 size: (width, height),
-                draws: first_draw..draws.len(),
+                backdrop,
+                draws: first_draw..uniforms.len(),
                 opaque: scene.opaque.len(),
                 lines: first_line..first_overlay,
                 overlay: first_overlay..count(&segments),
             });
         }
 
-        self.frame_blocks.reserve(&self.device, jobs.len());
+        self.frame_blocks.reserve(&self.device, pictures.len());
         self.queue
             .write_buffer(&self.frame_blocks.buffer, 0, &frames);
-        self.draw_blocks.reserve(&self.device, draws.len());
-        if !draws.is_empty() {
-            let mut bytes = vec![0u8; draws.len() * block];
-            for (k, d) in draws.iter().enumerate() {
-                let uniform = DrawUniform {
-                    world_from_model: d.world_from_model.to_cols_array_2d(),
-                    color: d.color,
-                };
+        self.draw_blocks.reserve(&self.device, uniforms.len());
+        if !uniforms.is_empty() {
+            let mut bytes = vec![0u8; uniforms.len() * block];
+            for (k, uniform) in uniforms.iter().enumerate() {
                 bytes[k * block..][..std::mem::size_of::<DrawUniform>()]
-                    .copy_from_slice(bytemuck::bytes_of(&uniform));
+                    .copy_from_slice(bytemuck::bytes_of(uniform));
             }
             self.queue.write_buffer(&self.draw_blocks.buffer, 0, &bytes);
         }
@@ -705,12 +872,18 @@ impl Renderer {
             self.uploaded.clear();
         }
         self.upload_segments(segments);
+        Batch { plans, kinds }
+    }
 
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("pictures"),
-            });
+    /// A pass over `target` (of `size`) that clears it to `clear`, with this renderer's depth
+    /// (and multisampled colour) buffers of that size.
+    fn begin_pass<'e>(
+        &mut self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size: (u32, u32),
+        clear: [f32; 4],
+    ) -> wgpu::RenderPass<'e> {
         let srgb_target = self.format.is_srgb();
         let linear = |c: f32| {
             if srgb_target {
@@ -719,16 +892,15 @@ impl Renderer {
                 c as f64
             }
         };
-        for (j, (job, plan)) in jobs.iter().zip(&plans).enumerate() {
-            let targets = self.targets(plan.size);
-            let (color, depth) = (targets.color.clone(), targets.depth.clone());
-            let clear = job.scene.clear;
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        let targets = self.targets(size);
+        let (color, depth) = (targets.color.clone(), targets.depth.clone());
+        encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: color.as_ref().unwrap_or(job.target),
+                    view: color.as_ref().unwrap_or(target),
                     depth_slice: None,
-                    resolve_target: color.as_ref().map(|_| job.target),
+                    resolve_target: color.as_ref().map(|_| target),
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color {
                             r: linear(clear[0]),
@@ -755,51 +927,118 @@ impl Renderer {
                 timestamp_writes: None,
                 occlusion_query_set: None,
                 multiview_mask: None,
-            });
-            pass.set_bind_group(0, &self.frame_blocks.group, &[UniformBlocks::offset(j)]);
-            // A pipeline is bound only for draws that use it, and a mesh's vertices only when
-            // they change: on WebGL2, wgpu sets every piece of a pipeline's state (blend,
-            // depth, stencil, culling, each vertex attribute) with its own GL call when it is
-            // bound, and the plane views draw no meshes at all. Mid-hammerhead the page's
-            // WebGL2 frame went from 1234 to 1155 GL calls.
-            let draw_meshes = |pass: &mut wgpu::RenderPass,
-                               pipeline: &wgpu::RenderPipeline,
-                               range: Range<usize>| {
-                if range.is_empty() {
-                    return;
+            })
+            .forget_lifetime()
+    }
+
+    /// Draws the pictures `entries` names (an index into `batch`'s plans, and the rectangle of
+    /// the pass's target it goes to, or none for the whole target) stage by stage: each
+    /// picture's backdrop, then opaque meshes, translucent meshes, the lines dimmed where
+    /// hidden, the lines, the overlay. Pictures in one pass lie in rectangles of their own with
+    /// depth cleared once, so they cannot touch each other, and each keeps its own order.
+    ///
+    /// A pipeline is bound only for draws that use it, and a mesh's vertices only when they
+    /// change: on WebGL2, wgpu sets every piece of a pipeline's state (blend, depth, stencil,
+    /// culling, each vertex attribute) with its own GL call when it is bound, and the plane
+    /// views draw no meshes at all.
+    fn draw_stages(
+        &self,
+        pass: &mut wgpu::RenderPass,
+        batch: &Batch,
+        entries: &[(usize, Option<Place>)],
+    ) {
+        #[derive(Clone, Copy, PartialEq)]
+        enum Bound {
+            Mesh(MeshKind),
+            Lines,
+        }
+        let mut bound: Option<Bound> = None;
+        let mut current: Option<usize> = None;
+        let quads = |segments: &Range<usize>| 6 * segments.start as u32..6 * segments.end as u32;
+        let wide = |r: &Range<u32>| r.start as usize..r.end as usize;
+        for stage in Stage::ALL {
+            if stage == Stage::Opaque {
+                // The backdrops' viewports took in the margins.
+                current = None;
+            }
+            let mut pipeline_set = false;
+            for &(j, place) in entries {
+                let plan = &batch.plans[j];
+                let split = plan.draws.start + plan.opaque;
+                let work = match stage {
+                    Stage::Backdrop => plan.backdrop.map_or(0..0, |k| k..k + 1),
+                    Stage::Opaque => plan.draws.start..split,
+                    Stage::Translucent => split..plan.draws.end,
+                    Stage::HiddenLines | Stage::Lines => wide(&plan.lines),
+                    Stage::Overlay => wide(&plan.overlay),
+                };
+                if work.is_empty() {
+                    continue;
                 }
-                pass.set_pipeline(pipeline);
-                let mut bound = None;
-                for k in range {
-                    let kind = draws[k].kind;
-                    let mesh = &self.meshes[&kind];
-                    pass.set_bind_group(1, &self.draw_blocks.group, &[UniformBlocks::offset(k)]);
-                    if bound != Some(kind) {
-                        pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                        bound = Some(kind);
+                if !pipeline_set {
+                    pass.set_pipeline(match stage {
+                        Stage::Backdrop => &self.backdrop_pipeline,
+                        Stage::Opaque => &self.opaque_pipeline,
+                        Stage::Translucent => &self.translucent_pipeline,
+                        Stage::HiddenLines => &self.hidden_line_pipeline,
+                        Stage::Lines => &self.line_pipeline,
+                        Stage::Overlay => &self.overlay_pipeline,
+                    });
+                    pipeline_set = true;
+                }
+                if current != Some(j) {
+                    if let Some(place) = place {
+                        // The backdrop covers the tile's margin too.
+                        let margin = if stage == Stage::Backdrop {
+                            place.margin
+                        } else {
+                            0
+                        };
+                        let (x, y, w, h) = place.rect;
+                        let (x, y) = (x.saturating_sub(margin), y.saturating_sub(margin));
+                        let (w, h) = (w + 2 * margin, h + 2 * margin);
+                        pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+                        pass.set_scissor_rect(x, y, w, h);
                     }
-                    pass.draw(0..mesh.count, 0..1);
+                    pass.set_bind_group(0, &self.frame_blocks.group, &[UniformBlocks::offset(j)]);
+                    current = Some(j);
                 }
-            };
-            let split = plan.draws.start + plan.opaque;
-            draw_meshes(&mut pass, &self.opaque_pipeline, plan.draws.start..split);
-            draw_meshes(&mut pass, &self.translucent_pipeline, split..plan.draws.end);
-            let quads = |segments: &Range<u32>| 6 * segments.start..6 * segments.end;
-            if !plan.lines.is_empty() || !plan.overlay.is_empty() {
-                pass.set_vertex_buffer(0, self.line_vertices.slice(..));
-                pass.set_index_buffer(self.line_indices.slice(..), wgpu::IndexFormat::Uint32);
-            }
-            if !plan.lines.is_empty() {
-                pass.set_pipeline(&self.hidden_line_pipeline);
-                pass.draw_indexed(quads(&plan.lines), 0, 0..1);
-                pass.set_pipeline(&self.line_pipeline);
-                pass.draw_indexed(quads(&plan.lines), 0, 0..1);
-            }
-            if !plan.overlay.is_empty() {
-                pass.set_pipeline(&self.overlay_pipeline);
-                pass.draw_indexed(quads(&plan.overlay), 0, 0..1);
+                match stage {
+                    Stage::Backdrop | Stage::Opaque | Stage::Translucent => {
+                        for k in work {
+                            pass.set_bind_group(
+                                1,
+                                &self.draw_blocks.group,
+                                &[UniformBlocks::offset(k)],
+                            );
+                            match batch.kinds[k] {
+                                None => pass.draw(0..3, 0..1),
+                                Some(kind) => {
+                                    let mesh = &self.meshes[&kind];
+                                    if bound != Some(Bound::Mesh(kind)) {
+                                        pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                                        bound = Some(Bound::Mesh(kind));
+                                    }
+                                    pass.draw(0..mesh.count, 0..1);
+                                }
+                            }
+                        }
+                    }
+                    Stage::HiddenLines | Stage::Lines | Stage::Overlay => {
+                        if bound != Some(Bound::Lines) {
+                            pass.set_vertex_buffer(0, self.line_vertices.slice(..));
+                            pass.set_index_buffer(
+                                self.line_indices.slice(..),
+                                wgpu::IndexFormat::Uint32,
+                            );
+                            bound = Some(Bound::Lines);
+                        }
+                        // The hidden lines are the lines' second instance (see lines.wgsl).
+                        let instance = u32::from(stage == Stage::HiddenLines);
+                        pass.draw_indexed(quads(&work), 0, instance..instance + 1);
+                    }
+                }
             }
         }
-        self.queue.submit([encoder.finish()]);
     }
 }

@@ -388,7 +388,6 @@ impl Workbench {
         let response = viewport::show(
             ui,
             gpu,
-            slot,
             settings,
             |s| {
                 let mut scene = scene::build(&input, s);

@@ -116,8 +116,15 @@ async fn request() -> Result<WgpuSetupExisting, String> {
     })
 }
 
+/// eframe's setup on WebGL2 alone, with GL fences left out. wgpu puts a fence after every
+/// submission (`fenceSync`) and polls and deletes it later, only to learn when the GPU is done
+/// with the submission's buffers; but WebGL copies what `bufferSubData` is given before the call
+/// returns and runs its commands in order, and the app never reads the GPU's results back. So
+/// wgpu may count a submission done as soon as it is made (`AutoFinish`): in the page's WebGL2
+/// profile the fence calls took about 0.1 ms of the frame.
 fn webgl2_only() -> WgpuSetup {
     let mut setup = WgpuSetupCreateNew::without_display_handle();
     setup.instance_descriptor.backends = wgpu::Backends::GL;
+    setup.instance_descriptor.backend_options.gl.fence_behavior = wgpu::GlFenceBehavior::AutoFinish;
     setup.into()
 }
