@@ -328,7 +328,7 @@ const ATLAS: (u32, u32) = (980, 740);
 
 /// The app draws its views as tiles of one texture in one pass: each tile is the picture drawn
 /// alone at the tile's size, with its own background, and the texture around the tiles keeps
-/// the first tile's background.
+/// the background that covers most of them (here the sphere's and the nadir plane's).
 #[test]
 fn tiles_of_one_texture_draw_each_picture_as_alone() {
     let euler = Euler {
@@ -402,20 +402,30 @@ fn tiles_of_one_texture_draw_each_picture_as_alone() {
             "({px}, {py}) in tile 3's margin is {p:?}, not {own:?}"
         );
     }
-    let first_clear = srgb(scenes[0].clear);
+    let sky = [0, 1, 2].map(|i| encoded(scenes[0].clear[i]));
+    let p = atlas.get_pixel(2, 100);
+    assert!(
+        close(p, sky, 2),
+        "(2, 100) in tile 0's margin is {p:?}, not {sky:?}"
+    );
+    assert_eq!(
+        scenes[1].clear, scenes[2].clear,
+        "the sphere and p_n share a background"
+    );
+    let commonest = [0, 1, 2].map(|i| encoded(scenes[1].clear[i]));
     for (x, y) in [
         (0, 0),
         (979, 0),
         (0, 739),
         (979, 739),
-        (2, 100),
+        (1, 100),
         (970, 300),
         (643, 372),
     ] {
         let p = atlas.get_pixel(x, y);
         assert!(
-            close(p, first_clear, 2),
-            "({x}, {y}) outside every tile is {p:?}, not the first tile's background {first_clear:?}"
+            close(p, commonest, 2),
+            "({x}, {y}) outside every tile is {p:?}, not the commonest background {commonest:?}"
         );
     }
 }

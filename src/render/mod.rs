@@ -742,8 +742,9 @@ impl Renderer {
     /// renderer's format, usable as a render attachment), all in one pass, and returns the
     /// commands for the caller to submit (the app hands them to egui's submission of the frame).
     /// Each tile is the picture its scene would be alone at the tile's size. The pass clears
-    /// `target` with the first tile's background and draws each tile's own first; what lies
-    /// outside every tile keeps that clear.
+    /// `target` with the background that covers the most of the tiles, and draws each other
+    /// tile's own first, over the tile and its margin; what lies outside every tile keeps the
+    /// clear.
     ///
     /// On WebGL2 every pass costs wgpu a framebuffer rebuilt and a dozen state calls, and every
     /// pipeline bound restates blending, depth, stencil and each vertex attribute; so the app's
@@ -760,13 +761,14 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("tiles"),
             });
-        if let Some(first) = tiles.first() {
+        if !tiles.is_empty() {
+            let clear = Self::commonest_background(tiles);
             let pictures: Vec<_> = tiles
                 .iter()
                 .map(|t| (t.scene, (t.x, t.y), (t.width.max(1), t.height.max(1))))
                 .collect();
-            let batch = self.prepare(&pictures, Some(first.scene.clear));
-            let mut pass = self.begin_pass(&mut encoder, target, size, first.scene.clear);
+            let batch = self.prepare(&pictures, Some(clear));
+            let mut pass = self.begin_pass(&mut encoder, target, size, clear);
             let entries: Vec<_> = tiles
                 .iter()
                 .enumerate()
@@ -784,6 +786,24 @@ impl Renderer {
             self.draw_stages(&mut pass, &batch, &entries);
         }
         encoder.finish()
+    }
+
+    /// The background that covers the most of the tiles' pixels: the pass clears to it, and
+    /// only tiles of other backgrounds draw a backdrop (a software rasteriser fills a clear far
+    /// faster than a triangle).
+    fn commonest_background(tiles: &[Tile]) -> [f32; 4] {
+        let mut areas: Vec<([f32; 4], u64)> = Vec::new();
+        for t in tiles {
+            let area = t.width as u64 * t.height as u64;
+            match areas.iter_mut().find(|(c, _)| *c == t.scene.clear) {
+                Some((_, sum)) => *sum += area,
+                None => areas.push((t.scene.clear, area)),
+            }
+        }
+        areas
+            .iter()
+            .max_by_key(|(_, area)| *area)
+            .map_or([0.0; 4], |(c, _)| *c)
     }
 
     /// Writes the uniforms and segments of `pictures` (scene, top left in the target and size,

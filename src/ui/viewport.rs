@@ -35,8 +35,8 @@ struct Atlas {
 const TILE_PADDING: u32 = 2;
 
 /// The atlas grows and shrinks by this many pixels a side, so a window resized by a few
-/// pixels keeps its texture.
-const ATLAS_STEP: u32 = 256;
+/// pixels keeps its texture. Small, because every frame clears all of it.
+const ATLAS_STEP: u32 = 64;
 
 /// A view queued this frame: its scene, its size in pixels, and the image shape saved for it
 /// in its painter, filled in by [`GpuViews::flush`] once the atlas is laid out.
