@@ -12,9 +12,10 @@
 
 #[path = "support/app_input.rs"]
 mod app_input;
+#[path = "support/render_state.rs"]
+mod render_state;
 
 use std::hint::black_box;
-use std::sync::Arc;
 
 use criterion::Criterion;
 use eframe::{egui, egui_wgpu};
@@ -28,37 +29,8 @@ const SIZE: [u32; 2] = [1280, 720];
 /// What egui draws into in the browser: a plain RGBA8 canvas.
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-fn render_state() -> Option<egui_wgpu::RenderState> {
-    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-        backends: wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY),
-        ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
-    });
-    let adapter = pollster::block_on(instance.request_adapter(&Default::default())).ok()?;
-    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-        required_limits:
-            wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
-        ..Default::default()
-    }))
-    .ok()?;
-    println!(
-        "adapter: {} ({:?})",
-        adapter.get_info().name,
-        adapter.get_info().backend
-    );
-    let renderer = egui_wgpu::Renderer::new(&device, FORMAT, Default::default());
-    Some(egui_wgpu::RenderState {
-        adapter,
-        available_adapters: vec![],
-        instance,
-        device,
-        queue,
-        target_format: FORMAT,
-        renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
-    })
-}
-
 fn main() {
-    let Some(state) = render_state() else {
+    let Some(state) = render_state::render_state(FORMAT) else {
         println!("no GPU adapter: nothing to measure (install mesa-vulkan-drivers)");
         return;
     };
@@ -114,39 +86,7 @@ fn main() {
         state.queue.submit(commands);
     };
     let paint_egui = |primitives: &[egui::ClippedPrimitive], views: Option<wgpu::CommandBuffer>| {
-        let mut encoder = state.device.create_command_encoder(&Default::default());
-        let mut renderer = state.renderer.write();
-        let extra = renderer.update_buffers(
-            &state.device,
-            &state.queue,
-            &mut encoder,
-            primitives,
-            &screen,
-        );
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &target,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            renderer.render(&mut pass, primitives, &screen);
-        }
-        state
-            .queue
-            .submit(views.into_iter().chain(extra).chain([encoder.finish()]));
+        render_state::paint_egui(&state, &target, &screen, primitives, views);
     };
     let wait = || {
         state

@@ -12,7 +12,7 @@ use eframe::egui;
 use crate::lab::Lab;
 use crate::options::{AppOptions, Notice};
 use crate::ui::Workbench;
-use crate::ui::viewport::{GpuViews, ViewCommands};
+use crate::ui::viewport::GpuViews;
 
 /// Frames whose CPU time is kept for the mean.
 const STATS_FRAMES: usize = 240;
@@ -187,10 +187,8 @@ impl eframe::App for StereoflightApp {
         } = &mut *shared;
         let start = now_ms();
         bench.ui(ui, lab, self.gpu.as_mut(), dt);
-        if let Some(commands) = self.gpu.as_mut().and_then(GpuViews::flush) {
-            let ctx = ui.ctx();
-            ctx.layer_painter(egui::LayerId::background())
-                .add(ViewCommands::shape(ctx, commands));
+        if let Some(gpu) = &mut self.gpu {
+            gpu.hand_to_egui(ui.ctx());
         }
         stats.push(frame.info().cpu_usage, now_ms() - start);
         if !lab.paused() {

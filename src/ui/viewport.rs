@@ -134,6 +134,15 @@ impl GpuViews {
         });
     }
 
+    /// Ends the frame's views (call it at the end of egui's pass): draws them with
+    /// [`GpuViews::flush`] and hands the commands to egui's paint of this frame.
+    pub fn hand_to_egui(&mut self, ctx: &egui::Context) {
+        if let Some(commands) = self.flush() {
+            ctx.layer_painter(egui::LayerId::background())
+                .add(ViewCommands::shape(ctx, commands));
+        }
+    }
+
     /// Draws the views queued this frame into the atlas, all in one pass, fills in their
     /// images, and returns the commands, to be submitted with egui's own (see
     /// [`ViewCommands`]) before egui draws the images.

@@ -1,0 +1,112 @@
+//! The app's frame painted as eframe paints it, on whatever adapter exists (lavapipe in CI): the
+//! views are drawn into their shared texture at the end of egui's pass and handed to egui as a
+//! paint callback, whose commands egui submits before its own pass draws the views' images from
+//! that texture. Each view on the painted screen shows its picture.
+#![cfg(feature = "app")]
+
+#[path = "../benches/support/app_input.rs"]
+mod app_input;
+#[path = "../benches/support/render_state.rs"]
+mod render_state;
+
+use eframe::{egui, egui_wgpu};
+use stereoflight::autopilot::Figure;
+use stereoflight::lab::Lab;
+use stereoflight::options::AppOptions;
+use stereoflight::render::offscreen;
+use stereoflight::ui::Workbench;
+use stereoflight::ui::viewport::GpuViews;
+
+const SIZE: [u32; 2] = [1280, 720];
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// The screen after three frames of the app mid-hammerhead, painted as eframe paints them, and
+/// where the views were laid out. With `hand` the views' commands go to egui as the app hands
+/// them; without, they are made and dropped (what the screen shows if they never reach the GPU).
+fn paint(hand: bool) -> (image::RgbaImage, Vec<(String, egui::Rect)>) {
+    let state = render_state::render_state(FORMAT)
+        .expect("no GPU adapter (install mesa-vulkan-drivers for lavapipe)");
+    let (mut lab, _) = Lab::new(&AppOptions::default());
+    lab.start_figure(Figure::Hammerhead);
+    for _ in 0..(6 * 60) {
+        lab.advance(1.0 / 60.0);
+    }
+    let mut bench = Workbench::new(&AppOptions::default(), vec![]);
+    let mut views = GpuViews::new(&state);
+    let ctx = egui::Context::default();
+    let gpu = offscreen::Gpu {
+        device: state.device.clone(),
+        queue: state.queue.clone(),
+        adapter: state.adapter.get_info(),
+    };
+    let texture = offscreen::target_texture(&gpu, FORMAT, SIZE[0], SIZE[1]);
+    let target = texture.create_view(&Default::default());
+    let screen = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: SIZE,
+        pixels_per_point: 1.0,
+    };
+    // The layout settles over the first frames.
+    for frame in 1..=3 {
+        let input = app_input::frame_input(frame, SIZE[0] as f32, SIZE[1] as f32);
+        let out = ctx.run_ui(input, |ui| {
+            bench.ui(ui, &mut lab, Some(&mut views), 1.0 / 60.0);
+            if hand {
+                views.hand_to_egui(ui.ctx());
+            } else {
+                drop(views.flush());
+            }
+        });
+        {
+            let mut renderer = state.renderer.write();
+            for (id, deltas) in &out.textures_delta.set {
+                for delta in deltas {
+                    renderer.update_texture(&state.device, &state.queue, *id, delta);
+                }
+            }
+        }
+        let primitives = ctx.tessellate(out.shapes, out.pixels_per_point);
+        render_state::paint_egui(&state, &target, &screen, &primitives, None);
+    }
+    let picture = offscreen::read_texture(&gpu, &texture, SIZE[0], SIZE[1]).unwrap();
+    let mut views: Vec<_> = bench
+        .rects
+        .into_iter()
+        .filter(|(name, _)| name.starts_with("view:"))
+        .collect();
+    views.sort_by(|a, b| a.0.cmp(&b.0));
+    (picture, views)
+}
+
+#[test]
+fn every_view_of_a_painted_frame_shows_its_picture() {
+    let (painted, views) = paint(true);
+    let (undrawn, undrawn_views) = paint(false);
+    assert_eq!(views, undrawn_views, "the two runs laid out the same views");
+    assert!(views.len() >= 4, "views laid out: {views:?}");
+    for (name, rect) in &views {
+        let (x0, y0) = (rect.min.x.max(0.0) as u32, rect.min.y.max(0.0) as u32);
+        let (x1, y1) = (
+            (rect.max.x as u32).min(SIZE[0]),
+            (rect.max.y as u32).min(SIZE[1]),
+        );
+        let (mut colours, mut changed, mut all) = (std::collections::HashSet::new(), 0, 0);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let p = painted.get_pixel(x, y).0;
+                colours.insert([p[0] >> 3, p[1] >> 3, p[2] >> 3]);
+                changed += usize::from(p != undrawn.get_pixel(x, y).0);
+                all += 1;
+            }
+        }
+        // The labels and captions egui writes over a view are there either way.
+        assert!(
+            changed * 10 >= all * 9,
+            "{name} at {rect:?}: only {changed} of {all} pixels differ from the undrawn view"
+        );
+        assert!(
+            colours.len() >= 12,
+            "{name} at {rect:?} shows {} colours: not a picture",
+            colours.len()
+        );
+    }
+}
