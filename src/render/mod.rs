@@ -763,26 +763,21 @@ impl Renderer {
             });
         if !tiles.is_empty() {
             let clear = Self::commonest_background(tiles);
+            let places: Vec<_> = tiles
+                .iter()
+                .map(|t| Place {
+                    rect: (t.x, t.y, t.width.max(1), t.height.max(1)),
+                    margin: t.margin,
+                })
+                .collect();
             let pictures: Vec<_> = tiles
                 .iter()
-                .map(|t| (t.scene, (t.x, t.y), (t.width.max(1), t.height.max(1))))
+                .zip(&places)
+                .map(|(t, p)| (t.scene, (p.rect.0, p.rect.1), (p.rect.2, p.rect.3)))
                 .collect();
             let batch = self.prepare(&pictures, Some(clear));
             let mut pass = self.begin_pass(&mut encoder, target, size, clear);
-            let entries: Vec<_> = tiles
-                .iter()
-                .enumerate()
-                .map(|(j, t)| {
-                    let rect = (t.x, t.y, t.width.max(1), t.height.max(1));
-                    (
-                        j,
-                        Some(Place {
-                            rect,
-                            margin: t.margin,
-                        }),
-                    )
-                })
-                .collect();
+            let entries: Vec<_> = places.into_iter().map(Some).enumerate().collect();
             self.draw_stages(&mut pass, &batch, &entries);
         }
         encoder.finish()

@@ -192,7 +192,7 @@ impl GpuViews {
             w >= need.0 && h >= need.1 && (w as u64 * h as u64) <= 4 * need.0 as u64 * need.1 as u64
         });
         if !fits {
-            let side = |n: u32| n.next_multiple_of(ATLAS_STEP).min(limit).max(n.min(limit));
+            let side = |n: u32| n.next_multiple_of(ATLAS_STEP).min(limit);
             let size = (side(need.0), side(need.1));
             let texture = self.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("views"),
