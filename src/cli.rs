@@ -1,5 +1,5 @@
 //! The `stereoflight` command line: headless conversions and integrations with a JSON contract
-//! (DESIGN.md "Interfaces"). Bad input gives a one-line error naming the value and the valid
+//! (docs/spec/interfaces.md). Bad input gives a one-line error naming the value and the valid
 //! choices, and exit status 2.
 
 use std::path::PathBuf;
@@ -270,7 +270,7 @@ fn report_clap_error(e: clap::Error) -> ExitCode {
     }
 }
 
-/// The `convert` output (DESIGN.md): radians unless the key ends in `_deg`; `null` where a chart
+/// The `convert` output (docs/spec/interfaces.md): radians unless the key ends in `_deg`; `null` where a chart
 /// is singular.
 #[derive(Debug, Serialize)]
 struct ConvertOutput {

@@ -1,5 +1,5 @@
 //! The options a page gives the app: the keys of the URL query (`index.html?maneuver=…`), of the
-//! embed element's attributes and of the JS API's option object (DESIGN.md "Interfaces").
+//! embed element's attributes and of the JS API's option object (docs/spec/interfaces.md).
 //!
 //! Parsing never fails: a bad value becomes a [`Notice`] that names it and the valid values, and
 //! the option keeps its default, so the app always starts.
@@ -10,7 +10,7 @@ use crate::aircraft::builtin_names;
 use crate::attitude::{Euler, SwitchingConfig};
 use crate::autopilot::Figure;
 
-/// The configurations a page can open (TEACHING.md: one per idea worth embedding).
+/// The configurations a page can open (docs/spec/teaching.md: one per idea worth embedding).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum AppView {
     /// The whole app: flight view, sphere, planes and panels.

@@ -214,7 +214,7 @@ impl Scene {
     }
 }
 
-/// The configurations of the renderer's views (TEACHING.md).
+/// The configurations of the renderer's views (docs/spec/teaching.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum View {
     /// S with A and u, the ray from Z through A to A_n, and the plane p_n below (the paper's

@@ -7,7 +7,7 @@
 //! through A onto it gives A_n, whose (north, east) coordinates are exactly (λ_n, μ_n) of Eq. (8).
 //! The plane p_z is tangent at Z (z = −½), projected onto from N: A_z = (λ_z, μ_z). Conformality
 //! keeps the angle at A, so the projected wing vector points at σ + 90° on p_n and δ + 90° on p_z
-//! (FORMULAS.md §2).
+//! (docs/spec/formulas.md §2).
 
 use std::f64::consts::FRAC_PI_4;
 
@@ -73,7 +73,7 @@ impl Plane {
 
     /// Distance along z from the centre of projection to a point of S: the projection divides
     /// by it. Next to the centre of projection ½ ± z cancels; there it is computed as
-    /// (x² + y²)/(½ ∓ z), equal on S and exact (the device of FORMULAS.md §3).
+    /// (x² + y²)/(½ ∓ z), equal on S and exact (the device of docs/spec/formulas.md §4).
     fn depth(self, p: &Vector3<f64>) -> f64 {
         let horizontal = p.x * p.x + p.y * p.y;
         match self {

@@ -1,5 +1,5 @@
 //! Integration against the exact solution R0·exp(t[ω]×) on piecewise-constant body-rate
-//! profiles through and near the vertical (FORMULAS.md §5). Scenario files live in
+//! profiles through and near the vertical (docs/spec/formulas.md §6). Scenario files live in
 //! `assets/scenarios/kinematic/`; `cargo run --release --example accuracy` prints the full table.
 
 mod common;

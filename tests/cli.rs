@@ -1,4 +1,4 @@
-//! The `stereoflight` binary as a user runs it: the JSON contract of DESIGN.md and one-line
+//! The `stereoflight` binary as a user runs it: the JSON contract of docs/spec/interfaces.md and one-line
 //! errors with exit status 2 for bad input.
 
 mod common;

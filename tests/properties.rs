@@ -141,7 +141,7 @@ proptest! {
     }
 
     /// A switch converts the state chart → R → new chart: the attitude before and after agrees
-    /// to 1e-14 rad (FORMULAS.md: at most ~1.4e-15).
+    /// to 1e-14 rad (docs/spec/formulas.md: at most ~1.4e-15).
     #[test]
     fn every_switch_is_continuous(
         psi in angle(), phi in angle(), beyond in 1e-9..0.02f64, up in any::<bool>(),

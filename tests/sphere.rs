@@ -1,4 +1,4 @@
-//! The geometry of S against FORMULAS.md: A_n equals (λ_n, μ_n), A_z equals (λ_z, μ_z), and the
+//! The geometry of S against docs/spec/formulas.md: A_n equals (λ_n, μ_n), A_z equals (λ_z, μ_z), and the
 //! projected wing vectors point at σ + 90° and δ + 90°, for all attitudes.
 
 use std::f64::consts::FRAC_PI_2;

@@ -1,4 +1,4 @@
-//! Every case of `shared/vectors/conversions.json` and `kinematics.json`, with the tolerances the
+//! Every case of `tests/vectors/conversions.json` and `kinematics.json`, with the tolerances the
 //! files state (read from the files, never copied here).
 
 mod common;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes monoplane.obj: a low-poly aerobatic monoplane of Extra 300L proportions.
 
-Authored for stereoflight (no third-party model). Dimensions from shared/spec/AIRCRAFT.md §2a:
+Authored for stereoflight (no third-party model). Dimensions from docs/spec/aircraft.md §2a:
 span 8.00 m, length 6.95 m, tailplane span 3.20 m; the rest (fuselage sections, chords, fin,
 canopy, gear, propeller) is drawn by eye from three-view photographs of the type.
 Axes: body FRD (x forward, y starboard, z down), metres, origin at the centre of gravity.

@@ -10,7 +10,7 @@
 //! far-wake slipstream of momentum theory (McCormick eq. 6.15), so the rudder still yaws the
 //! aircraft at zero airspeed, and a reversed flow reverses the surfaces. Damping uses the local
 //! speed: the slipstream at the tail for pitch and yaw, and √(V² + (bp/4)²) for roll, so it
-//! stays finite at zero airspeed (the device of the hobby Extra model, AIRCRAFT.md §2b).
+//! stays finite at zero airspeed (the device of the hobby Extra model, docs/spec/aircraft.md §2b).
 
 use std::f64::consts::PI;
 

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-/// Wraps an angle to (−π, π] (FORMULAS.md §4: ψ, φ, σ, δ after each step and on output).
+/// Wraps an angle to (−π, π] (docs/spec/formulas.md §5: ψ, φ, σ, δ after each step and on output).
 ///
 /// The common case (already in range, or one turn out after a step) costs two comparisons.
 #[inline]

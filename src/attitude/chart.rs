@@ -4,7 +4,7 @@
 //! Conversions take the most exact path there is: Euler → nadir/zenith by Eqs. (8) and (14)
 //! directly, nadir ↔ zenith by inversion in the unit circle, quaternion ↔ nadir/zenith by the
 //! complex half-angle formulas, and everything else through the rotation matrix R with the robust
-//! inverse maps of FORMULAS.md §3.
+//! inverse maps of docs/spec/formulas.md §4.
 
 use std::fmt;
 use std::str::FromStr;
@@ -107,7 +107,7 @@ pub trait ChartCoordinates: OdeState {
     }
 
     /// The Earth's down axis in body components, (a31, a32, a33): gravity in body axes is
-    /// `g · down_in_body()` (FORMULAS.md §2). Each chart computes it from its own a3j formulas.
+    /// `g · down_in_body()` (docs/spec/formulas.md §2). Each chart computes it from its own a3j formulas.
     fn down_in_body(&self) -> Vector3<f64>;
 
     /// Canonical pitch angle θ ∈ [−π/2, π/2] of the state.
@@ -165,7 +165,7 @@ impl Attitude {
         }
     }
 
-    /// Canonical Euler angles (FORMULAS.md §3), always defined.
+    /// Canonical Euler angles (docs/spec/formulas.md §4), always defined.
     pub fn to_euler(&self) -> Euler {
         match self {
             Attitude::Euler(e) => e.canonical(),
@@ -260,7 +260,7 @@ pub struct Representations {
 }
 
 impl Representations {
-    /// From a rotation matrix, with the robust inverse maps of FORMULAS.md §3.
+    /// From a rotation matrix, with the robust inverse maps of docs/spec/formulas.md §4.
     pub fn from_matrix(matrix: &Matrix3<f64>) -> Self {
         Self {
             euler: Euler::from_matrix(matrix),

@@ -46,7 +46,7 @@ impl EulerConditioning {
 mod tests {
     use super::*;
 
-    /// The figures FORMULAS.md §1 confirms: tan θ sec θ = 10 at 72.04°, 100 at 84.27°;
+    /// The figures docs/spec/formulas.md §1 confirms: tan θ sec θ = 10 at 72.04°, 100 at 84.27°;
     /// sec²θ = 10 at 71.57°, 100 at 84.26°.
     #[test]
     fn matches_the_papers_significance_loss_figures() {

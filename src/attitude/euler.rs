@@ -1,7 +1,7 @@
 //! Classic Euler angles (ψ heading, θ pitch, φ bank): the chart of normal flight.
 //!
 //! `R = Rz(ψ)·Ry(θ)·Rx(φ)` maps body (FRD) components to Earth (NED) components, `v_ned = R·v_body`
-//! (FORMULAS.md §2). The chart is singular at both verticals θ = ±π/2, where only σ = ψ + φ
+//! (docs/spec/formulas.md §2). The chart is singular at both verticals θ = ±π/2, where only σ = ψ + φ
 //! (nose-down) or δ = ψ − φ (nose-up) is determined.
 
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -53,7 +53,7 @@ impl Euler {
     ///
     /// A non-canonical θ is folded exactly: (ψ, θ, φ) and (ψ + π, π − θ, φ + π) are one attitude.
     /// At a vertical (within [`POLE_TOLERANCE`]) the split of the rotation about the vertical
-    /// between ψ and φ is arbitrary; as FORMULAS.md §3 asks we report φ = 0 and ψ = δ (nose-up)
+    /// between ψ and φ is arbitrary; as docs/spec/formulas.md §4 asks we report φ = 0 and ψ = δ (nose-up)
     /// or ψ = σ (nose-down).
     pub fn canonical(&self) -> Self {
         let [psi, theta, phi] = canonical_in([self.psi, self.theta, self.phi], PI);
@@ -71,7 +71,7 @@ impl Euler {
         earth_from_body_with(&[self.psi.sin_cos(), self.theta.sin_cos(), self.phi.sin_cos()])
     }
 
-    /// Robust inverse of Eq. (1) (FORMULAS.md §3).
+    /// Robust inverse of Eq. (1) (docs/spec/formulas.md §4).
     ///
     /// θ and ψ come from the first column. Away from the vertical (cos θ > ½) φ = atan2(a32, a33);
     /// nearer, φ is taken from the well-conditioned δ (nose-up) or σ (nose-down), so that

@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-/// `[ω]×`, so that `dR/dt = R [ω]×` (FORMULAS.md §2).
+/// `[ω]×`, so that `dR/dt = R [ω]×` (docs/spec/formulas.md §2).
 pub fn skew(omega: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(
         0.0, -omega.z, omega.y, omega.z, 0.0, -omega.x, -omega.y, omega.x, 0.0,

@@ -3,8 +3,9 @@
 //! switching scheme that avoids every singularity.
 //!
 //! Frames: Earth NED, body FRD; `R = earth_from_body = Rz(ψ)·Ry(θ)·Rx(φ)`; body rates (p, q, r)
-//! with `dR/dt = R [ω]×`. All angles in radians. Equation numbers refer to the paper in
-//! `shared/seed/near-vertical-flight.md`, as corrected by `shared/spec/FORMULAS.md`.
+//! with `dR/dt = R [ω]×`. All angles in radians. Equation numbers refer to the paper
+//! "Mathematical Simulation of Near-Vertical Flight of Fixed-Wing Aircraft"; `docs/spec/formulas.md`
+//! lists every one used, with the corrections to the paper's printed text.
 
 pub mod angle;
 pub mod chart;

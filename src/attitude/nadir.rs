@@ -82,7 +82,7 @@ impl Nadir {
         )
     }
 
-    /// Inverse of the a_ij (FORMULAS.md §3): λ_n = a11/(1 + a31), μ_n = a21/(1 + a31),
+    /// Inverse of the a_ij (docs/spec/formulas.md §4): λ_n = a11/(1 + a31), μ_n = a21/(1 + a31),
     /// σ = atan2(−(a12 + a23), a22 − a13). For a31 < 0, 1 + a31 is computed as
     /// (a11² + a21²)/(1 − a31), which has no cancellation. Fails only at nose-up.
     pub fn from_matrix(m: &Matrix3<f64>) -> Result<Self, ChartSingular> {
@@ -105,7 +105,7 @@ impl Nadir {
         ))
     }
 
-    /// ψ = atan2(μ, λ), θ = 2 atan √(λ² + μ²) − π/2, φ = σ − ψ (FORMULAS.md §3); at the nadir
+    /// ψ = atan2(μ, λ), θ = 2 atan √(λ² + μ²) − π/2, φ = σ − ψ (docs/spec/formulas.md §4); at the nadir
     /// itself (λ = μ = 0) θ = −π/2, ψ = σ, φ = 0. Total: every attitude has Euler angles, even
     /// where their rates (Eqs. (3)–(5)) do not exist.
     pub fn to_euler(&self) -> Euler {
@@ -117,7 +117,7 @@ impl Nadir {
         Euler::new(psi, 2.0 * f.atan() - FRAC_PI_2, wrap_pi(self.sigma - psi))
     }
 
-    /// Inversion in the unit circle (FORMULAS.md §3): (λ_z, μ_z) = (λ_n, μ_n)/(λ_n² + μ_n²),
+    /// Inversion in the unit circle (docs/spec/formulas.md §4): (λ_z, μ_z) = (λ_n, μ_n)/(λ_n² + μ_n²),
     /// δ = 2 atan2(μ_n, λ_n) − σ. Fails only at nose-down (A_n at the origin).
     pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
         let f_sq = self.f_squared();
@@ -200,7 +200,7 @@ impl ChartCoordinates for Nadir {
         )
     }
 
-    /// θ = 2 atan f_n − π/2 (FORMULAS.md §4).
+    /// θ = 2 atan f_n − π/2 (docs/spec/formulas.md §5).
     fn theta(&self) -> f64 {
         2.0 * self.f_squared().sqrt().atan() - FRAC_PI_2
     }

@@ -14,7 +14,7 @@ pub trait OdeState: Copy {
 ///
 /// The increment `(k1 + 2k2 + 2k3 + k4)·h/6` is summed before it is added to `y`, which keeps
 /// one rounding instead of four on the state. Angles are not wrapped inside the step
-/// (FORMULAS.md §4): the caller wraps after it.
+/// (docs/spec/formulas.md §5): the caller wraps after it.
 #[inline]
 pub fn rk4_step<S: OdeState>(y: &S, h: f64, mut f: impl FnMut(&S) -> S) -> S {
     let k1 = f(y);

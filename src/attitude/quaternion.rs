@@ -2,7 +2,7 @@
 //! against.
 //!
 //! Hamilton convention, scalar first (w, x, y, z), `q = qz(ψ) ⊗ qy(θ) ⊗ qx(φ)`, and
-//! `q̇ = ½ q ⊗ (0, p, q, r)` (FORMULAS.md §2). `q` and `−q` are the same attitude.
+//! `q̇ = ½ q ⊗ (0, p, q, r)` (docs/spec/formulas.md §2). `q` and `−q` are the same attitude.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -123,7 +123,7 @@ impl Quaternion {
         q.normalized()
     }
 
-    /// The complex numbers A = (w − y) + i(z + x) and B = (w + y) + i(z − x) of FORMULAS.md §3:
+    /// The complex numbers A = (w − y) + i(z + x) and B = (w + y) + i(z − x) of docs/spec/formulas.md §4:
     /// |A|² = 1 − sin θ, |B|² = 1 + sin θ, arg A = σ/2, arg B = δ/2.
     #[inline]
     fn stereographic_pair(&self) -> ((f64, f64), (f64, f64)) {
@@ -142,7 +142,7 @@ impl Quaternion {
         )
     }
 
-    /// σ = 2 arg A, λ_n + iμ_n = B / conj(A) (FORMULAS.md §3). Fails only at nose-up (A = 0).
+    /// σ = 2 arg A, λ_n + iμ_n = B / conj(A) (docs/spec/formulas.md §4). Fails only at nose-up (A = 0).
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
         let (a, b) = self.stereographic_pair();
         let a_sq = a.0 * a.0 + a.1 * a.1;

@@ -1,5 +1,5 @@
 //! Switching among the charts so that no singularity is ever met (the paper's last section,
-//! FORMULAS.md §4).
+//! docs/spec/formulas.md §5).
 //!
 //! Three regimes (the paper's preferred form): Euler angles for −Θ ≤ θ ≤ Θ, zenith coordinates
 //! above Θ, nadir coordinates below −Θ. Each step is one whole RK4 step in the current chart; after
@@ -195,7 +195,7 @@ impl ChartSwitching {
         self.log.clear();
     }
 
-    /// The chart a scheme holds an attitude of pitch θ in, when it has no history: FORMULAS.md
+    /// The chart a scheme holds an attitude of pitch θ in, when it has no history: docs/spec/formulas.md
     /// §4.1 (|θ| = Θ belongs to the normal regime) and §4.6 (two regimes start in zenith for
     /// θ ≥ 0).
     pub fn regime_chart(&self, theta: f64) -> Chart {
@@ -217,7 +217,7 @@ impl ChartSwitching {
     }
 
     /// After a step: wraps the angles, makes the one regime comparison, and converts and logs
-    /// when the regime changed (FORMULAS.md §4, steps 3–5).
+    /// when the regime changed (docs/spec/formulas.md §5, steps 3–5).
     #[inline]
     pub fn settle(&mut self, next: Attitude, t: f64) -> Attitude {
         let (wrapped, leaves) = match next {

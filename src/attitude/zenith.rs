@@ -81,7 +81,7 @@ impl Zenith {
         )
     }
 
-    /// Inverse of the a_ij (FORMULAS.md §3): λ_z = a11/(1 − a31), μ_z = a21/(1 − a31),
+    /// Inverse of the a_ij (docs/spec/formulas.md §4): λ_z = a11/(1 − a31), μ_z = a21/(1 − a31),
     /// δ = atan2(a23 − a12, a22 + a13); for a31 > 0, 1 − a31 = (a11² + a21²)/(1 + a31).
     /// Fails only at nose-down.
     pub fn from_matrix(m: &Matrix3<f64>) -> Result<Self, ChartSingular> {
@@ -104,7 +104,7 @@ impl Zenith {
         ))
     }
 
-    /// ψ = atan2(μ, λ), θ = π/2 − 2 atan √(λ² + μ²), φ = ψ − δ (FORMULAS.md §3); at the zenith
+    /// ψ = atan2(μ, λ), θ = π/2 − 2 atan √(λ² + μ²), φ = ψ − δ (docs/spec/formulas.md §4); at the zenith
     /// itself θ = π/2, ψ = δ, φ = 0.
     pub fn to_euler(&self) -> Euler {
         let f = self.f_squared().sqrt();
@@ -146,7 +146,7 @@ impl OdeState for Zenith {
 impl ChartCoordinates for Zenith {
     const CHART: Chart = Chart::Zenith;
 
-    /// Eqs. (18)–(19) (with the dot on δ̇ that the OCR lost, FORMULAS.md §1):
+    /// Eqs. (18)–(19) (with the dot on δ̇ that the OCR lost, docs/spec/formulas.md §1):
     /// λ̇_z = −D_z (q cos δ + r sin δ)/2, μ̇_z = −D_z (q sin δ − r cos δ)/2,
     /// δ̇ = −p + q(−λ_z sin δ + μ_z cos δ) + r(λ_z cos δ + μ_z sin δ).
     /// In a vertical roll (q = r = 0) only δ̇ = −p is left, which RK4 integrates exactly.
@@ -198,7 +198,7 @@ impl ChartCoordinates for Zenith {
         )
     }
 
-    /// θ = π/2 − 2 atan f_z (FORMULAS.md §4).
+    /// θ = π/2 − 2 atan f_z (docs/spec/formulas.md §5).
     fn theta(&self) -> f64 {
         FRAC_PI_2 - 2.0 * self.f_squared().sqrt().atan()
     }

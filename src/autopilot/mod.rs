@@ -120,7 +120,7 @@ impl FromStr for Figure {
 }
 
 /// A load factor for the pulls of a figure: what the aircraft can pull at the figure's entry
-/// speed without stalling, at most 4.5 g (the Extra is flown at ~4 g, AIRCRAFT.md §3).
+/// speed without stalling, at most 4.5 g (the Extra is flown at ~4 g, docs/spec/aircraft.md §3).
 pub fn pull_load(aircraft: &Aircraft, speed: f64) -> f64 {
     let qs = 0.5 * 1.112 * speed * speed * aircraft.geometry.wing_area_m2;
     let c_l = 0.75 * aircraft.aero.alpha_stall_deg.to_radians() * aircraft.aero.lift_alpha

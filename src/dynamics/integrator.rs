@@ -1,5 +1,5 @@
 //! One fixed-step RK4 over the whole rigid-body state, with chart switching after the step
-//! exactly as in the attitude core (FORMULAS.md §4).
+//! exactly as in the attitude core (docs/spec/formulas.md §5).
 
 use nalgebra::Vector3;
 

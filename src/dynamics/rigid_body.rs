@@ -3,7 +3,7 @@
 //! State: NED position, body velocity (u, v, w), attitude coordinates of the active chart, body
 //! rates (p, q, r), and a shadow quaternion driven by the same stage body rates (the live measure
 //! of what the charts cost). Gravity in body axes and the position rate both come from the
-//! chart's own a_ij (FORMULAS.md §2): nothing near the vertical goes through sec θ or tan θ.
+//! chart's own a_ij (docs/spec/formulas.md §2): nothing near the vertical goes through sec θ or tan θ.
 
 use nalgebra::{Matrix3, Vector3};
 

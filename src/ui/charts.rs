@@ -32,7 +32,7 @@ pub fn threshold_slider(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench)
             .suffix("°")
             .fixed_decimals(1),
         )
-        .on_hover_text("The chart switches where |θ| crosses Θ (FORMULAS.md §4)");
+        .on_hover_text("The chart switches where |θ| crosses Θ");
     bench.record_rect("threshold", r.rect);
     if r.changed() {
         bench.apply(lab, settings);

@@ -7,12 +7,14 @@ use std::path::PathBuf;
 use nalgebra::Matrix3;
 use serde_json::Value;
 
-/// The reference vectors. A copy is committed under `tests/vectors/` so a fresh clone tests on
-/// its own; `vectors_match_the_shared_originals` fails if the copy drifts from `../shared/vectors`.
+/// The reference vectors (docs/spec/formulas.md §6), committed under `tests/vectors/`.
 pub fn vectors_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/vectors")
 }
 
+/// Where the project's upstream copy of the vectors sits beside a development checkout, if
+/// anywhere: `vectors_match_the_shared_originals` compares with it when it is there (optional;
+/// a plain clone tests its committed copy only).
 pub fn shared_vectors_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/vectors")
 }
