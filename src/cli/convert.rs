@@ -1,0 +1,129 @@
+//! `stereoflight convert`: one attitude in every representation.
+
+use clap::{Args, ValueEnum};
+use nalgebra::Matrix3;
+use serde::Serialize;
+
+use crate::attitude::{Attitude, Euler, Nadir, Representations, Zenith};
+use crate::scenario::{check_rotation, unit_quaternion};
+
+use super::json::{rows, to_json};
+use super::{CliError, parse_finite};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InputChart {
+    Euler,
+    Nadir,
+    Zenith,
+    Quaternion,
+    Matrix,
+}
+
+#[derive(Debug, Args)]
+pub struct ConvertArgs {
+    /// Representation of the values: euler ψ θ φ | nadir λ μ σ | zenith λ μ δ |
+    /// quaternion w x y z | matrix a11 a12 a13 a21 … a33 (row-major)
+    #[arg(long, value_enum, value_name = "CHART")]
+    pub from: InputChart,
+    /// Angles (ψ θ φ, σ, δ) are in degrees instead of radians
+    #[arg(long)]
+    pub deg: bool,
+    /// The values; negative numbers need no `--`
+    #[arg(required = true, allow_negative_numbers = true, value_name = "V")]
+    pub values: Vec<String>,
+}
+
+/// The `convert` output (docs/spec/interfaces.md): radians unless the key ends in `_deg`; `null` where a chart
+/// is singular.
+#[derive(Debug, Serialize)]
+struct ConvertOutput {
+    euler: [f64; 3],
+    euler_deg: [f64; 3],
+    nadir: Option<[f64; 3]>,
+    zenith: Option<[f64; 3]>,
+    quaternion: [f64; 4],
+    matrix: [[f64; 3]; 3],
+    theta_deg: f64,
+}
+
+impl From<&Representations> for ConvertOutput {
+    fn from(r: &Representations) -> Self {
+        let e = r.euler;
+        let q = r.quaternion;
+        Self {
+            euler: [e.psi, e.theta, e.phi],
+            euler_deg: e.to_degrees(),
+            nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma]),
+            zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta]),
+            quaternion: [q.w, q.x, q.y, q.z],
+            matrix: rows(&r.matrix),
+            theta_deg: e.theta.to_degrees(),
+        }
+    }
+}
+
+fn parse_values(args: &ConvertArgs) -> Result<Vec<f64>, CliError> {
+    args.values
+        .iter()
+        .map(|s| {
+            parse_finite(s).map_err(|e| {
+                CliError::Usage(format!("value {e}: every value must be a finite number"))
+            })
+        })
+        .collect()
+}
+
+pub(super) fn run(args: &ConvertArgs) -> Result<String, CliError> {
+    let (expected, names) = match args.from {
+        InputChart::Euler => (3, "ψ θ φ"),
+        InputChart::Nadir => (3, "λ_n μ_n σ"),
+        InputChart::Zenith => (3, "λ_z μ_z δ"),
+        InputChart::Quaternion => (4, "w x y z"),
+        InputChart::Matrix => (9, "a11 a12 a13 a21 a22 a23 a31 a32 a33"),
+    };
+    let name = args
+        .from
+        .to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default();
+    if args.values.len() != expected {
+        return Err(CliError::Usage(format!(
+            "--from {name} takes {expected} values ({names}), got {}: {}",
+            args.values.len(),
+            args.values.join(" ")
+        )));
+    }
+    let v = parse_values(args)?;
+    let angle = |x: f64| if args.deg { x.to_radians() } else { x };
+    if args.deg && matches!(args.from, InputChart::Quaternion | InputChart::Matrix) {
+        return Err(CliError::Usage(format!(
+            "--deg applies to angles (--from euler, nadir, zenith); {name} values have no unit"
+        )));
+    }
+    let representations = match args.from {
+        InputChart::Euler => {
+            Attitude::Euler(Euler::new(angle(v[0]), angle(v[1]), angle(v[2]))).representations()
+        }
+        InputChart::Nadir => Attitude::Nadir(Nadir::new(v[0], v[1], angle(v[2]))).representations(),
+        InputChart::Zenith => {
+            Attitude::Zenith(Zenith::new(v[0], v[1], angle(v[2]))).representations()
+        }
+        InputChart::Quaternion => {
+            let q = unit_quaternion([v[0], v[1], v[2], v[3]])
+                .map_err(|e| CliError::Usage(e.to_string()))?;
+            Attitude::Quaternion(q).representations()
+        }
+        InputChart::Matrix => {
+            let m = Matrix3::from_row_slice(&v);
+            check_rotation(&m).map_err(|e| CliError::Usage(e.to_string()))?;
+            Representations::from_matrix(&m)
+        }
+    };
+    let mut output = ConvertOutput::from(&representations);
+    if args.deg && args.from == InputChart::Euler {
+        // Degrees in, degrees out exactly as typed (canonicalised in degrees, not via radians).
+        output.euler_deg = Euler::canonical_degrees(v[0], v[1], v[2]);
+        output.theta_deg = output.euler_deg[1];
+    }
+    to_json(&output)
+}

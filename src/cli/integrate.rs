@@ -1,0 +1,123 @@
+//! `stereoflight integrate`: a kinematic scenario's body rates integrated in any scheme, with
+//! the final attitude and the switch log.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use serde::Serialize;
+
+use crate::attitude::{ChartSwitch, Scheme, SwitchingConfig};
+use crate::scenario::{KinematicScenario, MAX_STEPS};
+
+use super::json::{rows, to_json};
+use super::{CliError, parse_finite, parse_scheme};
+
+#[derive(Debug, Args)]
+pub struct IntegrateArgs {
+    /// Kinematic scenario file (JSON): initial attitude, dt, segments of body rates
+    pub scenario: PathBuf,
+    /// Integration scheme [default: the file's, else three-regime]
+    #[arg(long, value_parser = parse_scheme)]
+    pub scheme: Option<Scheme>,
+    /// Switching threshold Θ in degrees, 30–75 [default: the file's, else 60]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true)]
+    pub threshold_deg: Option<f64>,
+    /// Hysteresis in degrees, 0–10 [default: the file's, else 0]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true)]
+    pub hysteresis_deg: Option<f64>,
+    /// Step in seconds [default: the file's dt]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct IntegrateOutput {
+    #[serde(rename = "final")]
+    final_attitude: FinalAttitude,
+    steps: u64,
+    switches: Vec<SwitchOutput>,
+}
+
+#[derive(Debug, Serialize)]
+struct FinalAttitude {
+    matrix: [[f64; 3]; 3],
+    euler: [f64; 3],
+    quaternion: [f64; 4],
+    chart: &'static str,
+    state: Vec<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct SwitchOutput {
+    t: f64,
+    from: &'static str,
+    to: &'static str,
+    theta_deg: f64,
+}
+
+impl From<&ChartSwitch> for SwitchOutput {
+    fn from(s: &ChartSwitch) -> Self {
+        Self {
+            t: s.t,
+            from: s.from.name(),
+            to: s.to.name(),
+            theta_deg: s.theta.to_degrees(),
+        }
+    }
+}
+
+pub(super) fn run(args: &IntegrateArgs) -> Result<String, CliError> {
+    let path = args.scenario.display();
+    let text = std::fs::read_to_string(&args.scenario)
+        .map_err(|e| CliError::Usage(format!("cannot read scenario '{path}': {e}")))?;
+    let scenario = KinematicScenario::from_json(&text)
+        .map_err(|e| CliError::Usage(format!("scenario '{path}': {e}")))?;
+    let scheme = args
+        .scheme
+        .or(scenario.scheme)
+        .unwrap_or(Scheme::ThreeRegime);
+    let config = SwitchingConfig::from_degrees(
+        args.threshold_deg
+            .or(scenario.threshold_deg)
+            .unwrap_or(SwitchingConfig::THRESHOLD_DEFAULT_DEG),
+        args.hysteresis_deg
+            .or(scenario.hysteresis_deg)
+            .unwrap_or(0.0),
+    )
+    .map_err(|e| CliError::Usage(e.to_string()))?;
+    let dt = args.dt.unwrap_or(scenario.dt);
+    if dt <= 0.0 {
+        return Err(CliError::Usage(format!(
+            "--dt {dt} must be a positive number of seconds"
+        )));
+    }
+    let steps = scenario.total_steps(dt);
+    if steps > MAX_STEPS {
+        return Err(CliError::Usage(format!(
+            "dt = {dt} s over {} s would take {steps} steps (at most {MAX_STEPS}); choose a larger dt",
+            scenario.duration()
+        )));
+    }
+    let integrator = scenario
+        .integrate(scheme, config, dt)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let attitude = integrator.attitude();
+    let euler = attitude.to_euler();
+    let q = attitude.to_quaternion();
+    let output = IntegrateOutput {
+        final_attitude: FinalAttitude {
+            matrix: rows(&attitude.earth_from_body()),
+            euler: [euler.psi, euler.theta, euler.phi],
+            quaternion: [q.w, q.x, q.y, q.z],
+            chart: attitude.chart().name(),
+            state: attitude.coordinates(),
+        },
+        steps: integrator.steps(),
+        switches: integrator
+            .switches()
+            .iter()
+            .map(SwitchOutput::from)
+            .collect(),
+    };
+    to_json(&output)
+}

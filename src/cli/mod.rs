@@ -1,0 +1,178 @@
+//! The `stereoflight` command line: headless conversions, integrations, flights and pictures
+//! with a JSON contract (docs/spec/interfaces.md), one file a subcommand. Bad input gives a
+//! one-line error naming the value and the valid choices, and exit status 2.
+
+mod convert;
+mod integrate;
+mod json;
+#[cfg(feature = "app")]
+mod render;
+mod simulate;
+
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::attitude::Scheme;
+
+pub use convert::{ConvertArgs, InputChart};
+pub use integrate::IntegrateArgs;
+#[cfg(feature = "app")]
+pub use render::RenderArgs;
+pub use simulate::SimulateArgs;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "stereoflight",
+    version,
+    about = "Attitude in the extended Euler angles: Euler, nadir and zenith charts with switching",
+    long_about = "Attitude in the extended Euler angles: Euler, nadir and zenith charts with \
+                  switching.\n\nWithout a subcommand it opens the interactive app in a window."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print one attitude in every representation (JSON).
+    ///
+    /// Example: stereoflight convert --from euler --deg 15 0 35
+    Convert(ConvertArgs),
+    /// Integrate a kinematic scenario (constant body rates per segment) and print the final
+    /// attitude and the chart-switch log (JSON).
+    Integrate(IntegrateArgs),
+    /// Fly a flight scenario (aircraft + figure or control schedule) through the 6-DOF model and
+    /// write its trajectory (CSV, or JSON with the switch log).
+    ///
+    /// Example: stereoflight simulate assets/scenarios/hammerhead.toml --out hammerhead.csv
+    Simulate(SimulateArgs),
+    /// Render a view of an attitude (or of a flight scenario at time t) to a PNG, offscreen.
+    ///
+    /// Example (the paper's Fig. 1): stereoflight render --view sphere --deg 15 0 35 --out fig1.png
+    #[cfg(feature = "app")]
+    Render(RenderArgs),
+    /// Open the interactive app in a window (what plain `stereoflight` does), with the page's
+    /// options.
+    ///
+    /// Example: stereoflight app "maneuver=hammerhead&view=overview"
+    #[cfg(feature = "app")]
+    App(AppArgs),
+}
+
+#[cfg(feature = "app")]
+#[derive(Debug, Args)]
+pub struct AppArgs {
+    /// The web page's URL options: maneuver, view, threshold, attitude, ui, autoplay, aircraft
+    /// (e.g. "view=sphere&attitude=15,0,35"). A bad value is reported and its default used.
+    #[arg(default_value = "")]
+    pub options: String,
+}
+fn parse_scheme(s: &str) -> Result<Scheme, String> {
+    s.parse()
+}
+
+fn parse_finite(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("'{s}' is not a finite number")),
+        Err(_) => Err(format!("'{s}' is not a number")),
+    }
+}
+
+/// A failure reported once, here at the edge.
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: exit status 2.
+    Usage(String),
+    /// The input was fine but the computation could not finish: exit status 1.
+    Failure(String),
+}
+
+/// Parses `args` and runs the command, printing JSON on stdout and errors on stderr.
+pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> ExitCode {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => return report_clap_error(e),
+    };
+    let Some(command) = cli.command else {
+        #[cfg(feature = "app")]
+        return open_app("");
+        #[cfg(not(feature = "app"))]
+        {
+            let _ = <Cli as clap::CommandFactory>::command().print_help();
+            return ExitCode::from(2);
+        }
+    };
+    let result = match command {
+        #[cfg(feature = "app")]
+        Command::App(args) => return open_app(&args.options),
+        Command::Convert(args) => convert::run(&args),
+        Command::Integrate(args) => integrate::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
+        #[cfg(feature = "app")]
+        Command::Render(args) => render::run(&args),
+    };
+    match result {
+        Ok(output) => {
+            if !output.is_empty() {
+                println!("{output}");
+            }
+            ExitCode::SUCCESS
+        }
+        Err(CliError::Usage(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+        Err(CliError::Failure(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Opens the window; a bad option is reported on stderr and its default used.
+#[cfg(feature = "app")]
+fn open_app(query: &str) -> ExitCode {
+    let (options, notices) = crate::options::AppOptions::from_query(query);
+    match crate::app::run_native(options, notices) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// clap's messages span several lines; ours are one line (help and version print as usual).
+fn report_clap_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            }
+        }
+        _ => {
+            let rendered = e.render().to_string();
+            let line = rendered
+                .lines()
+                .map(str::trim)
+                .filter(|l| {
+                    !l.is_empty()
+                        && !l.starts_with("For more information")
+                        && !l.starts_with("Usage:")
+                })
+                .collect::<Vec<_>>()
+                .join(" ");
+            eprintln!("{line}");
+            ExitCode::from(2)
+        }
+    }
+}
