@@ -45,15 +45,13 @@ fn main() {
     let (trail_n, trail_z) = lab.trails();
     let path = lab.flight_path();
     let shown = lab.shown();
-    let input = SceneInput {
-        earth_from_body: shown.state.attitude.earth_from_body(),
-        chart: shown.chart,
-        threshold: lab.sim().config().switching.threshold(),
-        trail_nadir: &trail_n,
-        trail_zenith: &trail_z,
-        position_ned: shown.state.position_ned,
-        flight_path: &path,
-    };
+    let input = SceneInput::still(
+        shown.state.attitude.earth_from_body(),
+        shown.chart,
+        lab.sim().config().switching.threshold(),
+    )
+    .with_trails(&trail_n, &trail_z)
+    .with_flight(shown.state.position_ned, &path);
     let segments: usize = [View::Flight, View::Sphere, View::Nadir, View::Zenith]
         .iter()
         .map(|&v| {

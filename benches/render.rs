@@ -31,15 +31,9 @@ fn main() {
         .map(|k| nalgebra::Vector2::new((k as f64 * 0.01).cos(), (k as f64 * 0.013).sin()) * 1.2)
         .collect();
     let scene_for = |m: nalgebra::Matrix3<f64>, v: View| {
-        let scene_input = SceneInput {
-            earth_from_body: m,
-            chart: Chart::Euler,
-            threshold: SwitchingConfig::default().threshold(),
-            trail_nadir: &trail,
-            trail_zenith: &trail,
-            position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
-            flight_path: &[],
-        };
+        let scene_input =
+            SceneInput::still(m, Chart::Euler, SwitchingConfig::default().threshold())
+                .with_trails(&trail, &trail);
         scene::build(&scene_input, &ViewSettings::new(v))
     };
     let mut group = criterion.benchmark_group("frame_1280x720");

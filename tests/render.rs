@@ -32,15 +32,11 @@ fn regime(euler: Euler) -> Chart {
 
 /// The scene of `view` at a still attitude, 1500 m up, with no trails.
 fn scene_at(view: View, euler: Euler, parts: Parts) -> scene::Scene {
-    let input = SceneInput {
-        earth_from_body: euler.earth_from_body(),
-        chart: regime(euler),
-        threshold: SwitchingConfig::default().threshold(),
-        trail_nadir: &[],
-        trail_zenith: &[],
-        position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
-        flight_path: &[],
-    };
+    let input = SceneInput::still(
+        euler.earth_from_body(),
+        regime(euler),
+        SwitchingConfig::default().threshold(),
+    );
     let mut settings = ViewSettings::new(view);
     settings.parts = parts;
     scene::build(&input, &settings)
@@ -158,15 +154,12 @@ fn golden_overview_mid_hammerhead() {
             .collect::<Vec<_>>()
     };
     let (tn, tz) = (trail(Plane::Nadir), trail(Plane::Zenith));
-    let input = SceneInput {
-        earth_from_body: matrix(last),
-        chart: Chart::Euler,
-        threshold: SwitchingConfig::default().threshold(),
-        trail_nadir: &tn,
-        trail_zenith: &tz,
-        position_ned: nalgebra::Vector3::new(0.0, 0.0, -1500.0),
-        flight_path: &[],
-    };
+    let input = SceneInput::still(
+        matrix(last),
+        Chart::Euler,
+        SwitchingConfig::default().threshold(),
+    )
+    .with_trails(&tn, &tz);
     let scene = scene::build(&input, &ViewSettings::new(View::Overview));
     let mut guard = gpu().lock().unwrap();
     let (gpu, renderer) = &mut *guard;

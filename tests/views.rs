@@ -90,20 +90,16 @@ impl App {
 
 /// Where a point of p_n lands in the view's picture with these settings.
 fn pixel_of(world: Vec3, settings: &ViewSettings, rect: egui::Rect) -> glam::Vec2 {
-    let input = SceneInput {
-        earth_from_body: Euler {
+    let input = SceneInput::still(
+        Euler {
             psi: 0.4,
             theta: 0.3,
             phi: 0.1,
         }
         .earth_from_body(),
-        chart: Chart::Euler,
-        threshold: 60f64.to_radians(),
-        trail_nadir: &[],
-        trail_zenith: &[],
-        position_ned: Default::default(),
-        flight_path: &[],
-    };
+        Chart::Euler,
+        60f64.to_radians(),
+    );
     let camera = scene::build(&input, settings).camera;
     camera
         .to_pixels(world, rect.width() as u32, rect.height() as u32)

@@ -145,15 +145,9 @@ pub(super) fn run(args: &RenderArgs) -> Result<String, CliError> {
                 )
             }
         };
-    let input = SceneInput {
-        earth_from_body,
-        chart,
-        threshold: config.threshold(),
-        trail_nadir: &trail_nadir,
-        trail_zenith: &trail_zenith,
-        position_ned,
-        flight_path: &flight_path,
-    };
+    let input = SceneInput::still(earth_from_body, chart, config.threshold())
+        .with_trails(&trail_nadir, &trail_zenith)
+        .with_flight(position_ned, &flight_path);
     let scene = crate::scene::build(&input, &ViewSettings::new(args.view));
     let gpu = offscreen::Gpu::headless().map_err(|e| CliError::Failure(e.to_string()))?;
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);

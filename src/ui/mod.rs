@@ -71,15 +71,9 @@ impl FrameData {
     }
 
     fn input(&self) -> SceneInput<'_> {
-        SceneInput {
-            earth_from_body: self.earth_from_body,
-            chart: self.chart,
-            threshold: self.threshold,
-            trail_nadir: &self.trail_nadir,
-            trail_zenith: &self.trail_zenith,
-            position_ned: self.position_ned,
-            flight_path: &self.flight_path,
-        }
+        SceneInput::still(self.earth_from_body, self.chart, self.threshold)
+            .with_trails(&self.trail_nadir, &self.trail_zenith)
+            .with_flight(self.position_ned, &self.flight_path)
     }
 }
 

@@ -12,10 +12,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use eframe::egui;
 use eframe::egui_wgpu;
-use glam::{Vec2, Vec3};
+use glam::Vec2;
 
 use crate::render::{Renderer, Tile};
-use crate::scene::{Camera, Scene, View, ViewSettings};
+use crate::scene::{Scene, View, ViewSettings, camera};
 
 /// The texture format of the views: plain RGBA8 holding gamma-encoded colour, as egui expects
 /// of the images it draws (the renderer encodes gamma itself for it).
@@ -350,24 +350,6 @@ pub struct ViewResponse {
     pub rect: egui::Rect,
 }
 
-/// The camera ray through a point of the picture: origin and unit direction, world frame.
-fn ray(camera: &Camera, pixel: Vec2, width: f32, height: f32) -> (Vec3, Vec3) {
-    let world_from_clip = camera.clip_from_world(width / height).inverse();
-    let ndc = Vec2::new(pixel.x / width * 2.0 - 1.0, 1.0 - pixel.y / height * 2.0);
-    let near = world_from_clip.project_point3(ndc.extend(0.0));
-    let far = world_from_clip.project_point3(ndc.extend(1.0));
-    (near, (far - near).normalize())
-}
-
-/// Where a ray first meets the sphere S (centre at the origin, radius ½).
-fn hit_sphere(origin: Vec3, direction: Vec3) -> Option<Vec3> {
-    let r = crate::sphere::RADIUS as f32;
-    let b = origin.dot(direction);
-    let c = origin.length_squared() - r * r;
-    let disc = b * b - c;
-    (disc >= 0.0).then(|| origin + direction * (-b - disc.sqrt()))
-}
-
 /// One view: allocates `size` points, orbits/zooms from the pointer, draws the scene and its
 /// labels. `teach` lets a drag on S move the nose point.
 #[allow(clippy::too_many_arguments)]
@@ -415,13 +397,11 @@ pub fn show(
         // The camera before this frame's changes, to find where the pointer is on S.
         let scene = build(settings);
         let local = (pointer - rect.min) * ppp;
-        let (origin, direction) = ray(
-            &scene.camera,
-            Vec2::new(local.x, local.y),
-            px.0 as f32,
-            px.1 as f32,
-        );
-        if let Some(hit) = hit_sphere(origin, direction) {
+        let (origin, direction) =
+            scene
+                .camera
+                .ray(Vec2::new(local.x, local.y), px.0 as f32, px.1 as f32);
+        if let Some(hit) = camera::hit_sphere(origin, direction) {
             let a = hit.normalize();
             out.nose_to = Some((
                 (a.y as f64).atan2(a.x as f64),
@@ -433,42 +413,29 @@ pub fn show(
     let on_plane = matches!(settings.view, View::Nadir | View::Zenith);
     if response.dragged() && !dragged_on_sphere {
         let d = response.drag_delta();
-        if on_plane {
-            // A plane view is a map (north up, east right): a drag slides it under the pointer.
-            let plane_units_per_point = 2.0 * orbit.plane_half_height() / rect.height();
-            orbit = orbit.panned(Vec2::new(d.y, -d.x) * plane_units_per_point);
-        } else {
-            orbit.azimuth -= d.x * 0.008;
-            orbit.elevation = (orbit.elevation + d.y * 0.008).clamp(-1.5, 1.5);
-        }
+        orbit = orbit.dragged(on_plane, Vec2::new(d.x, d.y), rect.height());
         settings.orbit = Some(orbit);
     }
     if response.hovered() {
         let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         if scroll != 0.0 || pinch != 1.0 {
-            orbit.zoom = (orbit.zoom * (-scroll * 0.002).exp() / pinch).clamp(0.15, 6.0);
+            orbit = orbit.scrolled(scroll, pinch);
             settings.orbit = Some(orbit);
         }
-        let keys = ui.input(|i| {
+        let (arrows, zoom, dt) = ui.input(|i| {
             let shift = i.modifiers.shift;
             let k = |key| shift && i.key_down(key);
             (
-                k(egui::Key::ArrowLeft) as i32 - k(egui::Key::ArrowRight) as i32,
-                k(egui::Key::ArrowUp) as i32 - k(egui::Key::ArrowDown) as i32,
+                (
+                    k(egui::Key::ArrowLeft) as i32 - k(egui::Key::ArrowRight) as i32,
+                    k(egui::Key::ArrowUp) as i32 - k(egui::Key::ArrowDown) as i32,
+                ),
                 i.key_down(egui::Key::PageDown) as i32 - i.key_down(egui::Key::PageUp) as i32,
                 i.stable_dt.min(0.1),
             )
         });
-        if keys.0 != 0 || keys.1 != 0 || keys.2 != 0 {
-            if on_plane {
-                // Shift + arrows move the picture's centre, at a third of its height a second.
-                let step = keys.3 * orbit.plane_half_height() * 0.67;
-                orbit = orbit.panned(Vec2::new(keys.1 as f32, -keys.0 as f32) * step);
-            } else {
-                orbit.azimuth += keys.0 as f32 * 1.5 * keys.3;
-                orbit.elevation = (orbit.elevation + keys.1 as f32 * 1.5 * keys.3).clamp(-1.5, 1.5);
-            }
-            orbit.zoom = (orbit.zoom * (keys.2 as f32 * 1.5 * keys.3).exp()).clamp(0.15, 6.0);
+        if arrows != (0, 0) || zoom != 0 {
+            orbit = orbit.keyed(on_plane, arrows, zoom, dt);
             settings.orbit = Some(orbit);
         }
     }
