@@ -1,26 +1,23 @@
-//! The CPU work of one app frame: what the views and plots read off the lab (trails on both
+//! The CPU work of one app frame: what the views and plots read off the model (trails on both
 //! planes, the flight path, the plot series), the scenes of the four views of the full layout,
-//! and the whole frame without the GPU (the lab's step, egui's layout of every panel and view,
+//! and the whole frame without the GPU (the model's step, egui's layout of every panel and view,
 //! and its tessellation), mid-hammerhead with two minutes of history, at 1280×720.
 //!
 //! cargo bench --bench frame
-
-#[path = "support/app_input.rs"]
-mod app_input;
 
 use std::hint::black_box;
 
 use criterion::Criterion;
 use eframe::egui;
+use stereoflight::app_model::AppModel;
 use stereoflight::autopilot::Figure;
-use stereoflight::lab::Lab;
 use stereoflight::options::AppOptions;
 use stereoflight::scene::{self, SceneInput, View, ViewSettings};
-use stereoflight::ui::Workbench;
+use stereoflight::ui::headless::HeadlessApp;
 
 fn main() {
     let mut criterion = Criterion::default().configure_from_args().sample_size(30);
-    let (mut lab, _) = Lab::new(&AppOptions::default());
+    let (mut model, _) = AppModel::new(&AppOptions::default());
     // Two minutes of figures, then into a hammerhead's up line: a full history ring.
     for figure in [
         Figure::Loop,
@@ -28,27 +25,29 @@ fn main() {
         Figure::Immelmann,
         Figure::SplitS,
     ] {
-        lab.start_figure(figure);
+        model.start_figure(figure);
         for _ in 0..(25 * 60) {
-            lab.advance(1.0 / 60.0);
+            model.advance(1.0 / 60.0);
         }
     }
-    lab.start_figure(Figure::Hammerhead);
+    model.start_figure(Figure::Hammerhead);
     for _ in 0..(6 * 60) {
-        lab.advance(1.0 / 60.0);
+        model.advance(1.0 / 60.0);
     }
     let mut group = criterion.benchmark_group("app_frame");
-    group.bench_function("trails_both_planes", |b| b.iter(|| black_box(lab.trails())));
-    group.bench_function("flight_path", |b| b.iter(|| black_box(lab.flight_path())));
-    group.bench_function("plot_points", |b| b.iter(|| black_box(lab.plot_points())));
-    group.bench_function("readout", |b| b.iter(|| black_box(lab.readout())));
-    let (trail_n, trail_z) = lab.trails();
-    let path = lab.flight_path();
-    let shown = lab.shown();
+    group.bench_function("trails_both_planes", |b| {
+        b.iter(|| black_box(model.trails()))
+    });
+    group.bench_function("flight_path", |b| b.iter(|| black_box(model.flight_path())));
+    group.bench_function("plot_points", |b| b.iter(|| black_box(model.plot_points())));
+    group.bench_function("readout", |b| b.iter(|| black_box(model.readout())));
+    let (trail_n, trail_z) = model.trails();
+    let path = model.flight_path();
+    let shown = model.shown();
     let input = SceneInput::still(
         shown.state.attitude.earth_from_body(),
         shown.chart,
-        lab.sim().config().switching.threshold(),
+        model.sim().config().switching.threshold(),
     )
     .with_trails(&trail_n, &trail_z)
     .with_flight(shown.state.position_ned, &path);
@@ -67,23 +66,19 @@ fn main() {
             }
         })
     });
-    let options = AppOptions::default();
-    let mut bench = Workbench::new(&options, vec![]);
-    lab.play();
-    let ctx = egui::Context::default();
-    let mut frame = 0u64;
-    let mut run = |frame: u64, lab: &mut Lab| {
-        let input = app_input::frame_input(frame, 1280.0, 720.0);
-        let out = ctx.run_ui(input, |ui| bench.ui(ui, lab, None, 1.0 / 60.0));
-        ctx.tessellate(out.shapes, out.pixels_per_point)
+    model.play();
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(1280.0, 720.0));
+    app.model = model;
+    let mut run = || {
+        let out = app.run(vec![]);
+        app.ctx.tessellate(out.shapes, out.pixels_per_point)
     };
     // What one frame hands the GPU: each mesh is a draw call, and its vertices and indices are
     // uploaded every frame (in the browser, copied through a call into the page).
     for _ in 0..3 {
-        frame += 1;
-        run(frame, &mut lab);
+        run();
     }
-    let primitives = run(frame + 1, &mut lab);
+    let primitives = run();
     let (mut meshes, mut vertices, mut indices) = (0, 0, 0);
     for p in &primitives {
         if let egui::epaint::Primitive::Mesh(m) = &p.primitive {
@@ -97,10 +92,7 @@ fn main() {
         (vertices * std::mem::size_of::<egui::epaint::Vertex>() + indices * 4) as f64 / 1e3
     );
     group.bench_function("full_layout_ui_and_tessellation", |b| {
-        b.iter(|| {
-            frame += 1;
-            black_box(run(frame, &mut lab))
-        })
+        b.iter(|| black_box(run()))
     });
     group.finish();
     criterion.final_summary();

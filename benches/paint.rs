@@ -10,40 +10,36 @@
 //! natively, `cargo bench --bench frame`), egui's pass alone (over the views as they were last
 //! drawn), and both, as one frame.
 
-#[path = "support/app_input.rs"]
-mod app_input;
-#[path = "support/render_state.rs"]
-mod render_state;
-
 use std::hint::black_box;
 
 use criterion::Criterion;
 use eframe::{egui, egui_wgpu};
 use stereoflight::autopilot::Figure;
-use stereoflight::lab::Lab;
-use stereoflight::options::AppOptions;
-use stereoflight::ui::Workbench;
-use stereoflight::ui::viewport::GpuViews;
+use stereoflight::ui::atlas::GpuViews;
+use stereoflight::ui::headless::{self, HeadlessApp, ViewWork};
 
 const SIZE: [u32; 2] = [1280, 720];
 /// What egui draws into in the browser: a plain RGBA8 canvas.
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 fn main() {
-    let Some(state) = render_state::render_state(FORMAT) else {
+    let Some(state) = headless::render_state(FORMAT) else {
         println!("no GPU adapter: nothing to measure (install mesa-vulkan-drivers)");
         return;
     };
+    println!(
+        "adapter: {} ({:?})",
+        state.adapter.get_info().name,
+        state.adapter.get_info().backend
+    );
     let mut criterion = Criterion::default().configure_from_args().sample_size(20);
-    let (mut lab, _) = Lab::new(&AppOptions::default());
-    lab.start_figure(Figure::Hammerhead);
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(SIZE[0] as f32, SIZE[1] as f32));
+    app.model.start_figure(Figure::Hammerhead);
     for _ in 0..(6 * 60) {
-        lab.advance(1.0 / 60.0);
+        app.model.advance(1.0 / 60.0);
     }
-    lab.play();
-    let mut bench = Workbench::new(&AppOptions::default(), vec![]);
+    app.model.play();
     let mut views = GpuViews::new(&state);
-    let ctx = egui::Context::default();
     let target = state.device.create_texture(&wgpu::TextureDescriptor {
         label: Some("canvas"),
         size: wgpu::Extent3d {
@@ -63,30 +59,21 @@ fn main() {
         size_in_pixels: SIZE,
         pixels_per_point: 1.0,
     };
-    let mut frame = 0u64;
     // One frame of layout, as the app runs it: the views are drawn into their atlas at the end
     // of the pass; egui's output is returned tessellated, with the views' commands.
-    let mut layout = |views: &mut GpuViews, lab: &mut Lab| {
-        frame += 1;
-        let input = app_input::frame_input(frame, SIZE[0] as f32, SIZE[1] as f32);
-        let mut commands = None;
-        let out = ctx.run_ui(input, |ui| {
-            bench.ui(ui, lab, Some(&mut *views), 1.0 / 60.0);
-            commands = views.flush();
-        });
-        let mut renderer = state.renderer.write();
-        for (id, deltas) in &out.textures_delta.set {
-            for delta in deltas {
-                renderer.update_texture(&state.device, &state.queue, *id, delta);
-            }
-        }
-        (ctx.tessellate(out.shapes, out.pixels_per_point), commands)
+    let mut layout = |views: &mut GpuViews| {
+        let (out, commands) = app.frame_with(vec![], Some(views), ViewWork::Return);
+        headless::update_textures(&state, &out.textures_delta);
+        (
+            app.ctx.tessellate(out.shapes, out.pixels_per_point),
+            commands,
+        )
     };
     let submit = |commands: Option<wgpu::CommandBuffer>| {
         state.queue.submit(commands);
     };
     let paint_egui = |primitives: &[egui::ClippedPrimitive], views: Option<wgpu::CommandBuffer>| {
-        render_state::paint_egui(&state, &target, &screen, primitives, views);
+        headless::paint_egui(&state, &target, &screen, primitives, views);
     };
     let wait = || {
         state
@@ -96,14 +83,14 @@ fn main() {
     };
     // A few frames first: fonts, textures and pipelines are made on the first.
     for _ in 0..3 {
-        let (primitives, commands) = layout(&mut views, &mut lab);
+        let (primitives, commands) = layout(&mut views);
         paint_egui(&primitives, commands);
         wait();
     }
-    let (primitives, commands) = layout(&mut views, &mut lab);
+    let (primitives, commands) = layout(&mut views);
     submit(commands);
     wait();
-    submit(layout(&mut views, &mut lab).1);
+    submit(layout(&mut views).1);
     wait();
     let (written, drawn_from) = views.renderer().segment_bytes();
     println!(
@@ -114,7 +101,7 @@ fn main() {
     let mut group = criterion.benchmark_group("paint_1280x720");
     group.bench_function("views", |b| {
         b.iter(|| {
-            submit(layout(&mut views, &mut lab).1);
+            submit(layout(&mut views).1);
             wait();
         })
     });
@@ -126,7 +113,7 @@ fn main() {
     });
     group.bench_function("frame", |b| {
         b.iter(|| {
-            let (primitives, commands) = layout(&mut views, &mut lab);
+            let (primitives, commands) = layout(&mut views);
             paint_egui(&primitives, commands);
             wait();
         })

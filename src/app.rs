@@ -1,5 +1,5 @@
 //! The eframe app: a thin wrapper that owns the GPU views and hands each frame to the UI over
-//! the shared [`Lab`]. The same app runs in a native window ([`run_native`]) and in the browser
+//! the shared [`AppModel`]. The same app runs in a native window ([`run_native`]) and in the browser
 //! (`web.rs`); the page keeps the [`Shared`] state outside the app, so a lost GPU context is
 //! rebuilt from it without losing the flight.
 
@@ -9,10 +9,10 @@ use std::rc::Rc;
 
 use eframe::egui;
 
-use crate::lab::Lab;
+use crate::app_model::AppModel;
 use crate::options::{AppOptions, Notice};
 use crate::ui::Workbench;
-use crate::ui::viewport::GpuViews;
+use crate::ui::atlas::GpuViews;
 
 /// Frames whose CPU time is kept for the mean.
 const STATS_FRAMES: usize = 240;
@@ -22,7 +22,7 @@ const STATS_FRAMES: usize = 240;
 #[derive(Debug, Default, Clone)]
 pub struct FrameStats {
     cpu_s: VecDeque<f32>,
-    /// The app's own part of each frame (the lab, the UI layout, scene building and the
+    /// The app's own part of each frame (the model, the UI layout, scene building and the
     /// views' render passes), ms.
     app_ms: VecDeque<f64>,
     pub frames: u64,
@@ -85,9 +85,9 @@ fn now_ms() -> f64 {
     }
 }
 
-/// Everything that survives a rebuilt GPU context: the lab and the UI state.
+/// Everything that survives a rebuilt GPU context: the model and the UI state.
 pub struct Shared {
-    pub lab: Lab,
+    pub model: AppModel,
     pub bench: Workbench,
     pub stats: FrameStats,
     /// The GPU device was lost; the page rebuilds the app on a new context.
@@ -105,12 +105,12 @@ pub struct Shared {
 }
 
 impl Shared {
-    /// The lab and UI for `options`, with every notice from parsing them and from the lab.
+    /// The model and UI for `options`, with every notice from parsing them and from the model.
     pub fn new(options: &AppOptions, mut notices: Vec<Notice>) -> Self {
-        let (lab, lab_notices) = Lab::new(options);
+        let (model, lab_notices) = AppModel::new(options);
         notices.extend(lab_notices);
         Self {
-            lab,
+            model,
             bench: Workbench::new(options, notices),
             stats: FrameStats::default(),
             gpu_lost: false,
@@ -183,15 +183,18 @@ impl eframe::App for StereoflightApp {
             }
         }
         let Shared {
-            lab, bench, stats, ..
+            model,
+            bench,
+            stats,
+            ..
         } = &mut *shared;
         let start = now_ms();
-        bench.ui(ui, lab, self.gpu.as_mut(), dt);
+        bench.ui(ui, model, self.gpu.as_mut(), dt);
         if let Some(gpu) = &mut self.gpu {
             gpu.hand_to_egui(ui.ctx());
         }
         stats.push(frame.info().cpu_usage, now_ms() - start);
-        if !lab.paused() {
+        if !model.paused() {
             ui.ctx().request_repaint();
         }
     }

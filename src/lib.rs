@@ -8,14 +8,14 @@
 //! or the browser; [`scene`] and [`render`] sit behind the default `app` feature.
 
 pub mod aircraft;
+pub mod app_model;
 pub mod attitude;
 pub mod autopilot;
 /// The command line (not in the browser build).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
-pub mod history_memo;
-pub mod lab;
+mod named_enum;
 pub mod options;
 pub mod scenario;
 pub mod sim;

@@ -9,6 +9,7 @@ use std::fmt;
 use crate::aircraft::builtin_names;
 use crate::attitude::{Euler, SwitchingConfig};
 use crate::autopilot::Figure;
+use crate::named_enum::named_enum;
 
 /// The configurations a page can open (docs/spec/teaching.md: one per idea worth embedding).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -26,31 +27,16 @@ pub enum AppView {
     Threshold,
 }
 
-impl AppView {
-    pub const ALL: [AppView; 8] = [
-        AppView::Full,
-        AppView::Sphere,
-        AppView::Nadir,
-        AppView::Zenith,
-        AppView::Overview,
-        AppView::Flight,
-        AppView::Compare,
-        AppView::Threshold,
-    ];
-
-    pub const fn name(self) -> &'static str {
-        match self {
-            AppView::Full => "full",
-            AppView::Sphere => "sphere",
-            AppView::Nadir => "nadir",
-            AppView::Zenith => "zenith",
-            AppView::Overview => "overview",
-            AppView::Flight => "flight",
-            AppView::Compare => "compare",
-            AppView::Threshold => "threshold",
-        }
-    }
-}
+named_enum!(AppView, "view", {
+    Full => "full",
+    Sphere => "sphere",
+    Nadir => "nadir",
+    Zenith => "zenith",
+    Overview => "overview",
+    Flight => "flight",
+    Compare => "compare",
+    Threshold => "threshold",
+});
 
 /// How much user interface surrounds the view.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -60,17 +46,11 @@ pub enum UiMode {
     None,
 }
 
-impl UiMode {
-    pub const ALL: [UiMode; 3] = [UiMode::Full, UiMode::Minimal, UiMode::None];
-
-    pub const fn name(self) -> &'static str {
-        match self {
-            UiMode::Full => "full",
-            UiMode::Minimal => "minimal",
-            UiMode::None => "none",
-        }
-    }
-}
+named_enum!(UiMode, "ui mode", {
+    Full => "full",
+    Minimal => "minimal",
+    None => "none",
+});
 
 /// A value that could not be used, and what was used instead.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -62,7 +62,8 @@ pub struct Sample {
 #[derive(Debug)]
 enum Pilot {
     Manual,
-    Figure(Box<dyn Maneuver>),
+    /// A figure, and the controller flying it.
+    Figure(Figure, Box<dyn Maneuver>),
 }
 
 /// A running flight.
@@ -165,7 +166,7 @@ impl Simulation {
 
     /// How many samples the ring buffer has dropped from its front since the last reset: the
     /// history's sample `i` is the flight's sample number `dropped() + i`, a number that stays
-    /// with it as the ring moves on (what [`crate::history_memo`] keys its work on).
+    /// with it as the ring moves on (what [`crate::app_model::history_memo`] keys its work on).
     pub fn dropped(&self) -> u64 {
         self.dropped
     }
@@ -188,15 +189,15 @@ impl Simulation {
     pub fn phase(&self) -> &'static str {
         match &self.pilot {
             Pilot::Manual => "manual",
-            Pilot::Figure(m) => m.phase(),
+            Pilot::Figure(_, m) => m.phase(),
         }
     }
 
     /// The figure being flown, if any, and whether it has finished.
-    pub fn maneuver(&self) -> Option<(&'static str, bool)> {
+    pub fn maneuver(&self) -> Option<(Figure, bool)> {
         match &self.pilot {
             Pilot::Manual => None,
-            Pilot::Figure(m) => Some((m.name(), m.is_done())),
+            Pilot::Figure(figure, m) => Some((*figure, m.is_done())),
         }
     }
 
@@ -208,7 +209,7 @@ impl Simulation {
 
     /// Starts flying `figure` from the current state.
     pub fn start_figure(&mut self, figure: Figure) {
-        self.pilot = Pilot::Figure(figure.controller(&self.aircraft));
+        self.pilot = Pilot::Figure(figure, figure.controller(&self.aircraft));
     }
 
     pub fn pause(&mut self) {
@@ -323,7 +324,7 @@ impl Simulation {
             return;
         }
         let dt = self.config.dt;
-        if let Pilot::Figure(maneuver) = &mut self.pilot {
+        if let Pilot::Figure(_, maneuver) = &mut self.pilot {
             let ctx = FlightContext {
                 t: self.integrator.t(),
                 dt,

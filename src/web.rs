@@ -1,8 +1,8 @@
 //! The browser entry point: [`WebHandle`] starts the app on a canvas with the page's URL
-//! options and is the page's (and the tests') handle on the running lab.
+//! options and is the page's (and the tests') handle on the running model.
 //!
 //! One build draws through WebGPU where the browser has an adapter and through WebGL2
-//! otherwise; the instances on a page share one WebGPU device ([`shared_device`]). The lab lives
+//! otherwise; the instances on a page share one WebGPU device ([`shared_device`]). The model lives
 //! in the handle, outside the eframe app, so a lost GPU device is rebuilt from it
 //! ([`WebHandle::restart`]).
 
@@ -91,7 +91,7 @@ impl WebHandle {
     /// UI state (a page with more instances than the browser has live contexts parks some).
     pub fn park(&self) {
         self.runner.borrow().destroy();
-        self.shared.borrow_mut().lab.pause();
+        self.shared.borrow_mut().model.pause();
     }
 
     /// The message of the panic that stopped the app, if one did. A panic in the wasm build
@@ -113,16 +113,16 @@ impl WebHandle {
         self.shared.borrow().gpu_lost
     }
 
-    /// The shown attitude in every chart, the phase and the clock (JSON of `lab::Readout`).
+    /// The shown attitude in every chart, the phase and the clock (JSON of `model::Readout`).
     pub fn state(&self) -> String {
-        serde_json::to_string(&self.shared.borrow().lab.readout()).unwrap_or_default()
+        serde_json::to_string(&self.shared.borrow().model.readout()).unwrap_or_default()
     }
 
     /// The switch log: `[{"t", "from", "to", "theta_deg"}]`.
     pub fn switches(&self) -> String {
         let shared = self.shared.borrow();
         let log: Vec<_> = shared
-            .lab
+            .model
             .switches()
             .map(|s| {
                 serde_json::json!({
@@ -189,12 +189,12 @@ impl WebHandle {
     }
 
     pub fn play(&self) {
-        self.shared.borrow_mut().lab.play();
+        self.shared.borrow_mut().model.play();
         self.repaint();
     }
 
     pub fn pause(&self) {
-        self.shared.borrow_mut().lab.pause();
+        self.shared.borrow_mut().model.pause();
     }
 
     /// Starts a figure by name; an unknown name is an error naming the valid ones.
@@ -203,8 +203,8 @@ impl WebHandle {
         let figure: Figure = name.parse().map_err(|e: String| JsValue::from_str(&e))?;
         {
             let mut shared = self.shared.borrow_mut();
-            shared.lab.start_figure(figure);
-            shared.lab.play();
+            shared.model.start_figure(figure);
+            shared.model.play();
         }
         self.repaint();
         Ok(())
@@ -220,7 +220,7 @@ impl WebHandle {
         }
         self.shared
             .borrow_mut()
-            .lab
+            .model
             .set_attitude(Euler::from_degrees(psi_deg, theta_deg, phi_deg));
         self.repaint();
         Ok(())
@@ -228,23 +228,23 @@ impl WebHandle {
 
     /// Whether the simulation is paused.
     pub fn paused(&self) -> bool {
-        self.shared.borrow().lab.paused()
+        self.shared.borrow().model.paused()
     }
 
     /// The number of chart switches so far (cheap; the JS module polls it for its events).
     #[wasm_bindgen(js_name = switchCount)]
     pub fn switch_count(&self) -> usize {
-        self.shared.borrow().lab.switches().count()
+        self.shared.borrow().model.switches().count()
     }
 
     /// Θ in degrees (30–75); out of range is an error naming the range.
     #[wasm_bindgen(js_name = setThreshold)]
     pub fn set_threshold(&self, deg: f64) -> Result<(), JsValue> {
         let mut shared = self.shared.borrow_mut();
-        let mut settings = shared.lab.settings().clone();
+        let mut settings = shared.model.settings().clone();
         settings.threshold_deg = deg;
         shared
-            .lab
+            .model
             .apply(settings)
             .map_err(|e| JsValue::from_str(&e.to_string()))
     }

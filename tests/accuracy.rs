@@ -2,10 +2,10 @@
 //! profiles through and near the vertical (docs/spec/formulas.md §6). Scenario files live in
 //! `assets/scenarios/kinematic/`; `cargo run --release --example accuracy` prints the full table.
 
-mod common;
+mod support;
 
-use common::*;
 use stereoflight::attitude::{Chart, Scheme, SwitchingConfig};
+use support::*;
 
 const NEAR_VERTICAL_FIGURES: [&str; 6] = [
     "loop.json",

@@ -4,18 +4,11 @@
 //! that texture. Each view on the painted screen shows its picture.
 #![cfg(feature = "app")]
 
-#[path = "../benches/support/app_input.rs"]
-mod app_input;
-#[path = "../benches/support/render_state.rs"]
-mod render_state;
-
 use eframe::{egui, egui_wgpu};
 use stereoflight::autopilot::Figure;
-use stereoflight::lab::Lab;
-use stereoflight::options::AppOptions;
 use stereoflight::render::offscreen;
-use stereoflight::ui::Workbench;
-use stereoflight::ui::viewport::GpuViews;
+use stereoflight::ui::atlas::GpuViews;
+use stereoflight::ui::headless::{self, HeadlessApp, ViewWork};
 
 const SIZE: [u32; 2] = [1280, 720];
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -24,16 +17,14 @@ const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// where the views were laid out. With `hand` the views' commands go to egui as the app hands
 /// them; without, they are made and dropped (what the screen shows if they never reach the GPU).
 fn paint(hand: bool) -> (image::RgbaImage, Vec<(String, egui::Rect)>) {
-    let state = render_state::render_state(FORMAT)
+    let state = headless::render_state(FORMAT)
         .expect("no GPU adapter (install mesa-vulkan-drivers for lavapipe)");
-    let (mut lab, _) = Lab::new(&AppOptions::default());
-    lab.start_figure(Figure::Hammerhead);
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(SIZE[0] as f32, SIZE[1] as f32));
+    app.model.start_figure(Figure::Hammerhead);
     for _ in 0..(6 * 60) {
-        lab.advance(1.0 / 60.0);
+        app.model.advance(1.0 / 60.0);
     }
-    let mut bench = Workbench::new(&AppOptions::default(), vec![]);
     let mut views = GpuViews::new(&state);
-    let ctx = egui::Context::default();
     let gpu = offscreen::Gpu {
         device: state.device.clone(),
         queue: state.queue.clone(),
@@ -46,34 +37,24 @@ fn paint(hand: bool) -> (image::RgbaImage, Vec<(String, egui::Rect)>) {
         pixels_per_point: 1.0,
     };
     // The layout settles over the first frames.
-    for frame in 1..=3 {
-        let input = app_input::frame_input(frame, SIZE[0] as f32, SIZE[1] as f32);
-        let out = ctx.run_ui(input, |ui| {
-            bench.ui(ui, &mut lab, Some(&mut views), 1.0 / 60.0);
-            if hand {
-                views.hand_to_egui(ui.ctx());
-            } else {
-                drop(views.flush());
-            }
-        });
-        {
-            let mut renderer = state.renderer.write();
-            for (id, deltas) in &out.textures_delta.set {
-                for delta in deltas {
-                    renderer.update_texture(&state.device, &state.queue, *id, delta);
-                }
-            }
-        }
-        let primitives = ctx.tessellate(out.shapes, out.pixels_per_point);
-        render_state::paint_egui(&state, &target, &screen, &primitives, None);
+    for _ in 1..=3 {
+        let work = if hand {
+            ViewWork::HandToEgui
+        } else {
+            ViewWork::Return
+        };
+        // Without `hand`, the views' commands are dropped here.
+        let (out, _dropped) = app.frame_with(vec![], Some(&mut views), work);
+        headless::update_textures(&state, &out.textures_delta);
+        let primitives = app.ctx.tessellate(out.shapes, out.pixels_per_point);
+        headless::paint_egui(&state, &target, &screen, &primitives, None);
     }
     let picture = offscreen::read_texture(&gpu, &texture, SIZE[0], SIZE[1]).unwrap();
-    let mut views: Vec<_> = bench
-        .rects
+    let views = app
+        .rects()
         .into_iter()
         .filter(|(name, _)| name.starts_with("view:"))
         .collect();
-    views.sort_by(|a, b| a.0.cmp(&b.0));
     (picture, views)
 }
 

@@ -1,12 +1,12 @@
 //! The `stereoflight` binary as a user runs it: the JSON contract of docs/spec/interfaces.md and one-line
 //! errors with exit status 2 for bad input.
 
-mod common;
+mod support;
 
 use std::process::{Command, Output};
 
-use common::*;
 use serde_json::Value;
+use support::*;
 
 fn stereoflight(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_stereoflight"))
@@ -277,8 +277,7 @@ fn integrate_rejects_bad_input_in_one_line() {
     rejects(&["integrate", hh, "--dt", "1e-12"], &["steps"]);
     rejects(&["integrate", "no/such/file.json"], &["no/such/file.json"]);
 
-    let dir = std::env::temp_dir().join(format!("stereoflight-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("cli");
     let write = |name: &str, text: &str| {
         let path = dir.join(name);
         std::fs::write(&path, text).unwrap();
@@ -323,13 +322,11 @@ fn integrate_rejects_bad_input_in_one_line() {
     // ...and a flag overrides the file.
     let ok = json(&["integrate", &file_threshold, "--threshold-deg", "45"]);
     assert_eq!(ok["steps"], 100);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn simulate_the_hammerhead_writes_a_trajectory_with_the_chart_switching() {
-    let dir = std::env::temp_dir().join(format!("stereoflight-sim-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("sim");
     let csv = dir.join("hammerhead.csv");
     let out = stereoflight(&[
         "simulate",
@@ -397,13 +394,11 @@ fn simulate_the_hammerhead_writes_a_trajectory_with_the_chart_switching() {
     let out = stereoflight(&["simulate", "assets/scenarios/stall-spin.toml"]);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).lines().count() > 500);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn simulate_rejects_bad_scenarios_in_one_line() {
-    let dir = std::env::temp_dir().join(format!("stereoflight-simbad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("simbad");
     let write = |name: &str, text: &str| {
         let path = dir.join(name);
         std::fs::write(&path, text).unwrap();
@@ -478,14 +473,12 @@ fn simulate_rejects_bad_scenarios_in_one_line() {
         "{\"aircraft\": \"extra300\", \"maneuver\": \"loop\", \"dt\": -1}",
     );
     rejects(&["simulate", &f], &["dt = -1"]);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[cfg(feature = "app")]
 #[test]
 fn render_writes_the_papers_figure_1_and_rejects_bad_input() {
-    let dir = std::env::temp_dir().join(format!("stereoflight-render-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = TempDir::new("render");
     let out = dir.join("fig1.png");
     let run = stereoflight(&[
         "render",
@@ -581,7 +574,6 @@ fn render_writes_the_papers_figure_1_and_rejects_bad_input() {
         ],
         &["9999"],
     );
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[cfg(feature = "app")]

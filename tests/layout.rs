@@ -7,36 +7,21 @@
 
 use eframe::egui;
 use stereoflight::autopilot::Figure;
-use stereoflight::lab::Lab;
-use stereoflight::options::AppOptions;
-use stereoflight::ui::Workbench;
+use stereoflight::ui::headless::HeadlessApp;
 
 /// Runs `frames` frames of the app at `size` points for `query`, mid-hammerhead, and returns
 /// the named rectangles of each frame.
 fn frames(query: &str, size: egui::Vec2, frames: usize) -> Vec<Vec<(String, egui::Rect)>> {
-    let (options, notices) = AppOptions::from_query(query);
+    let (mut app, notices) = HeadlessApp::new(query, size);
     assert!(notices.is_empty(), "{query}: {notices:?}");
-    let (mut lab, _) = Lab::new(&options);
-    lab.start_figure(Figure::Hammerhead);
-    lab.play();
-    let mut bench = Workbench::new(&options, vec![]);
-    let ctx = egui::Context::default();
-    let mut out = Vec::new();
-    for i in 0..frames {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
-            time: Some(i as f64 / 60.0),
-            ..Default::default()
-        };
-        // No painter takes the font atlas here: drop its update knowingly (egui asserts that
-        // in debug builds).
-        let mut output = ctx.run_ui(input, |ui| bench.ui(ui, &mut lab, None, 1.0 / 60.0));
-        output.textures_delta.clear();
-        let mut rects: Vec<_> = bench.rects.iter().map(|(k, r)| (k.clone(), *r)).collect();
-        rects.sort_by(|a, b| a.0.cmp(&b.0));
-        out.push(rects);
-    }
-    out
+    app.model.start_figure(Figure::Hammerhead);
+    app.model.play();
+    (0..frames)
+        .map(|_| {
+            app.run(vec![]);
+            app.rects()
+        })
+        .collect()
 }
 
 /// After the first `settle` frames, every frame's rectangles equal the last frame's.

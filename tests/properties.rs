@@ -1,17 +1,17 @@
 //! Property tests: round trips of every representation over all attitudes, including exact
 //! ±90°, wrap-around and non-canonical θ, and the continuity of every chart switch.
 
-mod common;
+mod support;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use common::*;
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use stereoflight::attitude::{
     Attitude, Chart, ChartSwitching, Euler, Nadir, Quaternion, Scheme, SwitchingConfig, Zenith,
     exact::geodesic_distance,
 };
+use support::*;
 
 /// Pitch angles that matter: exact verticals, their float neighbours, near-verticals, the
 /// switching thresholds, and anything at all, canonical or not.

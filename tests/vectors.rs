@@ -1,14 +1,14 @@
 //! Every case of `tests/vectors/conversions.json` and `kinematics.json`, with the tolerances the
 //! files state (read from the files, never copied here).
 
-mod common;
+mod support;
 
-use common::*;
 use nalgebra::Vector3;
 use serde_json::Value;
 use stereoflight::attitude::{
     ChartCoordinates, Euler, Nadir, Quaternion, Zenith, angle::wrap_pi, exact::skew,
 };
+use support::*;
 
 #[test]
 fn vectors_match_the_shared_originals() {

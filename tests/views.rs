@@ -7,55 +7,29 @@
 use eframe::egui;
 use glam::Vec3;
 use stereoflight::attitude::{Chart, Euler};
-use stereoflight::lab::Lab;
-use stereoflight::options::AppOptions;
 use stereoflight::scene::{self, Orbit, SceneInput, ViewSettings};
 use stereoflight::sphere::Plane;
-use stereoflight::ui::Workbench;
+use stereoflight::ui::Slot;
+use stereoflight::ui::headless::HeadlessApp;
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 720.0);
 
 /// The app for `query` at 1280×720 points, one point a pixel, fed one frame at a time.
-struct App {
-    lab: Lab,
-    bench: Workbench,
-    ctx: egui::Context,
-    frame: usize,
-}
+struct App(HeadlessApp);
 
 impl App {
     fn new(query: &str) -> Self {
-        let (options, notices) = AppOptions::from_query(query);
+        let (app, notices) = HeadlessApp::new(query, SIZE);
         assert!(notices.is_empty(), "{query}: {notices:?}");
-        let (lab, _) = Lab::new(&options);
-        Self {
-            lab,
-            bench: Workbench::new(&options, vec![]),
-            ctx: egui::Context::default(),
-            frame: 0,
-        }
+        Self(app)
     }
 
     fn run(&mut self, events: Vec<egui::Event>) {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, SIZE)),
-            time: Some(self.frame as f64 / 60.0),
-            events,
-            ..Default::default()
-        };
-        self.frame += 1;
-        let (lab, bench) = (&mut self.lab, &mut self.bench);
-        // No painter takes the font atlas here: drop its update knowingly.
-        let mut output = self
-            .ctx
-            .run_ui(input, |ui| bench.ui(ui, lab, None, 1.0 / 60.0));
-        output.textures_delta.clear();
+        self.0.run(events);
     }
 
     fn idle(&mut self, frames: usize) {
-        for _ in 0..frames {
-            self.run(vec![]);
-        }
+        self.0.idle(frames);
     }
 
     fn pointer(&mut self, at: egui::Pos2, pressed: Option<bool>) {
@@ -72,10 +46,11 @@ impl App {
     }
 
     fn main_view(&self) -> (egui::Rect, ViewSettings) {
-        let rect = self.bench.rects["view:main"];
+        let rect = self.0.bench.rects["view:main"];
         let settings = *self
+            .0
             .bench
-            .view_settings("main")
+            .view_settings(Slot::Main)
             .expect("the main view drew");
         (rect, settings)
     }

@@ -6,10 +6,9 @@
 //! complex half-angle formulas, and everything else through the rotation matrix R with the robust
 //! inverse maps of docs/spec/formulas.md §4.
 
-use std::fmt;
-use std::str::FromStr;
-
 use nalgebra::{Matrix3, Vector3};
+
+use crate::named_enum::named_enum;
 
 use super::euler::Euler;
 use super::nadir::Nadir;
@@ -27,17 +26,6 @@ pub enum Chart {
 }
 
 impl Chart {
-    pub const ALL: [Chart; 4] = [Chart::Euler, Chart::Nadir, Chart::Zenith, Chart::Quaternion];
-
-    pub const fn name(self) -> &'static str {
-        match self {
-            Chart::Euler => "euler",
-            Chart::Nadir => "nadir",
-            Chart::Zenith => "zenith",
-            Chart::Quaternion => "quaternion",
-        }
-    }
-
     /// The attitude this chart cannot represent, in words.
     pub const fn pole(self) -> &'static str {
         match self {
@@ -49,21 +37,12 @@ impl Chart {
     }
 }
 
-impl fmt::Display for Chart {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for Chart {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Chart::ALL
-            .into_iter()
-            .find(|c| c.name() == s)
-            .ok_or_else(|| format!("unknown chart '{s}' (valid: euler, nadir, zenith, quaternion)"))
-    }
-}
+named_enum!(Chart, "chart", {
+    Euler => "euler",
+    Nadir => "nadir",
+    Zenith => "zenith",
+    Quaternion => "quaternion",
+});
 
 /// A chart was asked for the one attitude it cannot represent: its own pole.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]

@@ -8,10 +8,10 @@
 //! in zenith or nadir coordinates only, switching at ±Θ.
 
 use std::f64::consts::FRAC_PI_4;
-use std::fmt;
-use std::str::FromStr;
 
 use nalgebra::Vector3;
+
+use crate::named_enum::named_enum;
 
 use super::chart::{Attitude, Chart, ChartCoordinates};
 use super::euler::Euler;
@@ -32,41 +32,12 @@ pub enum Scheme {
     Quaternion,
 }
 
-impl Scheme {
-    pub const ALL: [Scheme; 4] = [
-        Scheme::ThreeRegime,
-        Scheme::TwoRegime,
-        Scheme::EulerOnly,
-        Scheme::Quaternion,
-    ];
-
-    pub const fn name(self) -> &'static str {
-        match self {
-            Scheme::ThreeRegime => "three-regime",
-            Scheme::TwoRegime => "two-regime",
-            Scheme::EulerOnly => "euler",
-            Scheme::Quaternion => "quaternion",
-        }
-    }
-}
-
-impl fmt::Display for Scheme {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for Scheme {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Scheme::ALL
-            .into_iter()
-            .find(|c| c.name() == s)
-            .ok_or_else(|| {
-                format!("unknown scheme '{s}' (valid: three-regime, two-regime, euler, quaternion)")
-            })
-    }
-}
+named_enum!(Scheme, "scheme", {
+    ThreeRegime => "three-regime",
+    TwoRegime => "two-regime",
+    EulerOnly => "euler",
+    Quaternion => "quaternion",
+});
 
 /// Θ and the hysteresis, validated.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -195,8 +166,8 @@ impl ChartSwitching {
         self.log.clear();
     }
 
-    /// The chart a scheme holds an attitude of pitch θ in, when it has no history: docs/spec/formulas.md
-    /// §4.1 (|θ| = Θ belongs to the normal regime) and §4.6 (two regimes start in zenith for
+    /// The chart a scheme holds an attitude of pitch θ in, when it has no history
+    /// (docs/spec/formulas.md §5: |θ| = Θ belongs to the normal regime; two regimes start in zenith for
     /// θ ≥ 0).
     pub fn regime_chart(&self, theta: f64) -> Chart {
         let threshold = self.config.threshold();

@@ -12,10 +12,10 @@ pub mod split_s;
 pub mod vertical_roll;
 
 use std::fmt;
-use std::str::FromStr;
 
 use crate::aircraft::{Aircraft, ControlInputs, Surfaces};
 use crate::dynamics::FlightState;
+use crate::named_enum::named_enum;
 
 /// What a controller sees each step.
 #[derive(Debug, Clone, Copy)]
@@ -52,26 +52,6 @@ pub enum Figure {
 }
 
 impl Figure {
-    pub const ALL: [Figure; 6] = [
-        Figure::Loop,
-        Figure::Hammerhead,
-        Figure::VerticalRoll,
-        Figure::Immelmann,
-        Figure::SplitS,
-        Figure::CubanEight,
-    ];
-
-    pub const fn name(self) -> &'static str {
-        match self {
-            Figure::Loop => "loop",
-            Figure::Hammerhead => "hammerhead",
-            Figure::VerticalRoll => "vertical-roll",
-            Figure::Immelmann => "immelmann",
-            Figure::SplitS => "split-s",
-            Figure::CubanEight => "cuban-eight",
-        }
-    }
-
     /// The entry speed the aircraft's data gives for this figure, m/s.
     pub fn entry_speed(self, aircraft: &Aircraft) -> f64 {
         let s = &aircraft.speeds;
@@ -98,26 +78,14 @@ impl Figure {
     }
 }
 
-impl fmt::Display for Figure {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for Figure {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Figure::ALL
-            .into_iter()
-            .find(|f| f.name() == s)
-            .ok_or_else(|| {
-                format!(
-                    "unknown maneuver '{s}' (valid: {})",
-                    Figure::ALL.map(Figure::name).join(", ")
-                )
-            })
-    }
-}
+named_enum!(Figure, "maneuver", {
+    Loop => "loop",
+    Hammerhead => "hammerhead",
+    VerticalRoll => "vertical-roll",
+    Immelmann => "immelmann",
+    SplitS => "split-s",
+    CubanEight => "cuban-eight",
+});
 
 /// A load factor for the pulls of a figure: what the aircraft can pull at the figure's entry
 /// speed without stalling, at most 4.5 g (the Extra is flown at ~4 g, docs/spec/aircraft.md §3).

@@ -3,6 +3,8 @@
 
 use glam::Vec2;
 
+use crate::named_enum::named_enum;
+
 use super::camera::Orbit;
 
 /// The configurations of the renderer's views (docs/spec/teaching.md).
@@ -24,42 +26,14 @@ pub enum View {
     Flight,
 }
 
-impl View {
-    pub const ALL: [View; 6] = [
-        View::Sphere,
-        View::Nadir,
-        View::Zenith,
-        View::Aircraft,
-        View::Overview,
-        View::Flight,
-    ];
-
-    pub const fn name(self) -> &'static str {
-        match self {
-            View::Sphere => "sphere",
-            View::Nadir => "nadir",
-            View::Zenith => "zenith",
-            View::Aircraft => "aircraft",
-            View::Overview => "overview",
-            View::Flight => "flight",
-        }
-    }
-}
-
-impl std::str::FromStr for View {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        View::ALL
-            .into_iter()
-            .find(|v| v.name() == s)
-            .ok_or_else(|| {
-                format!(
-                    "unknown view '{s}' (valid: {})",
-                    View::ALL.map(View::name).join(", ")
-                )
-            })
-    }
-}
+named_enum!(View, "view", {
+    Sphere => "sphere",
+    Nadir => "nadir",
+    Zenith => "zenith",
+    Aircraft => "aircraft",
+    Overview => "overview",
+    Flight => "flight",
+});
 
 /// What may be switched on and off.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -3,8 +3,8 @@
 use eframe::egui;
 
 use super::Workbench;
+use crate::app_model::{AppModel, COMPARE_STEPS, Command};
 use crate::attitude::{Scheme, SwitchingConfig};
-use crate::lab::{COMPARE_STEPS, Lab};
 
 fn scheme_title(scheme: Scheme) -> &'static str {
     match scheme {
@@ -20,8 +20,8 @@ fn step_title(dt: f64) -> String {
 }
 
 /// Θ alone (the threshold view and the minimal UI use it).
-pub fn threshold_slider(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
-    let mut settings = lab.settings().clone();
+pub fn threshold_slider(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    let mut settings = model.settings().clone();
     let r = ui
         .add(
             egui::Slider::new(
@@ -35,13 +35,13 @@ pub fn threshold_slider(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench)
         .on_hover_text("The chart switches where |θ| crosses Θ");
     bench.record_rect("threshold", r.rect);
     if r.changed() {
-        bench.apply(lab, settings);
+        bench.send(Command::Apply(settings));
     }
 }
 
-pub fn charts_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
-    threshold_slider(ui, lab, bench);
-    let mut settings = lab.settings().clone();
+pub fn charts_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    threshold_slider(ui, model, bench);
+    let mut settings = model.settings().clone();
     ui.add(
         egui::Slider::new(
             &mut settings.hysteresis_deg,
@@ -74,7 +74,7 @@ pub fn charts_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
             .response
             .on_hover_text("Coarser steps show plain Euler integration failing near the vertical");
     }
-    if &settings != lab.settings() {
-        bench.apply(lab, settings);
+    if &settings != model.settings() {
+        bench.send(Command::Apply(settings));
     }
 }

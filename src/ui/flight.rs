@@ -4,8 +4,8 @@ use eframe::egui;
 
 use super::Workbench;
 use crate::aircraft::builtin_names;
+use crate::app_model::{AppModel, Command};
 use crate::autopilot::Figure;
-use crate::lab::Lab;
 
 /// A figure's button label.
 pub fn figure_title(figure: Figure) -> &'static str {
@@ -19,16 +19,16 @@ pub fn figure_title(figure: Figure) -> &'static str {
     }
 }
 
-pub fn flight_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
-    let mut settings = lab.settings().clone();
+pub fn flight_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    let mut settings = model.settings().clone();
     egui::ComboBox::from_label("aircraft")
-        .selected_text(lab.sim().aircraft().title.clone())
+        .selected_text(model.sim().aircraft().title.clone())
         .show_ui(ui, |ui| {
             for name in builtin_names() {
                 ui.selectable_value(&mut settings.aircraft, name.to_string(), name);
             }
         });
-    let (lo, hi) = lab.trim_speed_range();
+    let (lo, hi) = model.trim_speed_range();
     let mut speed = settings.trim_speed;
     let slider = ui.add(
         egui::Slider::new(&mut speed, lo..=hi)
@@ -39,8 +39,8 @@ pub fn flight_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
     if slider.drag_stopped() || (slider.changed() && !slider.dragged()) {
         settings.trim_speed = speed.round();
     }
-    if &settings != lab.settings() {
-        bench.apply(lab, settings);
+    if &settings != model.settings() {
+        bench.send(Command::Apply(settings));
     }
     ui.horizontal(|ui| {
         if ui
@@ -48,7 +48,7 @@ pub fn flight_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
             .on_hover_text("Trimmed level flight again (R)")
             .clicked()
         {
-            lab.reset();
+            bench.send(Command::Reset);
         }
         if ui
             .button("Keys")
@@ -58,8 +58,8 @@ pub fn flight_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
             bench.help_open = !bench.help_open;
         }
     });
-    let r = lab.readout();
-    let inputs = lab.sim().inputs();
+    let r = model.readout();
+    let inputs = model.sim().inputs();
     ui.label(format!(
         "{:.1} m/s · {:.0} m · throttle {:.0} %",
         r.airspeed,
@@ -72,20 +72,19 @@ pub fn flight_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
     ));
 }
 
-pub fn figures_panel(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
+pub fn figures_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     ui.horizontal_wrapped(|ui| {
         for figure in Figure::ALL {
-            let active = lab.sim().maneuver().map(|(name, _)| name) == Some(figure.name());
+            let active = model.sim().maneuver().map(|(f, _)| f) == Some(figure);
             let response = ui.selectable_label(active, figure_title(figure));
             bench.record_rect(&format!("figure:{}", figure.name()), response.rect);
             if response.clicked() {
-                lab.start_figure(figure);
-                lab.play();
+                bench.send(Command::StartFigure(figure));
             }
         }
     });
-    let r = lab.readout();
-    match lab.sim().maneuver() {
+    let r = model.readout();
+    match model.sim().maneuver() {
         Some((name, done)) => {
             ui.label(format!(
                 "{name}: {}",

@@ -1,36 +1,90 @@
-//! The user interface: the views and panels over a [`Lab`], laid out for the page's view and
-//! UI mode, readable at 1280×720 and on a 390-pixel-wide phone (the panels collapse).
+//! The user interface: the views and panels over an [`AppModel`], laid out for the page's view
+//! and UI mode, readable at 1280×720 and on a 390-pixel-wide phone (the panels collapse).
 //!
-//! Each panel is a small module with one `…_panel(ui, lab, …)` function; this module owns the
-//! UI state ([`Workbench`]) and the layout.
+//! One frame ([`Workbench::ui`]): the keys become commands and the stick moves the controls;
+//! the model advances once; the layout reads the model, never changing it, while every panel
+//! and view queues what the user asked as a [`Command`]; after the layout the commands are
+//! applied, so they show from the next frame on. Each panel is a small module with one
+//! `…_panel(ui, model, bench)` function; this module owns the UI state ([`Workbench`]), the
+//! view slots and the layout.
 
+pub mod atlas;
 pub mod charts;
 pub mod flight;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
 pub mod keys;
 pub mod plots;
 pub mod readouts;
 pub mod teach;
 pub mod time;
-pub mod viewport;
+pub mod view_widget;
 
 use std::collections::HashMap;
 
 use eframe::egui::{self, Color32, RichText};
 use nalgebra::{Matrix3, Vector2, Vector3};
 
+use crate::app_model::{AppModel, Command};
 use crate::attitude::{Chart, Euler};
 use crate::autopilot::Figure;
-use crate::lab::{Lab, LabSettings};
 use crate::options::{AppOptions, AppView, Notice, UiMode};
 use crate::scene::{self, SceneInput, View, ViewSettings};
 use crate::sim::Sample;
+use atlas::GpuViews;
 use plots::PlotKind;
-use viewport::GpuViews;
 
 /// Below this width (points) the side panel folds away and the views stack.
 const NARROW: f32 = 720.0;
 
-/// What one view needs from the lab this frame (owned, so the lab can change meanwhile).
+/// The places a view can take in the layouts. Each keeps its own camera, so a view dragged in
+/// one layout is where it was left when the layout comes back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Slot {
+    /// The largest view of a layout (the flight view, or a single view).
+    Main,
+    Sphere,
+    Nadir,
+    Zenith,
+    /// Compare mode: the extended Euler angles' sphere, and the plain-Euler twin's.
+    CompareExtended,
+    CompareEuler,
+}
+
+impl Slot {
+    /// Its name in the widget rectangles (`view:<name>`) the browser tests read.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Slot::Main => "main",
+            Slot::Sphere => "sphere",
+            Slot::Nadir => "nadir",
+            Slot::Zenith => "zenith",
+            Slot::CompareExtended => "compare extended",
+            Slot::CompareEuler => "compare euler",
+        }
+    }
+}
+
+/// One view of a layout: its slot, what it shows, its size (points) and its caption.
+#[derive(Debug, Clone, Copy)]
+struct Placed<'a> {
+    slot: Slot,
+    view: View,
+    size: egui::Vec2,
+    caption: &'a str,
+}
+
+/// How a layout's groups of views are arranged.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Arrangement {
+    /// Each group a row, the rows stacked; `wrap`: a row that does not fit goes on below.
+    Rows { wrap: bool },
+    /// Each group a column, the columns side by side.
+    Columns,
+}
+
+/// What one view needs from the model this frame (owned: the layout runs after the model's
+/// step, and the views read the same moment the readouts do).
 struct FrameData {
     earth_from_body: Matrix3<f64>,
     chart: Chart,
@@ -42,27 +96,27 @@ struct FrameData {
 }
 
 impl FrameData {
-    /// The lab's shown moment, with its trails and path.
-    fn of(lab: &Lab) -> Self {
-        let (trail_nadir, trail_zenith) = lab.trails();
+    /// The model's shown moment, with its trails and path.
+    fn of(model: &AppModel) -> Self {
+        let (trail_nadir, trail_zenith) = model.trails();
         Self {
             trail_nadir,
             trail_zenith,
-            flight_path: lab.flight_path(),
-            ..Self::moment(lab.shown(), lab)
+            flight_path: model.flight_path(),
+            ..Self::moment(model.shown(), model)
         }
     }
 
     /// The compare twin's moment (no trails: its view is the sphere alone).
-    fn of_twin(lab: &Lab) -> Option<Self> {
-        Some(Self::moment(lab.twin_shown()?, lab))
+    fn of_twin(model: &AppModel) -> Option<Self> {
+        Some(Self::moment(model.twin_shown()?, model))
     }
 
-    fn moment(sample: &Sample, lab: &Lab) -> Self {
+    fn moment(sample: &Sample, model: &AppModel) -> Self {
         Self {
             earth_from_body: sample.state.attitude.earth_from_body(),
             chart: sample.chart,
-            threshold: lab.sim().config().switching.threshold(),
+            threshold: model.sim().config().switching.threshold(),
             trail_nadir: vec![],
             trail_zenith: vec![],
             position_ned: sample.state.position_ned,
@@ -77,19 +131,21 @@ impl FrameData {
     }
 }
 
-/// The UI's own state (what is open, where the cameras are), apart from the lab.
+/// The UI's own state (what is open, where the cameras are), apart from the model.
 pub struct Workbench {
     pub view: AppView,
     pub mode: UiMode,
     pub notices: Vec<Notice>,
-    /// The last refused settings change.
+    /// The last refused command (a settings change the model would not take).
     pub error: Option<String>,
     pub panels_open: Option<bool>,
     pub help_open: bool,
     pub teach: bool,
     pub plot_kind: PlotKind,
-    views: HashMap<&'static str, ViewSettings>,
+    views: HashMap<Slot, ViewSettings>,
     stick: keys::Stick,
+    /// What the user asked this frame, applied after the layout.
+    commands: Vec<Command>,
     /// Where named widgets were drawn last frame (the browser tests click them).
     pub rects: HashMap<String, egui::Rect>,
 }
@@ -111,40 +167,64 @@ impl Workbench {
             },
             views: HashMap::new(),
             stick: keys::Stick::default(),
+            commands: Vec::new(),
             rects: HashMap::new(),
         }
     }
 
-    /// The camera settings of one view slot ("main", "sphere", "nadir", …), once it has drawn.
-    pub fn view_settings(&self, slot: &str) -> Option<&ViewSettings> {
-        self.views.get(slot)
+    /// The camera settings of one view slot, once it has drawn.
+    pub fn view_settings(&self, slot: Slot) -> Option<&ViewSettings> {
+        self.views.get(&slot)
     }
 
     pub fn record_rect(&mut self, name: &str, rect: egui::Rect) {
         self.rects.insert(name.to_string(), rect);
     }
 
-    /// Applies settings, keeping the refusal to show it.
-    pub fn apply(&mut self, lab: &mut Lab, settings: LabSettings) {
-        self.error = lab.apply(settings).err().map(|e| e.to_string());
+    /// Queues `command` for the end of the frame's layout.
+    pub fn send(&mut self, command: Command) {
+        self.commands.push(command);
     }
 
-    /// Keys, then the clock, then the layout.
+    /// Applies the queued commands in order. A refused one is kept in [`Workbench::error`]; a
+    /// settings change that is taken clears it.
+    pub fn apply_commands(&mut self, model: &mut AppModel) {
+        for command in std::mem::take(&mut self.commands) {
+            let is_settings = matches!(command, Command::Apply(_));
+            match model.execute(command) {
+                Ok(()) if is_settings => self.error = None,
+                Ok(()) => {}
+                Err(e) => self.error = Some(e.to_string()),
+            }
+        }
+    }
+
+    /// One frame: the keys, the model's step, the layout, then what the user asked.
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
-        lab: &mut Lab,
-        mut gpu: Option<&mut GpuViews>,
+        model: &mut AppModel,
+        gpu: Option<&mut GpuViews>,
         dt: f64,
     ) {
         self.rects.clear();
-        self.handle_keys(ui.ctx(), lab, dt);
-        lab.advance(dt);
+        self.read_keys(ui.ctx(), model, dt);
+        model.advance(dt);
+        self.layout(ui, model, gpu);
+        if !self.commands.is_empty() {
+            self.apply_commands(model);
+            // Show what changed even when the simulation is paused.
+            ui.ctx().request_repaint();
+        }
+    }
+
+    /// Lays out every panel and view for the UI mode, reading the model.
+    fn layout(&mut self, ui: &mut egui::Ui, model: &AppModel, mut gpu: Option<&mut GpuViews>) {
         let narrow = ui.available_width() < NARROW;
         let panels_open = *self.panels_open.get_or_insert(!narrow);
         match self.mode {
             UiMode::Full => {
-                egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, lab, narrow));
+                egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, model, narrow));
                 if panels_open {
                     let panel = if narrow {
                         egui::Panel::top("controls narrow").resizable(false)
@@ -156,7 +236,7 @@ impl Workbench {
                     panel.show(ui, |ui| {
                         egui::ScrollArea::vertical()
                             .max_height(if narrow { 300.0 } else { f32::INFINITY })
-                            .show(ui, |ui| self.side_panel(ui, lab));
+                            .show(ui, |ui| self.side_panel(ui, model));
                     });
                 }
                 if !narrow {
@@ -164,15 +244,15 @@ impl Workbench {
                         .resizable(true)
                         .default_size(230.0)
                         .show(ui, |ui| {
-                            plots::plots_panel(ui, lab, &mut self.plot_kind, None)
+                            plots::plots_panel(ui, model, &mut self.plot_kind, None)
                         });
                     self.record_rect("plots", plots.response.rect);
                 }
                 egui::CentralPanel::no_frame().show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {
-                        self.central(ui, lab, gpu.as_deref_mut(), narrow);
+                        self.central(ui, model, gpu.as_deref_mut(), narrow);
                         if narrow {
-                            plots::plots_panel(ui, lab, &mut self.plot_kind, Some(160.0));
+                            plots::plots_panel(ui, model, &mut self.plot_kind, Some(160.0));
                         }
                     });
                 });
@@ -180,13 +260,13 @@ impl Workbench {
             UiMode::Minimal | UiMode::None => {
                 egui::CentralPanel::no_frame().show(ui, |ui| {
                     let rect = ui.max_rect();
-                    self.central(ui, lab, gpu, narrow);
+                    self.central(ui, model, gpu, narrow);
                     if self.mode == UiMode::Minimal {
                         let mut overlay =
                             ui.new_child(egui::UiBuilder::new().max_rect(rect.shrink(6.0)).layout(
                                 egui::Layout::left_to_right(egui::Align::Min).with_main_wrap(true),
                             ));
-                        self.minimal_overlay(&mut overlay, lab);
+                        self.minimal_overlay(&mut overlay, model);
                     }
                 });
             }
@@ -197,39 +277,36 @@ impl Workbench {
         }
     }
 
-    fn handle_keys(&mut self, ctx: &egui::Context, lab: &mut Lab, dt: f64) {
+    /// The shortcut keys become commands (applied with the layout's); the stick moves the
+    /// controls now, before the step, so a held key flies without a frame's delay.
+    fn read_keys(&mut self, ctx: &egui::Context, model: &mut AppModel, dt: f64) {
         let s = keys::shortcuts(ctx);
         if s.toggle_pause {
-            if lab.paused() {
-                lab.play();
-            } else {
-                lab.pause();
-            }
+            self.send(Command::TogglePause);
         }
         if s.step {
-            lab.single_step();
+            self.send(Command::SingleStep);
         }
         if s.reset {
-            lab.reset();
+            self.send(Command::Reset);
         }
         if s.help {
             self.help_open = !self.help_open;
         }
         if let Some(i) = s.figure {
-            lab.start_figure(Figure::ALL[i]);
-            lab.play();
+            self.send(Command::StartFigure(Figure::ALL[i]));
         }
         let was_active = self.stick.active;
         let (stick, throttle) = self.stick.update(ctx, dt);
         // A held key takes the controls from a figure; the stick springing back after a
         // release only moves the controls of a manual flight (not a figure just started).
-        let manual = lab.sim().maneuver().is_none();
+        let manual = model.sim().maneuver().is_none();
         if self.stick.held || ((self.stick.active || was_active) && manual) {
-            lab.fly_manual(stick, throttle);
+            model.fly_manual(stick, throttle);
         }
     }
 
-    fn top_bar(&mut self, ui: &mut egui::Ui, lab: &mut Lab, narrow: bool) {
+    fn top_bar(&mut self, ui: &mut egui::Ui, model: &AppModel, narrow: bool) {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("stereoflight").strong().size(16.0));
             let open = self.panels_open.unwrap_or(!narrow);
@@ -241,16 +318,16 @@ impl Workbench {
                 self.panels_open = Some(!open);
             }
             ui.separator();
-            let r = lab.readout();
+            let r = model.readout();
             let indicator = ui.horizontal(|ui| readouts::chart_indicator(ui, r.chart));
             self.record_rect("chart-indicator", indicator.response.rect);
             ui.separator();
-            time::time_bar(ui, lab, self);
+            time::time_bar(ui, model, self);
             ui.separator();
             if ui.selectable_label(self.teach, "Teach").clicked() {
                 self.teach = !self.teach;
                 if self.teach {
-                    lab.pause();
+                    self.send(Command::Pause);
                 }
             }
             if ui.button("?").on_hover_text("Keys (H)").clicked() {
@@ -259,36 +336,36 @@ impl Workbench {
         });
     }
 
-    fn side_panel(&mut self, ui: &mut egui::Ui, lab: &mut Lab) {
+    fn side_panel(&mut self, ui: &mut egui::Ui, model: &AppModel) {
         egui::CollapsingHeader::new("Figures")
             .default_open(true)
-            .show(ui, |ui| flight::figures_panel(ui, lab, self));
+            .show(ui, |ui| flight::figures_panel(ui, model, self));
         egui::CollapsingHeader::new("Attitude")
             .default_open(true)
-            .show(ui, |ui| readouts::attitude_panel(ui, lab));
+            .show(ui, |ui| readouts::attitude_panel(ui, model));
         egui::CollapsingHeader::new("Charts")
             .default_open(true)
-            .show(ui, |ui| charts::charts_panel(ui, lab, self));
+            .show(ui, |ui| charts::charts_panel(ui, model, self));
         egui::CollapsingHeader::new("Switch log")
             .default_open(true)
-            .show(ui, |ui| readouts::switch_log(ui, lab));
+            .show(ui, |ui| readouts::switch_log(ui, model));
         egui::CollapsingHeader::new("Flight")
             .default_open(true)
-            .show(ui, |ui| flight::flight_panel(ui, lab, self));
+            .show(ui, |ui| flight::flight_panel(ui, model, self));
         egui::CollapsingHeader::new("Teach")
             .default_open(self.teach)
             .open(self.teach.then_some(true))
             .show(ui, |ui| {
                 ui.checkbox(&mut self.teach, "teach mode");
-                teach::teach_panel(ui, lab);
+                teach::teach_panel(ui, model, self);
             });
         if let Some(e) = &self.error {
             ui.colored_label(Color32::from_rgb(255, 140, 110), e);
         }
     }
 
-    fn minimal_overlay(&mut self, ui: &mut egui::Ui, lab: &mut Lab) {
-        let r = lab.readout();
+    fn minimal_overlay(&mut self, ui: &mut egui::Ui, model: &AppModel) {
+        let r = model.readout();
         egui::Frame::new()
             .fill(Color32::from_black_alpha(150))
             .corner_radius(6.0)
@@ -296,14 +373,14 @@ impl Workbench {
             .show(ui, |ui| {
                 ui.horizontal(|ui| {
                     readouts::chart_indicator(ui, r.chart);
-                    time::play_pause(ui, lab, self);
+                    time::play_pause(ui, model, self);
                     let e = r.euler_deg;
                     ui.label(
                         RichText::new(format!("ψ {:+.1}° θ {:+.1}° φ {:+.1}°", e[0], e[1], e[2]))
                             .monospace()
                             .color(Color32::from_gray(230)),
                     );
-                    if let Some((name, _)) = lab.sim().maneuver() {
+                    if let Some((name, _)) = model.sim().maneuver() {
                         ui.label(
                             RichText::new(format!("{name}: {}", r.phase))
                                 .color(Color32::from_gray(200)),
@@ -360,26 +437,22 @@ impl Workbench {
         self.help_open = open;
     }
 
-    /// One view of the lab at `size`.
-    #[allow(clippy::too_many_arguments)]
+    /// One view of the model, in its slot.
     fn view(
         &mut self,
         ui: &mut egui::Ui,
-        lab: &mut Lab,
+        model: &AppModel,
         gpu: Option<&mut GpuViews>,
-        slot: &'static str,
-        view: View,
+        placed: Placed<'_>,
         data: &FrameData,
-        size: egui::Vec2,
-        caption: &str,
     ) {
         let settings = self
             .views
-            .entry(slot)
-            .or_insert_with(|| ViewSettings::new(view));
+            .entry(placed.slot)
+            .or_insert_with(|| ViewSettings::new(placed.view));
         let input = data.input();
         let teach = self.teach;
-        let response = viewport::show(
+        let response = view_widget::show(
             ui,
             gpu,
             settings,
@@ -388,63 +461,117 @@ impl Workbench {
                 scene.draw_labels = false;
                 scene
             },
-            size,
+            placed.size,
             teach,
-            caption,
+            placed.caption,
         );
-        self.record_rect(&format!("view:{slot}"), response.rect);
+        self.record_rect(&format!("view:{}", placed.slot.name()), response.rect);
         if teach && response.hovered {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
         }
         if let Some(turn) = response.turn_u {
-            let [psi, theta, phi] = lab.readout().euler_deg.map(f64::to_radians);
-            lab.pause();
-            lab.set_attitude(Euler {
+            let [psi, theta, phi] = model.readout().euler_deg.map(f64::to_radians);
+            self.send(Command::SetAttitude(Euler {
                 psi,
                 theta,
                 phi: phi + turn,
-            });
+            }));
         }
         if let Some((psi, theta)) = response.nose_to {
-            let phi = lab.readout().euler_deg[2].to_radians();
-            lab.pause();
-            lab.set_attitude(Euler { psi, theta, phi });
+            let phi = model.readout().euler_deg[2].to_radians();
+            self.send(Command::SetAttitude(Euler { psi, theta, phi }));
         }
         if self.teach {
-            ui.label(RichText::new(teach::explanation(view)).small());
+            ui.label(RichText::new(teach::explanation(placed.view)).small());
         }
     }
 
+    /// Lays out `groups` of views as rows or columns.
+    fn views(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &AppModel,
+        mut gpu: Option<&mut GpuViews>,
+        data: &FrameData,
+        arrangement: Arrangement,
+        groups: &[Vec<Placed<'_>>],
+    ) {
+        let mut group = |ui: &mut egui::Ui, views: &[Placed<'_>]| {
+            for &placed in views {
+                self.view(ui, model, gpu.as_deref_mut(), placed, data);
+            }
+        };
+        match arrangement {
+            Arrangement::Rows { wrap } => {
+                for views in groups {
+                    if views.len() == 1 {
+                        group(ui, views);
+                    } else if wrap {
+                        ui.horizontal_wrapped(|ui| group(ui, views));
+                    } else {
+                        ui.horizontal(|ui| group(ui, views));
+                    }
+                }
+            }
+            Arrangement::Columns => {
+                ui.horizontal_top(|ui| {
+                    for views in groups {
+                        if views.len() == 1 {
+                            group(ui, views);
+                        } else {
+                            ui.vertical(|ui| group(ui, views));
+                        }
+                    }
+                });
+            }
+        }
+    }
+
+    /// The views of the page's layout, and what goes with them.
     fn central(
         &mut self,
         ui: &mut egui::Ui,
-        lab: &mut Lab,
-        mut gpu: Option<&mut GpuViews>,
+        model: &AppModel,
+        gpu: Option<&mut GpuViews>,
         narrow: bool,
     ) {
-        let data = FrameData::of(lab);
+        let data = FrameData::of(model);
         let avail = ui.available_size();
         let w = avail.x;
         let explanation_room = if self.teach { 40.0 } else { 0.0 };
-        let single = |view| match view {
+        let place = |slot, view, size, caption| Placed {
+            slot,
+            view,
+            size,
+            caption,
+        };
+        let single = match self.view {
             AppView::Sphere => Some(View::Sphere),
             AppView::Nadir => Some(View::Nadir),
             AppView::Zenith => Some(View::Zenith),
             AppView::Overview => Some(View::Overview),
             AppView::Flight => Some(View::Flight),
-            _ => None,
+            AppView::Full | AppView::Compare | AppView::Threshold => None,
         };
-        if let Some(view) = single(self.view) {
+        if let Some(view) = single {
             let h = if self.mode == UiMode::Full && narrow {
                 w * 0.8
             } else {
                 avail.y - explanation_room
             };
-            self.view(ui, lab, gpu, "main", view, &data, egui::vec2(w, h), "");
+            let groups = [vec![place(Slot::Main, view, egui::vec2(w, h), "")]];
+            self.views(
+                ui,
+                model,
+                gpu,
+                &data,
+                Arrangement::Rows { wrap: false },
+                &groups,
+            );
             return;
         }
         match self.view {
-            AppView::Compare => self.compare(ui, lab, gpu, &data, narrow),
+            AppView::Compare => self.compare(ui, model, gpu, &data, narrow),
             AppView::Threshold => {
                 let h = if narrow {
                     w * 0.8
@@ -456,137 +583,77 @@ impl Workbench {
                 } else {
                     egui::vec2(w / 2.0 - 4.0, h)
                 };
+                let groups = [vec![
+                    place(Slot::Sphere, View::Sphere, size, "S with ±Θ"),
+                    place(Slot::Nadir, View::Nadir, size, "p_n with ±Θ"),
+                ]];
+                self.views(
+                    ui,
+                    model,
+                    gpu,
+                    &data,
+                    Arrangement::Rows { wrap: true },
+                    &groups,
+                );
                 ui.horizontal_wrapped(|ui| {
-                    self.view(
-                        ui,
-                        lab,
-                        gpu.as_deref_mut(),
-                        "sphere",
-                        View::Sphere,
-                        &data,
-                        size,
-                        "S with ±Θ",
-                    );
-                    self.view(
-                        ui,
-                        lab,
-                        gpu.as_deref_mut(),
-                        "nadir",
-                        View::Nadir,
-                        &data,
-                        size,
-                        "p_n with ±Θ",
-                    );
-                });
-                ui.horizontal_wrapped(|ui| {
-                    charts::threshold_slider(ui, lab, self);
-                    let r = lab.readout();
+                    charts::threshold_slider(ui, model, self);
+                    let r = model.readout();
                     ui.label(format!(
                         "chart {} · error vs quaternion {:.1e} rad",
                         r.chart, r.shadow_error
                     ));
                 });
                 if self.mode != UiMode::Full {
-                    plots::plot(ui, lab, PlotKind::Error, 80.0);
+                    plots::plot(ui, model, PlotKind::Error, 80.0);
                 }
             }
-            _ => {
-                if narrow {
-                    let size = egui::vec2(w, w * 0.72);
-                    self.view(
-                        ui,
-                        lab,
-                        gpu.as_deref_mut(),
-                        "main",
+            _ if narrow => {
+                let half = egui::vec2(w / 2.0 - 4.0, w / 2.0);
+                let groups = [
+                    vec![place(
+                        Slot::Main,
                         View::Flight,
-                        &data,
-                        size,
+                        egui::vec2(w, w * 0.72),
                         "flight",
-                    );
-                    let small = egui::vec2(w, w * 0.8);
-                    self.view(
-                        ui,
-                        lab,
-                        gpu.as_deref_mut(),
-                        "sphere",
+                    )],
+                    vec![place(
+                        Slot::Sphere,
                         View::Sphere,
-                        &data,
-                        small,
+                        egui::vec2(w, w * 0.8),
                         "sphere S",
-                    );
-                    let half = egui::vec2(w / 2.0 - 4.0, w / 2.0);
-                    ui.horizontal(|ui| {
-                        self.view(
-                            ui,
-                            lab,
-                            gpu.as_deref_mut(),
-                            "nadir",
-                            View::Nadir,
-                            &data,
-                            half,
-                            "nadir p_n",
-                        );
-                        self.view(
-                            ui,
-                            lab,
-                            gpu.as_deref_mut(),
-                            "zenith",
-                            View::Zenith,
-                            &data,
-                            half,
-                            "zenith p_z",
-                        );
-                    });
-                } else {
-                    let h = avail.y - explanation_room;
-                    let side_w = (w * 0.36).clamp(160.0, 520.0);
-                    let main = egui::vec2(w - side_w - 6.0, h);
-                    ui.horizontal_top(|ui| {
-                        self.view(
-                            ui,
-                            lab,
-                            gpu.as_deref_mut(),
-                            "main",
-                            View::Flight,
-                            &data,
-                            main,
-                            "flight",
-                        );
-                        ui.vertical(|ui| {
-                            let each = egui::vec2(side_w, h / 3.0 - 6.0 - explanation_room);
-                            self.view(
-                                ui,
-                                lab,
-                                gpu.as_deref_mut(),
-                                "sphere",
-                                View::Sphere,
-                                &data,
-                                each,
-                                "sphere S",
-                            );
-                            self.view(
-                                ui,
-                                lab,
-                                gpu.as_deref_mut(),
-                                "nadir",
-                                View::Nadir,
-                                &data,
-                                each,
-                                "nadir plane p_n",
-                            );
-                            self.view(
-                                ui,
-                                lab,
-                                gpu,
-                                "zenith",
-                                View::Zenith,
-                                &data,
-                                each,
-                                "zenith plane p_z",
-                            );
-                        });
-                    });
-                }
+                    )],
+                    vec![
+                        place(Slot::Nadir, View::Nadir, half, "nadir p_n"),
+                        place(Slot::Zenith, View::Zenith, half, "zenith p_z"),
+                    ],
+                ];
+                self.views(
+                    ui,
+                    model,
+                    gpu,
+                    &data,
+                    Arrangement::Rows { wrap: false },
+                    &groups,
+                );
+            }
+            _ => {
+                let h = avail.y - explanation_room;
+                let side_w = (w * 0.36).clamp(160.0, 520.0);
+                let each = egui::vec2(side_w, h / 3.0 - 6.0 - explanation_room);
+                let groups = [
+                    vec![place(
+                        Slot::Main,
+                        View::Flight,
+                        egui::vec2(w - side_w - 6.0, h),
+                        "flight",
+                    )],
+                    vec![
+                        place(Slot::Sphere, View::Sphere, each, "sphere S"),
+                        place(Slot::Nadir, View::Nadir, each, "nadir plane p_n"),
+                        place(Slot::Zenith, View::Zenith, each, "zenith plane p_z"),
+                    ],
+                ];
+                self.views(ui, model, gpu, &data, Arrangement::Columns, &groups);
             }
         }
     }
@@ -594,20 +661,21 @@ impl Workbench {
     fn compare(
         &mut self,
         ui: &mut egui::Ui,
-        lab: &mut Lab,
+        model: &AppModel,
         mut gpu: Option<&mut GpuViews>,
         data: &FrameData,
         narrow: bool,
     ) {
         let avail = ui.available_size();
-        let twin = FrameData::of_twin(lab);
+        let twin = FrameData::of_twin(model);
         let col = if narrow { avail.x } else { avail.x / 2.0 - 6.0 };
         let h = if narrow {
             col * 0.7
         } else {
             (avail.y - 200.0).max(140.0)
         };
-        let scheme = lab.settings().scheme.name();
+        let scheme = model.settings().scheme.name();
+        let extended_caption = format!("extended Euler ({scheme})");
         // Side by side, or stacked on a phone (a wrapping row cannot wrap whole columns).
         let layout = if narrow {
             egui::Layout::top_down(egui::Align::Min)
@@ -617,46 +685,40 @@ impl Workbench {
         ui.with_layout(layout, |ui| {
             ui.vertical(|ui| {
                 ui.set_width(col);
-                self.view(
-                    ui,
-                    lab,
-                    gpu.as_deref_mut(),
-                    "compare extended",
-                    View::Sphere,
-                    data,
-                    egui::vec2(col, h),
-                    &format!("extended Euler ({scheme})"),
-                );
-                readouts::compact(ui, &lab.readout());
+                let placed = Placed {
+                    slot: Slot::CompareExtended,
+                    view: View::Sphere,
+                    size: egui::vec2(col, h),
+                    caption: &extended_caption,
+                };
+                self.view(ui, model, gpu.as_deref_mut(), placed, data);
+                readouts::compact(ui, &model.readout());
             });
             ui.vertical(|ui| {
                 ui.set_width(col);
                 if let Some(twin) = &twin {
-                    self.view(
-                        ui,
-                        lab,
-                        gpu,
-                        "compare euler",
-                        View::Sphere,
-                        twin,
-                        egui::vec2(col, h),
-                        "plain Euler angles",
-                    );
+                    let placed = Placed {
+                        slot: Slot::CompareEuler,
+                        view: View::Sphere,
+                        size: egui::vec2(col, h),
+                        caption: "plain Euler angles",
+                    };
+                    self.view(ui, model, gpu, placed, twin);
                 }
-                if let Some(r) = lab.twin_readout() {
+                if let Some(r) = model.twin_readout() {
                     readouts::compact(ui, &r);
                 }
             });
         });
-        let main = lab.readout();
-        let line = match (lab.twin_readout(), lab.divergence()) {
+        let main = model.readout();
+        let line = match (model.twin_readout(), model.divergence()) {
             (Some(t), Some(d)) => format!(
                 "error vs quaternion: extended {:.2e} rad, plain Euler {:.2e} rad · the two runs differ by {:.3e} rad ({:.4}°) · step {:.4} s",
                 main.shadow_error,
                 t.shadow_error,
                 d,
                 d.to_degrees(),
-                lab.sim().config().dt
+                model.sim().config().dt
             ),
             _ => "compare mode is off".into(),
         };
@@ -665,14 +727,13 @@ impl Workbench {
             ui.horizontal(|ui| {
                 for figure in [Figure::Hammerhead, Figure::VerticalRoll, Figure::Loop] {
                     if ui.button(flight::figure_title(figure)).clicked() {
-                        lab.start_figure(figure);
-                        lab.play();
+                        self.send(Command::StartFigure(figure));
                     }
                 }
             });
             plots::plot(
                 ui,
-                lab,
+                model,
                 PlotKind::Error,
                 (ui.available_height() - 8.0).max(80.0),
             );

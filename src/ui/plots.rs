@@ -5,7 +5,7 @@ use eframe::egui::{self, Color32};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
 use super::readouts::color;
-use crate::lab::{Lab, PlotPoint};
+use crate::app_model::{AppModel, PlotPoint};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PlotKind {
@@ -40,9 +40,9 @@ fn series(points: &[PlotPoint], f: impl Fn(&PlotPoint) -> f64) -> PlotPoints<'st
     points.iter().map(|p| [p.t, f(p)]).collect()
 }
 
-pub fn plot(ui: &mut egui::Ui, lab: &Lab, kind: PlotKind, height: f32) {
-    let points = lab.plot_points();
-    let twin = lab.twin_plot_points();
+pub fn plot(ui: &mut egui::Ui, model: &AppModel, kind: PlotKind, height: f32) {
+    let points = model.plot_points();
+    let twin = model.twin_plot_points();
     let mut plot = Plot::new(("plot", kind as u8))
         .height(height)
         .legend(Legend::default())
@@ -53,7 +53,7 @@ pub fn plot(ui: &mut egui::Ui, lab: &Lab, kind: PlotKind, height: f32) {
         PlotKind::ChartCoordinates => plot.y_axis_label("λ μ, angle/100°"),
         PlotKind::Error => plot.y_axis_label("log₁₀ rad"),
     };
-    let switches: Vec<_> = lab.switches().map(|s| (s.t, s.to)).collect();
+    let switches: Vec<_> = model.switches().map(|s| (s.t, s.to)).collect();
     plot.show(ui, |p| {
         match kind {
             PlotKind::Angles => {
@@ -74,7 +74,7 @@ pub fn plot(ui: &mut egui::Ui, lab: &Lab, kind: PlotKind, height: f32) {
             PlotKind::Error => {
                 p.line(
                     Line::new(
-                        lab.settings().scheme.name(),
+                        model.settings().scheme.name(),
                         series(&points, |q| q.log_error),
                     )
                     .color(SERIES[1]),
@@ -97,12 +97,12 @@ pub fn plot(ui: &mut egui::Ui, lab: &Lab, kind: PlotKind, height: f32) {
 ///
 /// Filling exactly matters in a resizable panel: egui keeps a panel's size from its content,
 /// so a plot a few points shorter than the room left shrank the panel every frame.
-pub fn plots_panel(ui: &mut egui::Ui, lab: &Lab, kind: &mut PlotKind, height: Option<f32>) {
+pub fn plots_panel(ui: &mut egui::Ui, model: &AppModel, kind: &mut PlotKind, height: Option<f32>) {
     ui.horizontal(|ui| {
         for k in PlotKind::ALL {
             ui.selectable_value(kind, k, k.title());
         }
     });
     let height = height.unwrap_or_else(|| ui.available_height()).max(60.0);
-    plot(ui, lab, *kind, height);
+    plot(ui, model, *kind, height);
 }

@@ -3,8 +3,8 @@
 
 use eframe::egui::{self, Color32, RichText};
 
+use crate::app_model::{AppModel, Readout};
 use crate::attitude::Chart;
-use crate::lab::{Lab, Readout};
 use crate::scene::chart_color;
 
 pub fn color(chart: Chart) -> Color32 {
@@ -16,20 +16,13 @@ pub fn color(chart: Chart) -> Color32 {
     )
 }
 
-fn chart_of(name: &str) -> Chart {
-    Chart::ALL
-        .into_iter()
-        .find(|c| c.name() == name)
-        .unwrap_or(Chart::Euler)
-}
-
 /// EULER · ZENITH · NADIR, the active one lit.
-pub fn chart_indicator(ui: &mut egui::Ui, active: &str) {
+pub fn chart_indicator(ui: &mut egui::Ui, active: Chart) {
     for chart in [Chart::Euler, Chart::Zenith, Chart::Nadir, Chart::Quaternion] {
-        if chart == Chart::Quaternion && active != "quaternion" {
+        if chart == Chart::Quaternion && active != Chart::Quaternion {
             continue;
         }
-        let on = chart.name() == active;
+        let on = chart == active;
         let text = RichText::new(chart.name().to_uppercase())
             .strong()
             .monospace();
@@ -66,7 +59,7 @@ fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<Str
 
 /// The grid of ψθφ, λμσ, λμδ and the quaternion.
 pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
-    let active = chart_of(r.chart);
+    let active = r.chart;
     egui::Grid::new(id)
         .num_columns(2)
         .striped(true)
@@ -115,7 +108,7 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
 
 /// Three short lines for narrow columns (compare mode): the chart in use lit.
 pub fn compact(ui: &mut egui::Ui, r: &Readout) {
-    let active = chart_of(r.chart);
+    let active = r.chart;
     let line = |ui: &mut egui::Ui, chart: Chart, text: String| {
         let t = RichText::new(text).monospace().size(11.0);
         ui.label(if chart == active {
@@ -146,8 +139,8 @@ pub fn compact(ui: &mut egui::Ui, r: &Readout) {
     );
 }
 
-pub fn attitude_panel(ui: &mut egui::Ui, lab: &Lab) {
-    let r = lab.readout();
+pub fn attitude_panel(ui: &mut egui::Ui, model: &AppModel) {
+    let r = model.readout();
     readout_grid(ui, &r, "readouts");
     ui.add_space(4.0);
     let amp = if r.amplification.is_finite() {
@@ -172,8 +165,8 @@ pub fn attitude_panel(ui: &mut egui::Ui, lab: &Lab) {
     });
 }
 
-pub fn switch_log(ui: &mut egui::Ui, lab: &Lab) {
-    let switches: Vec<_> = lab.switches().collect();
+pub fn switch_log(ui: &mut egui::Ui, model: &AppModel) {
+    let switches: Vec<_> = model.switches().collect();
     if switches.is_empty() {
         ui.label(RichText::new("no switch yet: fly through ±Θ").weak());
         return;

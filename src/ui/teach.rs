@@ -3,8 +3,9 @@
 
 use eframe::egui;
 
+use super::Workbench;
+use crate::app_model::{AppModel, Command};
 use crate::attitude::Euler;
-use crate::lab::Lab;
 use crate::scene::View;
 
 /// What a view shows, and which equations of the paper it draws.
@@ -38,12 +39,12 @@ pub fn explanation(view: View) -> &'static str {
 }
 
 /// Sliders for ψ θ φ; moving one pauses the simulation and puts the aircraft there.
-pub fn teach_panel(ui: &mut egui::Ui, lab: &mut Lab) {
+pub fn teach_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     ui.label(
         "Set the attitude (the simulation pauses). On the sphere: drag A to move the nose, \
          Shift-drag or right-drag to turn u.",
     );
-    let [mut psi, mut theta, mut phi] = lab.readout().euler_deg;
+    let [mut psi, mut theta, mut phi] = model.readout().euler_deg;
     let mut changed = false;
     changed |= ui
         .add(
@@ -80,10 +81,9 @@ pub fn teach_panel(ui: &mut egui::Ui, lab: &mut Lab) {
         }
     });
     if changed {
-        lab.pause();
-        lab.set_attitude(Euler::from_degrees(psi, theta, phi));
+        bench.send(Command::SetAttitude(Euler::from_degrees(psi, theta, phi)));
     }
-    let r = lab.readout();
+    let r = model.readout();
     ui.label(format!(
         "σ = ψ + φ = {}   δ = ψ − φ = {}",
         r.nadir.map_or("—".into(), |n| format!("{:+.4}°", n[2])),

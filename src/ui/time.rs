@@ -3,21 +3,21 @@
 use eframe::egui;
 
 use super::Workbench;
-use crate::lab::Lab;
+use crate::app_model::{AppModel, Command};
 
 /// Play / Pause (Space).
-pub fn play_pause(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
-    let paused = lab.paused();
+pub fn play_pause(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    let paused = model.paused();
     let r = ui
         .button(if paused { "Play" } else { "Pause" })
         .on_hover_text("Space");
     bench.record_rect("play", r.rect);
     if r.clicked() {
-        if paused {
-            lab.play();
+        bench.send(if paused {
+            Command::Play
         } else {
-            lab.pause();
-        }
+            Command::Pause
+        });
     }
 }
 
@@ -29,17 +29,17 @@ fn room_for(ui: &mut egui::Ui, width: f32) {
     }
 }
 
-pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
-    play_pause(ui, lab, bench);
-    let paused = lab.paused();
+pub fn time_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    play_pause(ui, model, bench);
+    let paused = model.paused();
     if ui
         .add_enabled(paused, egui::Button::new("Step"))
         .on_hover_text("One step of 1/240 s (N)")
         .clicked()
     {
-        lab.single_step();
+        bench.send(Command::SingleStep);
     }
-    let mut scale = lab.sim().time_scale();
+    let mut scale = model.sim().time_scale();
     room_for(ui, 200.0);
     if ui
         .add(
@@ -50,30 +50,29 @@ pub fn time_bar(ui: &mut egui::Ui, lab: &mut Lab, bench: &mut Workbench) {
         )
         .changed()
     {
-        // The slider's range is the simulation's, so this cannot be refused.
-        let _ = lab.set_time_scale(scale);
+        bench.send(Command::SetTimeScale(scale));
     }
-    let len = lab.sim().history().len();
+    let len = model.sim().history().len();
     if len > 1 {
-        let mut index = lab.scrub().unwrap_or(len - 1);
-        let first = lab.sim().history().front().map_or(0.0, |s| s.t);
+        let mut index = model.scrub().unwrap_or(len - 1);
+        let first = model.sim().history().front().map_or(0.0, |s| s.t);
         room_for(ui, 200.0);
         let r = ui
             .add(
                 egui::Slider::new(&mut index, 0..=len - 1)
                     .show_value(false)
-                    .text(format!("t = {:.2} s", lab.readout().t)),
+                    .text(format!("t = {:.2} s", model.readout().t)),
             )
             .on_hover_text(format!(
                 "Scrub back through the last {:.0} s; Play flies on from the moment shown",
-                lab.readout().t - first
+                model.readout().t - first
             ));
         bench.record_rect("scrub", r.rect);
         if r.changed() {
-            lab.scrub_to((index < len - 1).then_some(index));
+            bench.send(Command::ScrubTo((index < len - 1).then_some(index)));
         }
-        if lab.scrub().is_some() && ui.button("Now").clicked() {
-            lab.scrub_to(None);
+        if model.scrub().is_some() && ui.button("Now").clicked() {
+            bench.send(Command::ScrubTo(None));
         }
     }
 }

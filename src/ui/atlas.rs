@@ -1,21 +1,17 @@
-//! The 3-D views inside the UI. Each view is drawn by the same [`Renderer`] as the offscreen
-//! pictures, at the view's size in physical pixels, into a tile of one texture that all the
-//! views of a frame share (one render pass, submitted with egui's own commands), and shown as
-//! an egui image of its tile; the labels are drawn by egui on top, so text is crisp at any
-//! pixel ratio.
-//!
-//! Mouse drag orbits (and slides a plane view like a map), the wheel or a pinch zooms, a double
-//! click resets the camera; in teach mode a drag on the sphere moves the nose point A instead.
+//! The GPU side of the 3-D views: each view of a frame is drawn by the same [`Renderer`] as the
+//! offscreen pictures, at the view's size in physical pixels, into a tile of one texture that
+//! all the views of the frame share (one render pass, submitted with egui's own commands), and
+//! shown as an egui image of its tile. The widget that lays a view out and takes its pointer
+//! and keys is [`super::view_widget`].
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use eframe::egui;
 use eframe::egui_wgpu;
-use glam::Vec2;
 
 use crate::render::{Renderer, Tile};
-use crate::scene::{Scene, View, ViewSettings, camera};
+use crate::scene::Scene;
 
 /// The texture format of the views: plain RGBA8 holding gamma-encoded colour, as egui expects
 /// of the images it draws (the renderer encodes gamma itself for it).
@@ -123,7 +119,13 @@ impl GpuViews {
     /// Queues `scene` to be drawn at `size` physical pixels and shown in `rect` by `painter`:
     /// the image's place in the painter's shapes is kept now (what is painted after it lies on
     /// top), and it is filled in by [`GpuViews::flush`].
-    fn draw(&mut self, scene: Scene, size: (u32, u32), painter: &egui::Painter, rect: egui::Rect) {
+    pub(super) fn draw(
+        &mut self,
+        scene: Scene,
+        size: (u32, u32),
+        painter: &egui::Painter,
+        rect: egui::Rect,
+    ) {
         let shape = painter.add(egui::Shape::Noop);
         self.pending.push(QueuedView {
             scene,
@@ -277,7 +279,7 @@ impl egui_wgpu::CallbackTrait for ViewCommands {
 }
 
 /// Where the views lie in the atlas: rows of tiles, left to right, each tile with
-/// [`TILE_PADDING`] free around it.
+/// `TILE_PADDING` (2) pixels free around it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AtlasLayout {
     /// (x, y, width, height) of each tile, pixels, in the order of the sizes given.
@@ -336,171 +338,6 @@ impl Drop for GpuViews {
             self.egui_renderer.write().free_texture(&atlas.id);
         }
     }
-}
-
-/// What the user did in a view this frame.
-#[derive(Debug, Clone, Copy)]
-pub struct ViewResponse {
-    /// Teach mode: the nose point was dragged to (ψ, θ), radians.
-    pub nose_to: Option<(f64, f64)>,
-    /// Teach mode: turn the wing vector u (the bank φ) by this much, radians.
-    pub turn_u: Option<f64>,
-    pub hovered: bool,
-    /// Where the view was drawn.
-    pub rect: egui::Rect,
-}
-
-/// One view: allocates `size` points, orbits/zooms from the pointer, draws the scene and its
-/// labels. `teach` lets a drag on S move the nose point.
-#[allow(clippy::too_many_arguments)]
-pub fn show(
-    ui: &mut egui::Ui,
-    gpu: Option<&mut GpuViews>,
-    settings: &mut ViewSettings,
-    build: impl Fn(&ViewSettings) -> Scene,
-    size: egui::Vec2,
-    teach: bool,
-    caption: &str,
-) -> ViewResponse {
-    let (rect, response) = ui.allocate_exact_size(
-        size.max(egui::vec2(16.0, 16.0)),
-        egui::Sense::click_and_drag(),
-    );
-    let mut out = ViewResponse {
-        nose_to: None,
-        turn_u: None,
-        hovered: response.hovered(),
-        rect,
-    };
-    let ppp = ui.ctx().pixels_per_point();
-    let px = (
-        ((rect.width() * ppp).round() as u32).clamp(16, 4096),
-        ((rect.height() * ppp).round() as u32).clamp(16, 4096),
-    );
-    let on_sphere = matches!(settings.view, View::Sphere | View::Overview);
-    let mut orbit = settings
-        .orbit
-        .unwrap_or_else(|| ViewSettings::default_orbit(settings.view));
-
-    let mut dragged_on_sphere = false;
-    // Shift-drag or a right-button drag on S turns u about A; a plain drag moves A.
-    let turning = response.dragged_by(egui::PointerButton::Secondary)
-        || (response.dragged() && ui.input(|i| i.modifiers.shift));
-    if teach && on_sphere && turning {
-        out.turn_u = Some(response.drag_delta().x as f64 * 0.01);
-        dragged_on_sphere = true;
-    } else if teach
-        && on_sphere
-        && response.dragged()
-        && let Some(pointer) = response.interact_pointer_pos()
-    {
-        // The camera before this frame's changes, to find where the pointer is on S.
-        let scene = build(settings);
-        let local = (pointer - rect.min) * ppp;
-        let (origin, direction) =
-            scene
-                .camera
-                .ray(Vec2::new(local.x, local.y), px.0 as f32, px.1 as f32);
-        if let Some(hit) = camera::hit_sphere(origin, direction) {
-            let a = hit.normalize();
-            out.nose_to = Some((
-                (a.y as f64).atan2(a.x as f64),
-                (-a.z as f64).clamp(-1.0, 1.0).asin(),
-            ));
-            dragged_on_sphere = true;
-        }
-    }
-    let on_plane = matches!(settings.view, View::Nadir | View::Zenith);
-    if response.dragged() && !dragged_on_sphere {
-        let d = response.drag_delta();
-        orbit = orbit.dragged(on_plane, Vec2::new(d.x, d.y), rect.height());
-        settings.orbit = Some(orbit);
-    }
-    if response.hovered() {
-        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-        if scroll != 0.0 || pinch != 1.0 {
-            orbit = orbit.scrolled(scroll, pinch);
-            settings.orbit = Some(orbit);
-        }
-        let (arrows, zoom, dt) = ui.input(|i| {
-            let shift = i.modifiers.shift;
-            let k = |key| shift && i.key_down(key);
-            (
-                (
-                    k(egui::Key::ArrowLeft) as i32 - k(egui::Key::ArrowRight) as i32,
-                    k(egui::Key::ArrowUp) as i32 - k(egui::Key::ArrowDown) as i32,
-                ),
-                i.key_down(egui::Key::PageDown) as i32 - i.key_down(egui::Key::PageUp) as i32,
-                i.stable_dt.min(0.1),
-            )
-        });
-        if arrows != (0, 0) || zoom != 0 {
-            orbit = orbit.keyed(on_plane, arrows, zoom, dt);
-            settings.orbit = Some(orbit);
-        }
-    }
-    if response.double_clicked() {
-        settings.orbit = None;
-    }
-    let mut scene = build(settings);
-    // egui draws the labels; the scene goes to the GPU queue.
-    let labels = std::mem::take(&mut scene.labels);
-    let camera = scene.camera;
-
-    let painter = ui.painter_at(rect);
-    match gpu {
-        Some(gpu) => gpu.draw(scene, px, &painter, rect),
-        None => {
-            painter.rect_filled(rect, 4.0, egui::Color32::from_rgb(20, 24, 32));
-            painter.text(
-                rect.center(),
-                egui::Align2::CENTER_CENTER,
-                "no GPU renderer",
-                egui::FontId::proportional(14.0),
-                egui::Color32::LIGHT_GRAY,
-            );
-        }
-    }
-    for label in &labels {
-        if let Some(p) = camera.to_pixels(label.anchor, px.0, px.1) {
-            let pos = rect.min + egui::vec2(p.x, p.y) / ppp + egui::vec2(7.0, -7.0);
-            let c = label.color;
-            let color = egui::Color32::from_rgba_unmultiplied(
-                (c[0] * 255.0) as u8,
-                (c[1] * 255.0) as u8,
-                (c[2] * 255.0) as u8,
-                (c[3] * 255.0) as u8,
-            );
-            let font = egui::FontId::proportional(13.0);
-            painter.text(
-                pos + egui::vec2(1.0, 1.0),
-                egui::Align2::LEFT_BOTTOM,
-                &label.text,
-                font.clone(),
-                egui::Color32::from_black_alpha(200),
-            );
-            painter.text(pos, egui::Align2::LEFT_BOTTOM, &label.text, font, color);
-        }
-    }
-    if !caption.is_empty() {
-        // Bottom left: the top left is where the minimal UI's overlay sits.
-        let galley_pos = rect.left_bottom() + egui::vec2(8.0, -6.0);
-        painter.text(
-            galley_pos + egui::vec2(1.0, 1.0),
-            egui::Align2::LEFT_BOTTOM,
-            caption,
-            egui::FontId::proportional(13.0),
-            egui::Color32::from_black_alpha(220),
-        );
-        painter.text(
-            galley_pos,
-            egui::Align2::LEFT_BOTTOM,
-            caption,
-            egui::FontId::proportional(13.0),
-            egui::Color32::from_rgb(220, 226, 235),
-        );
-    }
-    out
 }
 
 #[cfg(test)]

@@ -1,8 +1,9 @@
-//! Helpers shared by the integration tests: reading the reference vectors and comparing
-//! attitudes.
+//! Helpers shared by the integration tests: reading the reference vectors, comparing
+//! attitudes, and a temporary folder that is removed whatever the test's outcome. (The app's
+//! headless frame runner, which the benches share, is `stereoflight::ui::headless`.)
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use nalgebra::Matrix3;
 use serde_json::Value;
@@ -84,4 +85,34 @@ pub fn final_error_with(
         .integrate(scheme, config, dt)
         .unwrap_or_else(|e| panic!("{scheme}: {e}"));
     geodesic_distance(&run.attitude().earth_from_body(), &s.exact_final_matrix())
+}
+
+/// A fresh folder under the system's temporary folder, removed when dropped (also when the
+/// test fails).
+pub struct TempDir(PathBuf);
+
+impl TempDir {
+    /// `stereoflight-<name>-<process id>`, emptied if it was left behind.
+    pub fn new(name: &str) -> Self {
+        let path = std::env::temp_dir().join(format!("stereoflight-{name}-{}", std::process::id()));
+        std::fs::remove_dir_all(&path).ok();
+        std::fs::create_dir_all(&path)
+            .unwrap_or_else(|e| panic!("cannot create {}: {e}", path.display()));
+        Self(path)
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.0
+    }
+
+    /// The path of `name` inside it.
+    pub fn join(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        std::fs::remove_dir_all(&self.0).ok();
+    }
 }

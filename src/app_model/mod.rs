@@ -1,24 +1,32 @@
-//! The lab an app instance drives: the live [`Simulation`], its settings (aircraft, trim speed,
-//! scheme, Θ, hysteresis), the Euler-only twin of compare mode, the scrub position in the
+//! The model an app instance drives: the live [`Simulation`], its settings (aircraft, trim
+//! speed, scheme, Θ, hysteresis), the Euler-only twin of compare mode, the scrub position in the
 //! history, and what the views and readouts read off it each frame.
 //!
-//! It is the one model behind the native window, the web page and (later) every embedded
-//! instance, so it stays pure: no egui, no wgpu, no browser. The UI turns keys and clicks into
-//! calls here; the scene and the readouts are computed from here.
+//! It is the one model behind the native window, the web page and every embedded instance, so
+//! it stays pure: no egui, no wgpu, no browser. The UI turns keys and clicks into [`Command`]s,
+//! which the app applies once a frame after the layout ([`AppModel::execute`]); the scene and
+//! the readouts are computed from here ([`readout`]); [`history_memo`] keeps the trails' and
+//! plots' derived points from one frame to the next.
+
+mod command;
+pub mod history_memo;
+pub mod readout;
+mod settings;
 
 use nalgebra::{Vector2, Vector3};
-use serde::Serialize;
 
 use crate::aircraft::{Aircraft, ControlInputs, builtin_names};
-use crate::attitude::{
-    Attitude, Chart, ChartSwitch, Euler, EulerConditioning, Representations, Scheme,
-    SwitchingConfig,
-};
+use crate::attitude::{Attitude, ChartSwitch, Euler, Scheme, SwitchingConfig, exact};
 use crate::autopilot::Figure;
-use crate::history_memo::{self, Memo};
 use crate::options::{AppOptions, AppView, Notice};
 use crate::sim::{START_ALTITUDE, Sample, SimConfig, Simulation};
 use crate::sphere::{Plane, Symbol};
+use history_memo::Memo;
+
+pub use command::Command;
+pub use readout::{PlotPoint, Readout};
+use readout::{plot_point, readout_of};
+pub use settings::{AppSettings, COMPARE_STEPS, SettingsError};
 
 /// Seconds of trail shown on the nadir and zenith planes.
 pub const TRAIL_SECONDS: f64 = 30.0;
@@ -31,85 +39,15 @@ pub const TRAIL_POINTS: usize = 600;
 /// At most this many points in a plotted series: a plot is a few hundred pixels wide, and each
 /// point costs egui_plot time every frame.
 pub const PLOT_POINTS: usize = 400;
-/// The steps compare mode offers, s: the app's own 1/240 s and coarser ones, where plain Euler
-/// integration through the vertical visibly fails.
-pub const COMPARE_STEPS: [f64; 4] = [1.0 / 240.0, 1.0 / 60.0, 1.0 / 30.0, 1.0 / 15.0];
-
-/// What the user may change.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LabSettings {
-    pub aircraft: String,
-    /// Speed of the trimmed start, m/s.
-    pub trim_speed: f64,
-    pub scheme: Scheme,
-    pub threshold_deg: f64,
-    pub hysteresis_deg: f64,
-    /// Fly an Euler-only twin beside the extended-Euler run.
-    pub compare: bool,
-    /// Step of both runs in compare mode, s.
-    pub compare_dt: f64,
-}
-
-impl LabSettings {
-    fn switching(&self) -> Result<SwitchingConfig, Notice> {
-        SwitchingConfig::from_degrees(self.threshold_deg, self.hysteresis_deg).map_err(|e| Notice {
-            key: "threshold".into(),
-            message: format!("{e}; using the default"),
-        })
-    }
-}
-
-/// A settings change that could not be applied (the old settings stay).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct SettingsError(pub String);
-
-/// The attitude of one moment in every chart, for readouts, the JS API and tests.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Readout {
-    pub t: f64,
-    /// The chart the state is held in.
-    pub chart: &'static str,
-    /// ψ θ φ, degrees.
-    pub euler_deg: [f64; 3],
-    /// λ_n, μ_n, σ (σ in degrees); `None` nose-up.
-    pub nadir: Option<[f64; 3]>,
-    /// λ_z, μ_z, δ (δ in degrees); `None` nose-down.
-    pub zenith: Option<[f64; 3]>,
-    /// w x y z
-    pub quaternion: [f64; 4],
-    pub phase: &'static str,
-    pub maneuver: Option<&'static str>,
-    pub paused: bool,
-    /// Distance of the chart attitude from the shadow quaternion, rad.
-    pub shadow_error: f64,
-    /// sec²θ and tan θ sec θ: how much the Euler chart amplifies errors here (Eqs. (3), (5)).
-    pub amplification: f64,
-    pub digits_lost: f64,
-    pub airspeed: f64,
-    pub altitude: f64,
-}
 
 /// A's projection on the nadir and on the zenith plane at one sample (where it is finite and
 /// near enough to draw).
 type TrailPoint = (Option<Vector2<f64>>, Option<Vector2<f64>>);
 
-/// One point of a plotted series.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PlotPoint {
-    pub t: f64,
-    pub euler_deg: [f64; 3],
-    /// The coordinates of the chart in use at that moment (angles in degrees).
-    pub chart_coordinates: [f64; 3],
-    pub chart: Chart,
-    /// log₁₀ of the distance from the quaternion reference, rad (floored at 1e-17).
-    pub log_error: f64,
-}
-
-/// The lab.
+/// The model.
 #[derive(Debug)]
-pub struct Lab {
-    settings: LabSettings,
+pub struct AppModel {
+    settings: AppSettings,
     sim: Simulation,
     /// Compare mode: the same aircraft and pilot inputs, integrated in plain Euler angles.
     twin: Option<Simulation>,
@@ -131,8 +69,8 @@ fn notice(key: &str, message: String) -> Notice {
     }
 }
 
-impl Lab {
-    /// A lab from page options. Every notice names what was wrong; the lab falls back to the
+impl AppModel {
+    /// A model from page options. Every notice names what was wrong; the model falls back to the
     /// defaults and always starts.
     pub fn new(options: &AppOptions) -> (Self, Vec<Notice>) {
         let mut notices = Vec::new();
@@ -150,7 +88,7 @@ impl Lab {
                 Aircraft::builtin("extra300").expect("the built-in Extra 300 loads")
             }
         };
-        let mut settings = LabSettings {
+        let mut settings = AppSettings {
             aircraft: aircraft.name.clone(),
             trim_speed: aircraft.speeds.trim,
             scheme: Scheme::ThreeRegime,
@@ -165,7 +103,7 @@ impl Lab {
                 COMPARE_STEPS[0]
             },
         };
-        if let Err(n) = settings.switching() {
+        if let Err(n) = settings.switching_or_notice() {
             notices.push(n);
             settings.threshold_deg = SwitchingConfig::THRESHOLD_DEFAULT_DEG;
         }
@@ -179,7 +117,7 @@ impl Lab {
             .compare
             .then(|| Self::fresh(&aircraft, &settings, Scheme::EulerOnly, dt));
         let throttle = sim.inputs().throttle;
-        let mut lab = Self {
+        let mut model = Self {
             manual_base: *sim.inputs(),
             settings,
             sim,
@@ -191,18 +129,18 @@ impl Lab {
             twin_plot_memo: Memo::new(),
         };
         if let Some(euler) = options.attitude {
-            lab.set_attitude(euler);
+            model.set_attitude(euler);
         }
         if let Some(figure) = options.maneuver {
-            lab.start_figure(figure);
+            model.start_figure(figure);
         }
         if !options.autoplay {
-            lab.pause();
+            model.pause();
         }
-        (lab, notices)
+        (model, notices)
     }
 
-    fn fresh(aircraft: &Aircraft, settings: &LabSettings, scheme: Scheme, dt: f64) -> Simulation {
+    fn fresh(aircraft: &Aircraft, settings: &AppSettings, scheme: Scheme, dt: f64) -> Simulation {
         let config = SimConfig {
             dt,
             scheme,
@@ -216,7 +154,7 @@ impl Lab {
         })
     }
 
-    pub fn settings(&self) -> &LabSettings {
+    pub fn settings(&self) -> &AppSettings {
         &self.settings
     }
 
@@ -236,30 +174,23 @@ impl Lab {
 
     /// Applies new settings. Aircraft, trim speed, compare mode or its step start the flight
     /// again; scheme, Θ and hysteresis change in flight.
-    pub fn apply(&mut self, new: LabSettings) -> Result<(), SettingsError> {
-        let switching = new
-            .switching()
-            .map_err(|n| SettingsError(n.message.replace("; using the default", "")))?;
-        let aircraft = Aircraft::builtin(&new.aircraft).map_err(|_| {
-            SettingsError(format!(
-                "unknown aircraft '{}' (valid: {})",
-                new.aircraft,
-                builtin_names().join(", ")
-            ))
-        })?;
+    pub fn apply(&mut self, new: AppSettings) -> Result<(), SettingsError> {
+        let switching = new.switching()?;
+        let aircraft =
+            Aircraft::builtin(&new.aircraft).map_err(|_| SettingsError::UnknownAircraft {
+                name: new.aircraft.clone(),
+                valid: builtin_names(),
+            })?;
         if !new.trim_speed.is_finite()
             || aircraft.trim(new.trim_speed, START_ALTITUDE, 0.0).is_err()
         {
-            return Err(SettingsError(format!(
-                "the {} does not trim at {} m/s",
-                aircraft.title, new.trim_speed
-            )));
+            return Err(SettingsError::NoTrim {
+                aircraft: aircraft.title.clone(),
+                speed: new.trim_speed,
+            });
         }
         if !COMPARE_STEPS.contains(&new.compare_dt) {
-            return Err(SettingsError(format!(
-                "compare step {} s is not one of {:?}",
-                new.compare_dt, COMPARE_STEPS
-            )));
+            return Err(SettingsError::CompareStep(new.compare_dt));
         }
         let restart = new.aircraft != self.settings.aircraft
             || new.trim_speed != self.settings.trim_speed
@@ -347,12 +278,9 @@ impl Lab {
     }
 
     pub fn set_time_scale(&mut self, scale: f64) -> Result<(), SettingsError> {
-        self.sim
-            .set_time_scale(scale)
-            .map_err(|e| SettingsError(e.to_string()))?;
+        self.sim.set_time_scale(scale)?;
         if let Some(twin) = &mut self.twin {
-            twin.set_time_scale(scale)
-                .map_err(|e| SettingsError(e.to_string()))?;
+            twin.set_time_scale(scale)?;
         }
         Ok(())
     }
@@ -544,67 +472,27 @@ impl Lab {
     /// Geodesic distance between the two runs' attitudes at the shown moment, rad.
     pub fn divergence(&self) -> Option<f64> {
         let twin = self.twin_shown()?;
-        let a = self.shown().state.attitude.to_quaternion();
-        let b = twin.state.attitude.to_quaternion();
-        let dot = (a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z)
-            .abs()
-            .min(1.0);
-        Some(2.0 * dot.acos())
-    }
-}
-
-fn plot_point(s: &Sample) -> PlotPoint {
-    let euler = s.state.attitude.to_euler().to_degrees();
-    let chart_coordinates = match s.state.attitude {
-        Attitude::Euler(_) => euler,
-        Attitude::Nadir(n) => [n.lambda, n.mu, n.sigma.to_degrees()],
-        Attitude::Zenith(z) => [z.lambda, z.mu, z.delta.to_degrees()],
-        Attitude::Quaternion(q) => [q.x, q.y, q.z],
-    };
-    PlotPoint {
-        t: s.t,
-        euler_deg: euler,
-        chart_coordinates,
-        chart: s.chart,
-        log_error: s.shadow_error.max(1e-17).log10(),
-    }
-}
-
-fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
-    let r: Representations = sample.state.attitude.representations();
-    let q = r.quaternion.canonical_sign();
-    let conditioning = EulerConditioning::at(sample.state.attitude.theta());
-    Readout {
-        t: sample.t,
-        chart: sample.chart.name(),
-        euler_deg: r.euler.to_degrees(),
-        nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma.to_degrees()]),
-        zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta.to_degrees()]),
-        quaternion: [q.w, q.x, q.y, q.z],
-        phase: sample.phase,
-        maneuver: sim.maneuver().map(|(name, _)| name),
-        paused: sim.paused(),
-        shadow_error: sample.shadow_error,
-        amplification: conditioning.amplification(),
-        digits_lost: conditioning.digits_lost,
-        airspeed: sample.state.velocity_body.norm(),
-        altitude: sample.state.altitude(),
+        Some(exact::geodesic_distance(
+            &self.shown().state.attitude.earth_from_body(),
+            &twin.state.attitude.earth_from_body(),
+        ))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::attitude::Chart;
 
-    fn lab() -> Lab {
-        Lab::new(&AppOptions::default()).0
+    fn model() -> AppModel {
+        AppModel::new(&AppOptions::default()).0
     }
 
     #[test]
     fn starts_trimmed_in_the_euler_chart() {
-        let lab = lab();
-        let r = lab.readout();
-        assert_eq!(r.chart, "euler");
+        let model = model();
+        let r = model.readout();
+        assert_eq!(r.chart, Chart::Euler);
         assert!(r.euler_deg[1].abs() < 10.0);
         assert!(r.nadir.is_some() && r.zenith.is_some());
     }
@@ -615,118 +503,130 @@ mod tests {
             aircraft: "concorde".into(),
             ..Default::default()
         };
-        let (lab, notices) = Lab::new(&options);
+        let (model, notices) = AppModel::new(&options);
         assert_eq!(notices.len(), 1);
         assert!(notices[0].message.contains("concorde"));
         assert!(notices[0].message.contains("extra300"));
-        assert_eq!(lab.settings().aircraft, "extra300");
+        assert_eq!(model.settings().aircraft, "extra300");
     }
 
     #[test]
     fn the_hammerhead_passes_zenith_then_nadir() {
-        let mut lab = lab();
-        lab.start_figure(Figure::Hammerhead);
+        let mut model = model();
+        model.start_figure(Figure::Hammerhead);
         let mut charts = vec![];
         for _ in 0..(40 * 60) {
-            lab.advance(1.0 / 60.0);
-            let c = lab.readout().chart;
+            model.advance(1.0 / 60.0);
+            let c = model.readout().chart;
             if charts.last() != Some(&c) {
                 charts.push(c);
             }
         }
-        assert_eq!(charts, ["euler", "zenith", "euler", "nadir", "euler"]);
-        assert!(lab.switches().count() >= 4);
+        assert_eq!(
+            charts,
+            [
+                Chart::Euler,
+                Chart::Zenith,
+                Chart::Euler,
+                Chart::Nadir,
+                Chart::Euler
+            ]
+        );
+        assert!(model.switches().count() >= 4);
     }
 
     #[test]
     fn scrubbing_shows_the_past_and_resuming_flies_on_from_it() {
-        let mut lab = lab();
-        lab.start_figure(Figure::Loop);
+        let mut model = model();
+        model.start_figure(Figure::Loop);
         for _ in 0..240 {
-            lab.advance(1.0 / 60.0);
+            model.advance(1.0 / 60.0);
         }
-        let now = lab.readout().t;
-        lab.scrub_to(Some(240));
-        assert!(lab.paused());
-        let then = lab.readout().t;
+        let now = model.readout().t;
+        model.scrub_to(Some(240));
+        assert!(model.paused());
+        let then = model.readout().t;
         assert!((then - 1.0).abs() < 0.01 && then < now, "{then} {now}");
-        lab.play();
-        lab.advance(0.1);
-        assert!(lab.readout().t < then + 0.2);
-        assert!(lab.sim().history().back().map(|s| s.t).unwrap() < now);
+        model.play();
+        model.advance(0.1);
+        assert!(model.readout().t < then + 0.2);
+        assert!(model.sim().history().back().map(|s| s.t).unwrap() < now);
     }
 
     #[test]
     fn keys_move_the_attitude() {
-        let mut lab = lab();
-        let before = lab.readout().euler_deg;
+        let mut model = model();
+        let before = model.readout().euler_deg;
         for _ in 0..60 {
-            lab.fly_manual(
+            model.fly_manual(
                 ControlInputs {
                     roll: 0.8,
                     ..Default::default()
                 },
                 0.0,
             );
-            lab.advance(1.0 / 60.0);
+            model.advance(1.0 / 60.0);
         }
-        let after = lab.readout().euler_deg;
+        let after = model.readout().euler_deg;
         assert!((after[2] - before[2]).abs() > 20.0, "{before:?} {after:?}");
     }
 
     #[test]
     fn compare_mode_flies_an_euler_twin_from_the_same_inputs() {
-        let mut lab = lab();
-        let mut settings = lab.settings().clone();
+        let mut model = model();
+        let mut settings = model.settings().clone();
         settings.compare = true;
         settings.compare_dt = COMPARE_STEPS[2];
-        lab.apply(settings).unwrap();
-        lab.start_figure(Figure::Hammerhead);
+        model.apply(settings).unwrap();
+        model.start_figure(Figure::Hammerhead);
         for _ in 0..(30 * 60) {
-            lab.advance(1.0 / 60.0);
+            model.advance(1.0 / 60.0);
         }
-        let twin = lab.twin_readout().unwrap();
-        assert_eq!(twin.chart, "euler");
-        assert!(lab.divergence().unwrap() > 0.0);
-        assert!(!lab.twin_plot_points().is_empty());
+        let twin = model.twin_readout().unwrap();
+        assert_eq!(twin.chart, Chart::Euler);
+        assert!(model.divergence().unwrap() > 0.0);
+        assert!(!model.twin_plot_points().is_empty());
     }
 
     #[test]
     fn the_compare_view_starts_with_its_twin_and_keeps_the_figure() {
         let (options, _) = AppOptions::from_query("view=compare&maneuver=hammerhead");
-        let (lab, _) = Lab::new(&options);
-        assert!(lab.twin().is_some());
-        assert_eq!(lab.sim().maneuver().map(|m| m.0), Some("hammerhead"));
+        let (model, _) = AppModel::new(&options);
+        assert!(model.twin().is_some());
         assert_eq!(
-            lab.twin().unwrap().maneuver().map(|m| m.0),
-            Some("hammerhead")
+            model.sim().maneuver().map(|m| m.0),
+            Some(Figure::Hammerhead)
+        );
+        assert_eq!(
+            model.twin().unwrap().maneuver().map(|m| m.0),
+            Some(Figure::Hammerhead)
         );
     }
 
     #[test]
     fn bad_settings_are_refused_and_the_old_ones_kept() {
-        let mut lab = lab();
-        let before = lab.settings().clone();
+        let mut model = model();
+        let before = model.settings().clone();
         let mut bad = before.clone();
         bad.threshold_deg = 85.0;
-        let e = lab.apply(bad).unwrap_err();
-        assert!(e.0.contains("85"), "{e}");
+        let e = model.apply(bad).unwrap_err();
+        assert!(e.to_string().contains("85"), "{e}");
         let mut bad = before.clone();
         bad.trim_speed = f64::NAN;
-        assert!(lab.apply(bad).is_err());
-        assert_eq!(lab.settings(), &before);
+        assert!(model.apply(bad).is_err());
+        assert_eq!(model.settings(), &before);
     }
 
     #[test]
     fn changing_theta_in_flight_keeps_the_attitude() {
-        let mut lab = lab();
-        lab.set_attitude(Euler::from_degrees(10.0, 65.0, 20.0));
-        assert_eq!(lab.readout().chart, "zenith");
-        let mut s = lab.settings().clone();
+        let mut model = model();
+        model.set_attitude(Euler::from_degrees(10.0, 65.0, 20.0));
+        assert_eq!(model.readout().chart, Chart::Zenith);
+        let mut s = model.settings().clone();
         s.threshold_deg = 70.0;
-        lab.apply(s).unwrap();
-        let r = lab.readout();
-        assert_eq!(r.chart, "euler");
+        model.apply(s).unwrap();
+        let r = model.readout();
+        assert_eq!(r.chart, Chart::Euler);
         assert!((r.euler_deg[1] - 65.0).abs() < 1e-9, "{:?}", r.euler_deg);
     }
 }
