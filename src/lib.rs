@@ -1,11 +1,112 @@
-//! stereoflight: a fixed-wing aircraft flown through the vertical, with its attitude in the
-//! extended Euler angles of "Mathematical Simulation of Near-Vertical Flight of Fixed-Wing
-//! Aircraft": Euler angles in normal flight, zenith coordinates nose-up, nadir coordinates
-//! nose-down, switched so that no singularity is ever met.
+//! stereoflight flies a fixed-wing aircraft through the vertical with its attitude in the
+//! *extended Euler angles* of "Mathematical Simulation of Near-Vertical Flight of Fixed-Wing
+//! Aircraft": classic Euler angles (ψ, θ, φ) in normal flight, zenith coordinates
+//! (λ_z, μ_z, δ) nose-up and nadir coordinates (λ_n, μ_n, σ) nose-down — stereographic
+//! projections of the sphere S around the c.g. — switched at a threshold pitch ±Θ so that no
+//! chart is ever used at its own pole.
 //!
-//! The simulation core ([`attitude`], [`dynamics`], [`aircraft`], [`autopilot`], [`sim`],
-//! [`scenario`], [`sphere`], [`options`]) is pure f64 `nalgebra` and knows nothing of rendering
-//! or the browser; [`scene`] and [`render`] sit behind the default `app` feature.
+//! # The library
+//!
+//! The simulation core is pure f64 `nalgebra` and knows nothing of rendering or the browser;
+//! it builds alone with `default-features = false`:
+//!
+//! - [`attitude`]: every chart, the conversions among them by the most exact path, their
+//!   kinematics (the paper's Eqs. (3)–(5), (12)–(13), (18)–(19)) and the quaternion's, RK4 in
+//!   any chart, the three- and two-regime switching schemes, and the Euler chart's conditioning;
+//! - [`dynamics`]: the 6-DOF rigid body with the attitude in those charts;
+//! - [`aircraft`]: aircraft data, forces and moments over the whole envelope, trim;
+//! - [`autopilot`]: the aerobatic figures;
+//! - [`sim`]: a [`sim::Simulation`] that flies an aircraft by a pilot's inputs or a figure;
+//! - [`scenario`]: the kinematic and flight scenario files of the command line;
+//! - [`sphere`]: the geometry of S and its projections onto the planes p_n and p_z;
+//! - [`app_model`] and [`options`]: what an app instance drives, and its page options.
+//!
+//! Behind the default `app` feature: [`scene`] (what a frame draws), [`render`] (wgpu), [`ui`]
+//! (egui), [`app`] (eframe), and in the browser build `web`. Conventions: Earth NED, body FRD,
+//! `R = earth_from_body = Rz(ψ)·Ry(θ)·Rx(φ)`, `dR/dt = R [ω]×`, Hamilton quaternions scalar
+//! first, radians. `docs/spec/formulas.md` gives every formula and equation number.
+//!
+//! # Converting an attitude
+//!
+//! The attitude of the paper's Fig. 1 in every chart:
+//!
+//! ```
+//! use stereoflight::attitude::{Attitude, Euler};
+//!
+//! let fig1 = Attitude::Euler(Euler::from_degrees(15.0, 0.0, 35.0));
+//! let nadir = fig1.to_nadir().expect("only nose-up has no nadir coordinates");
+//! let zenith = fig1.to_zenith().expect("only nose-down has no zenith coordinates");
+//! assert!((nadir.sigma - 50f64.to_radians()).abs() < 1e-15); // σ = ψ + φ, Eq. (8)
+//! assert!((zenith.delta + 20f64.to_radians()).abs() < 1e-15); // δ = ψ − φ, Eq. (14)
+//! // On the horizon A_n lies on the unit circle, at bearing ψ.
+//! assert!((nadir.lambda.hypot(nadir.mu) - 1.0).abs() < 1e-15);
+//!
+//! // Nose-up, the nadir chart is singular; the zenith chart keeps δ exactly.
+//! let up = Attitude::Euler(Euler::from_degrees(15.0, 90.0, 35.0));
+//! assert!(up.to_nadir().is_err());
+//! assert!((up.to_zenith().unwrap().delta + 20f64.to_radians()).abs() < 1e-15);
+//! ```
+//!
+//! # Integrating through the vertical
+//!
+//! A hammerhead of piecewise-constant body rates — pull to the vertical, pivot in yaw, pull out
+//! — integrated with three-regime switching at Θ = 60°, and its switch log:
+//!
+//! ```
+//! use nalgebra::Vector3;
+//! use stereoflight::attitude::{
+//!     Attitude, AttitudeIntegrator, Chart, Euler, Scheme, SwitchingConfig, exact,
+//! };
+//!
+//! let start = Attitude::Euler(Euler::new(0.0, 0.0, 0.0));
+//! let mut run = AttitudeIntegrator::new(&start, Scheme::ThreeRegime, SwitchingConfig::default());
+//! let quarter = std::f64::consts::PI; // each segment lasts π s
+//! for omega_body in [Vector3::new(0.0, 0.5, 0.0), Vector3::new(0.0, 0.0, 1.0), Vector3::new(0.0, 0.5, 0.0)] {
+//!     let steps = 314;
+//!     for _ in 0..steps {
+//!         run.step(&omega_body, quarter / steps as f64);
+//!     }
+//! }
+//! let charts: Vec<(Chart, Chart)> = run.switches().iter().map(|s| (s.from, s.to)).collect();
+//! assert_eq!(
+//!     charts,
+//!     [
+//!         (Chart::Euler, Chart::Zenith),
+//!         (Chart::Zenith, Chart::Euler),
+//!         (Chart::Euler, Chart::Nadir),
+//!         (Chart::Nadir, Chart::Euler),
+//!     ]
+//! );
+//! // Every switch happened where |θ| crossed Θ, within one step.
+//! assert!(run.switches().iter().all(|s| (s.theta.abs().to_degrees() - 60.0).abs() < 1.0));
+//! // Level again on the reverse heading, against the exact solution R0·exp(t[ω]×).
+//! let end = run.attitude().to_euler();
+//! assert!((end.psi.abs() - std::f64::consts::PI).abs() < 1e-9);
+//! ```
+//!
+//! # Flying a figure
+//!
+//! The Extra 300 flies a hammerhead through the 6-DOF model, from trimmed level flight at the
+//! figure's entry speed:
+//!
+//! ```
+//! use stereoflight::aircraft::Aircraft;
+//! use stereoflight::autopilot::Figure;
+//! use stereoflight::sim::{SimConfig, Simulation};
+//!
+//! let extra = Aircraft::builtin("extra300").unwrap();
+//! let speed = Figure::Hammerhead.entry_speed(&extra);
+//! let mut sim = Simulation::trimmed(extra, speed, SimConfig::default()).unwrap();
+//! sim.start_figure(Figure::Hammerhead);
+//! while !sim.maneuver().is_some_and(|(_, done)| done) && sim.t() < 60.0 {
+//!     sim.step();
+//! }
+//! // Up through the zenith chart, down through the nadir chart.
+//! let charts: Vec<_> = sim.switches().iter().map(|s| s.to.name()).collect();
+//! assert_eq!(&charts[..4], ["zenith", "euler", "nadir", "euler"]);
+//! // The chart attitude and a quaternion integrated beside it agree to 1e-9 rad.
+//! assert!(sim.history().iter().all(|s| s.shadow_error < 1e-9));
+//! ```
 
 pub mod aircraft;
 pub mod app_model;

@@ -7,7 +7,7 @@
 /// `Display`, `serde::Serialize` (as the name) and a `FromStr` that says
 /// "unknown WHAT 'x' (valid: a, b, …)".
 ///
-/// ```ignore
+/// ```text
 /// named_enum!(Scheme, "scheme", {
 ///     ThreeRegime => "three-regime",
 ///     TwoRegime => "two-regime",

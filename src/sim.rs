@@ -3,6 +3,9 @@
 //! the chart-switch log, and the running difference between the extended-Euler attitude and its
 //! shadow quaternion.
 
+// Part of the library's public API: every public item says what it is.
+#![warn(missing_docs)]
+
 use std::collections::VecDeque;
 
 use nalgebra::Vector3;
@@ -22,7 +25,9 @@ pub const START_ALTITUDE: f64 = 1500.0;
 pub struct SimConfig {
     /// Fixed step, s.
     pub dt: f64,
+    /// How the attitude is integrated.
     pub scheme: Scheme,
+    /// Θ and the hysteresis.
     pub switching: SwitchingConfig,
     /// At most this many steps per call of [`Simulation::advance`] (no spiral of death after a
     /// hidden tab or a slow frame).
@@ -48,9 +53,13 @@ impl Default for SimConfig {
 pub struct Sample {
     /// s
     pub t: f64,
+    /// The state after the step.
     pub state: FlightState,
+    /// The chart the attitude was held in.
     pub chart: Chart,
+    /// The surfaces and throttle as they were (after the actuators).
     pub surfaces: Surfaces,
+    /// The pilot's or the autopilot's inputs.
     pub inputs: ControlInputs,
     /// The figure phase, or "manual".
     pub phase: &'static str,
@@ -132,34 +141,42 @@ impl Simulation {
         sim
     }
 
+    /// The aircraft flown.
     pub fn aircraft(&self) -> &Aircraft {
         &self.aircraft
     }
 
+    /// How it is set up.
     pub fn config(&self) -> &SimConfig {
         &self.config
     }
 
+    /// The state now.
     pub fn state(&self) -> &FlightState {
         self.integrator.state()
     }
 
+    /// Simulated time so far, s.
     pub fn t(&self) -> f64 {
         self.integrator.t()
     }
 
+    /// The surfaces and throttle now.
     pub fn surfaces(&self) -> &Surfaces {
         &self.surfaces
     }
 
+    /// The inputs of the last step.
     pub fn inputs(&self) -> &ControlInputs {
         &self.inputs
     }
 
+    /// Every chart switch so far, in order.
     pub fn switches(&self) -> &[ChartSwitch] {
         self.integrator.switches()
     }
 
+    /// The recorded steps, oldest first (at most `history_capacity`).
     pub fn history(&self) -> &VecDeque<Sample> {
         &self.history
     }
@@ -171,10 +188,12 @@ impl Simulation {
         self.dropped
     }
 
+    /// Whether [`Simulation::advance`] stands still.
     pub fn paused(&self) -> bool {
         self.paused
     }
 
+    /// Simulated seconds per second of wall time.
     pub fn time_scale(&self) -> f64 {
         self.time_scale
     }
@@ -212,15 +231,18 @@ impl Simulation {
         self.pilot = Pilot::Figure(figure, figure.controller(&self.aircraft));
     }
 
+    /// Stops [`Simulation::advance`] (single steps still step).
     pub fn pause(&mut self) {
         self.paused = true;
     }
 
+    /// Lets [`Simulation::advance`] run again.
     pub fn resume(&mut self) {
         self.paused = false;
         self.accumulator = 0.0;
     }
 
+    /// Sets simulated seconds per second of wall time, ×0.1–×4.
     pub fn set_time_scale(&mut self, scale: f64) -> Result<(), BadTimeScale> {
         if !(0.1..=4.0).contains(&scale) {
             return Err(BadTimeScale(scale));

@@ -26,23 +26,41 @@ pub const BUILTIN: [(&str, &str); 2] = [
 /// An aircraft definition that could not be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AircraftError {
+    /// No built-in aircraft has this name.
     #[error("unknown aircraft '{0}' (valid: {valid})", valid = builtin_names().join(", "))]
     Unknown(String),
+    /// An aircraft file could not be read.
     #[error("cannot read aircraft file '{path}': {message}")]
-    Read { path: String, message: String },
+    Read {
+        /// The file.
+        path: String,
+        /// Why it could not be read.
+        message: String,
+    },
+    /// An aircraft file was read, but a number in it is missing, not a number or out of range.
     #[error("aircraft '{name}': {message}")]
-    Invalid { name: String, message: String },
+    Invalid {
+        /// The aircraft's name.
+        name: String,
+        /// What is wrong, and where.
+        message: String,
+    },
 }
 
+/// The names of the built-in aircraft (`assets/aircraft/*.toml`), in the order menus list them.
 pub fn builtin_names() -> Vec<&'static str> {
     BUILTIN.iter().map(|(name, _)| *name).collect()
 }
 
+/// The wing, as the coefficients are referred to.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Geometry {
+    /// Reference wing area S, m².
     pub wing_area_m2: f64,
+    /// Span b, m.
     pub span_m: f64,
+    /// Mean aerodynamic chord c, m.
     pub chord_m: f64,
 }
 
@@ -51,52 +69,91 @@ pub struct Geometry {
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AeroCoefficients {
+    /// C_L0: lift at zero angle of attack.
     pub lift_0: f64,
+    /// C_Lα: lift slope of the linear region.
     pub lift_alpha: f64,
+    /// α0 of the stall blend (B&M eq. 4.10): where the linear model gives way to the flat plate, degrees.
     pub alpha_stall_deg: f64,
+    /// M of the stall blend: how quickly it gives way.
     pub stall_sharpness: f64,
+    /// C_D0: parasite drag.
     pub drag_0: f64,
+    /// Induced-drag factor, 1/(π e AR): C_D grows by it times C_L².
     pub drag_induced: f64,
+    /// Normal-force coefficient of the flat plate at α = 90°.
     pub flat_plate_normal: f64,
+    /// C_m0: pitching moment at zero angle of attack.
     pub pitch_0: f64,
+    /// C_mα: pitch stiffness.
     pub pitch_alpha: f64,
+    /// C_mq: pitch damping.
     pub pitch_q: f64,
+    /// C_Lδe: lift from the elevator.
     pub lift_elevator: f64,
+    /// C_mδe: pitching moment from the elevator (in the slipstream).
     pub pitch_elevator: f64,
+    /// C_Yβ: side force from sideslip.
     pub side_beta: f64,
+    /// Drag at β = 90° on the wing area: C_D grows by it times sin²β.
     pub side_drag: f64,
+    /// C_Yδr: side force from the rudder.
     pub side_rudder: f64,
+    /// C_lβ: dihedral effect.
     pub roll_beta: f64,
+    /// C_lp: roll damping.
     pub roll_p: f64,
+    /// C_lr: roll from yaw rate.
     pub roll_r: f64,
+    /// C_lδa: roll from the ailerons.
     pub roll_aileron: f64,
+    /// C_lδr: roll from the rudder.
     pub roll_rudder: f64,
+    /// C_nβ: weathercock stability.
     pub yaw_beta: f64,
+    /// C_np: yaw from roll rate.
     pub yaw_p: f64,
+    /// C_nr: yaw damping.
     pub yaw_r: f64,
+    /// C_nδa: adverse yaw of the ailerons.
     pub yaw_aileron: f64,
+    /// C_nδr: yaw from the rudder (in the slipstream).
     pub yaw_rudder: f64,
 }
 
+/// The engine and propeller: thrust T = δt·ηP/√(u² + V0²) with V0 = ηP/T_static, and the propeller's torque and angular momentum.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PropulsionData {
+    /// Shaft power at full throttle P, W.
     pub max_power_w: f64,
+    /// Thrust at full throttle and zero airspeed, N.
     pub static_thrust_n: f64,
+    /// Propulsive efficiency η in fast flight.
     pub efficiency: f64,
+    /// Propeller diameter, m (the slipstream's disc).
     pub prop_diameter_m: f64,
+    /// Propeller moment of inertia about its shaft, kg·m².
     pub prop_inertia_kgm2: f64,
+    /// Propeller speed, revolutions a minute (constant).
     pub prop_rpm: f64,
+    /// +1 clockwise seen from the cockpit, −1 the other way: the sign of its torque and gyroscopic moments.
     pub prop_spin: f64,
 }
 
+/// How far and how fast the surfaces and the throttle move.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControlLimits {
+    /// Elevator travel each way, degrees.
     pub elevator_max_deg: f64,
+    /// Aileron travel each way, degrees.
     pub aileron_max_deg: f64,
+    /// Rudder travel each way, degrees.
     pub rudder_max_deg: f64,
+    /// Fastest surface motion, degrees a second.
     pub surface_rate_deg_s: f64,
+    /// Fastest throttle motion, full range a second.
     pub throttle_rate_per_s: f64,
 }
 
@@ -104,12 +161,19 @@ pub struct ControlLimits {
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FigureSpeeds {
+    /// The speed of trimmed level flight at the start.
     pub trim: f64,
+    /// Loop.
     pub loop_: f64,
+    /// Hammerhead.
     pub hammerhead: f64,
+    /// Vertical roll.
     pub vertical_roll: f64,
+    /// Immelmann turn.
     pub immelmann: f64,
+    /// Split-S.
     pub split_s: f64,
+    /// Cuban eight.
     pub cuban_eight: f64,
 }
 
@@ -152,13 +216,21 @@ struct SpeedsFile {
 /// A validated aircraft.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Aircraft {
+    /// The name users type (`extra300`).
     pub name: String,
+    /// The name shown (`Extra 300L (aerobatic monoplane)`).
     pub title: String,
+    /// Mass and inertia.
     pub mass: MassProperties,
+    /// The wing.
     pub geometry: Geometry,
+    /// The aerodynamic coefficients.
     pub aero: AeroCoefficients,
+    /// Engine and propeller.
     pub propulsion: PropulsionData,
+    /// Surface and throttle limits.
     pub controls: ControlLimits,
+    /// Entry speeds of the figures.
     pub speeds: FigureSpeeds,
 }
 

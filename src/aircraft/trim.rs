@@ -25,20 +25,30 @@ pub struct Trim {
     pub altitude: f64,
     /// rad
     pub heading: f64,
+    /// Angle of attack, rad.
     pub alpha: f64,
+    /// Sideslip, rad (zero in level flight).
     pub beta: f64,
+    /// The surfaces and throttle that hold it.
     pub surfaces: Surfaces,
+    /// The whole state of that flight.
     pub state: FlightState,
 }
 
+/// Why no trim was found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrimError {
+    /// The speed is not a positive number.
     #[error("trim speed {0} m/s must be a positive number")]
     BadSpeed(f64),
+    /// No level flight exists at that speed (too slow, or beyond the power).
     #[error("{aircraft} cannot fly level at {airspeed} m/s: {reason}")]
     Infeasible {
+        /// The aircraft's title.
         aircraft: String,
+        /// The speed asked for, m/s.
         airspeed: f64,
+        /// What the solver ran into.
         reason: String,
     },
 }

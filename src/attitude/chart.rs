@@ -19,9 +19,13 @@ use super::zenith::Zenith;
 /// The name of a chart (or of the quaternion), as shown to users and written in files.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Chart {
+    /// Euler angles ψ, θ, φ: singular at both verticals.
     Euler,
+    /// Nadir coordinates λ_n, μ_n, σ: singular nose-up.
     Nadir,
+    /// Zenith coordinates λ_z, μ_z, δ: singular nose-down.
     Zenith,
+    /// The unit quaternion: no singularity (the reference).
     Quaternion,
 }
 
@@ -48,11 +52,13 @@ named_enum!(Chart, "chart", {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 #[error("the {chart} chart is singular at {}: it has no coordinates for this attitude", .chart.pole())]
 pub struct ChartSingular {
+    /// The chart that was asked.
     pub chart: Chart,
 }
 
 /// What every integrable representation provides to the integrators and to the dynamics.
 pub trait ChartCoordinates: OdeState {
+    /// Which chart this is.
     const CHART: Chart;
 
     /// The kinematic right-hand side: the rate of each coordinate for body rates
@@ -65,6 +71,7 @@ pub trait ChartCoordinates: OdeState {
     /// The sines and cosines of the chart's angles (ψ, θ, φ; σ; δ; none for the quaternion).
     type Trig: Copy;
 
+    /// The sines and cosines of the state's angles.
     fn trig(&self) -> Self::Trig;
 
     /// [`ChartCoordinates::trig`] of a state near `base` (an RK4 stage of the step that starts
@@ -100,13 +107,18 @@ pub trait ChartCoordinates: OdeState {
 /// An attitude held in one of the four representations.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Attitude {
+    /// In Euler angles.
     Euler(Euler),
+    /// In nadir coordinates.
     Nadir(Nadir),
+    /// In zenith coordinates.
     Zenith(Zenith),
+    /// As a unit quaternion.
     Quaternion(Quaternion),
 }
 
 impl Attitude {
+    /// The representation it is held in.
     pub fn chart(&self) -> Chart {
         match self {
             Attitude::Euler(_) => Chart::Euler,
@@ -116,6 +128,7 @@ impl Attitude {
         }
     }
 
+    /// R = earth_from_body, Eq. (1) or the chart's own a_ij.
     pub fn earth_from_body(&self) -> Matrix3<f64> {
         match self {
             Attitude::Euler(e) => e.earth_from_body(),
@@ -125,6 +138,7 @@ impl Attitude {
         }
     }
 
+    /// The Earth's down axis in body components (a31, a32, a33), from the chart's own formulas.
     pub fn down_in_body(&self) -> Vector3<f64> {
         match self {
             Attitude::Euler(e) => e.down_in_body(),
@@ -154,6 +168,7 @@ impl Attitude {
         }
     }
 
+    /// In nadir coordinates, by the most exact path from this representation; fails only nose-up.
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
         match self {
             Attitude::Euler(e) => e.to_nadir(),
@@ -163,6 +178,7 @@ impl Attitude {
         }
     }
 
+    /// In zenith coordinates, by the most exact path; fails only nose-down.
     pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
         match self {
             Attitude::Euler(e) => e.to_zenith(),
@@ -231,10 +247,15 @@ impl Attitude {
 /// One attitude in every representation (`None` where a chart is singular).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Representations {
+    /// Canonical Euler angles (φ = 0 at an exact vertical).
     pub euler: Euler,
+    /// Nadir coordinates; `None` nose-up.
     pub nadir: Option<Nadir>,
+    /// Zenith coordinates; `None` nose-down.
     pub zenith: Option<Zenith>,
+    /// The quaternion.
     pub quaternion: Quaternion,
+    /// R = earth_from_body.
     pub matrix: Matrix3<f64>,
 }
 

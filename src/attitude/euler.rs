@@ -27,6 +27,7 @@ pub struct Euler {
 }
 
 impl Euler {
+    /// From ψ, θ, φ in radians (any values: θ need not be canonical).
     pub const fn new(psi: f64, theta: f64, phi: f64) -> Self {
         Self { psi, theta, phi }
     }

@@ -42,6 +42,7 @@ impl AttitudeIntegrator {
         self.attitude = self.switching.settle(next, self.t);
     }
 
+    /// The attitude now, in the chart the scheme holds it in.
     pub fn attitude(&self) -> &Attitude {
         &self.attitude
     }
@@ -51,14 +52,17 @@ impl AttitudeIntegrator {
         self.t
     }
 
+    /// Steps taken so far.
     pub fn steps(&self) -> u64 {
         self.steps
     }
 
+    /// Every chart switch so far, in order.
     pub fn switches(&self) -> &[ChartSwitch] {
         self.switching.log()
     }
 
+    /// The scheme it integrates with.
     pub fn scheme(&self) -> Scheme {
         self.switching.scheme()
     }

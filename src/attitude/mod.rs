@@ -7,6 +7,9 @@
 //! "Mathematical Simulation of Near-Vertical Flight of Fixed-Wing Aircraft"; `docs/spec/formulas.md`
 //! lists every one used, with the corrections to the paper's printed text.
 
+// Part of the library's public API: every public item says what it is.
+#![warn(missing_docs)]
+
 pub mod angle;
 pub mod chart;
 pub mod conditioning;

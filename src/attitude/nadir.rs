@@ -15,6 +15,7 @@ use super::euler::{Euler, nadir_sigma_from_matrix};
 use super::ode::OdeState;
 use super::zenith::Zenith;
 
+/// Nadir coordinates (λ_n, μ_n, σ), Eq. (8).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Nadir {
     /// North component of A_n on p_n.
@@ -26,6 +27,7 @@ pub struct Nadir {
 }
 
 impl Nadir {
+    /// From λ_n, μ_n and σ (radians).
     pub const fn new(lambda: f64, mu: f64, sigma: f64) -> Self {
         Self { lambda, mu, sigma }
     }

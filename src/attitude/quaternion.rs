@@ -13,21 +13,29 @@ use super::nadir::Nadir;
 use super::ode::OdeState;
 use super::zenith::Zenith;
 
+/// A Hamilton quaternion, scalar first; as an attitude, q = qz(ψ) ⊗ qy(θ) ⊗ qx(φ).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Quaternion {
+    /// Scalar part.
     pub w: f64,
+    /// First vector component (body x, roll).
     pub x: f64,
+    /// Second vector component (body y, pitch).
     pub y: f64,
+    /// Third vector component (body z, yaw).
     pub z: f64,
 }
 
 impl Quaternion {
+    /// No rotation: level flight, heading north.
     pub const IDENTITY: Self = Self::new(1.0, 0.0, 0.0, 0.0);
 
+    /// From its four components (not normalised).
     pub const fn new(w: f64, x: f64, y: f64, z: f64) -> Self {
         Self { w, x, y, z }
     }
 
+    /// Its length (1 for an attitude).
     pub fn norm(&self) -> f64 {
         (self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z).sqrt()
     }

@@ -54,18 +54,24 @@ pub enum ConfigError {
         min = SwitchingConfig::THRESHOLD_MIN_DEG,
         max = SwitchingConfig::THRESHOLD_MAX_DEG
     )]
+    /// Θ outside 30°–75°.
     Threshold(f64),
     #[error(
         "hysteresis {0}° is out of range (allowed 0°–{max}°; 0.5° already removes chattering)",
         max = SwitchingConfig::HYSTERESIS_MAX_DEG
     )]
+    /// The hysteresis outside 0°–10°.
     Hysteresis(f64),
 }
 
 impl SwitchingConfig {
+    /// Θ unless set, degrees.
     pub const THRESHOLD_DEFAULT_DEG: f64 = 60.0;
+    /// The smallest Θ allowed, degrees.
     pub const THRESHOLD_MIN_DEG: f64 = 30.0;
+    /// The largest Θ allowed, degrees.
     pub const THRESHOLD_MAX_DEG: f64 = 75.0;
+    /// The largest hysteresis allowed, degrees.
     pub const HYSTERESIS_MAX_DEG: f64 = 10.0;
 
     /// Θ and h in degrees (the units users give them in).
@@ -107,7 +113,9 @@ impl Default for SwitchingConfig {
 pub struct ChartSwitch {
     /// Simulation time of the switch, s.
     pub t: f64,
+    /// The chart left.
     pub from: Chart,
+    /// The chart entered.
     pub to: Chart,
     /// θ at the switch, radians.
     pub theta: f64,
@@ -127,6 +135,7 @@ pub struct ChartSwitching {
 }
 
 impl ChartSwitching {
+    /// The rule of `scheme` with threshold and hysteresis `config`, with an empty log.
     pub fn new(scheme: Scheme, config: SwitchingConfig) -> Self {
         let threshold = config.threshold();
         // θ falls below Θ − h in zenith coordinates exactly when f_z > tan(π/4 − (Θ − h)/2), and
@@ -149,10 +158,12 @@ impl ChartSwitching {
         }
     }
 
+    /// The scheme.
     pub fn scheme(&self) -> Scheme {
         self.scheme
     }
 
+    /// Θ and the hysteresis.
     pub fn config(&self) -> SwitchingConfig {
         self.config
     }
@@ -162,6 +173,7 @@ impl ChartSwitching {
         &self.log
     }
 
+    /// Forgets the switches logged so far.
     pub fn clear_log(&mut self) {
         self.log.clear();
     }

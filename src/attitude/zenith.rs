@@ -14,6 +14,7 @@ use super::euler::{Euler, zenith_delta_from_matrix};
 use super::nadir::Nadir;
 use super::ode::OdeState;
 
+/// Zenith coordinates (λ_z, μ_z, δ), Eq. (14).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Zenith {
     /// North component of A_z on p_z.
@@ -25,6 +26,7 @@ pub struct Zenith {
 }
 
 impl Zenith {
+    /// From λ_z, μ_z and δ (radians).
     pub const fn new(lambda: f64, mu: f64, delta: f64) -> Self {
         Self { lambda, mu, delta }
     }

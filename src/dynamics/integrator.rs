@@ -18,6 +18,7 @@ pub struct FlightState {
     pub velocity_body: Vector3<f64>,
     /// rad/s, body axes (p, q, r).
     pub omega_body: Vector3<f64>,
+    /// The attitude, in the chart the scheme holds it in.
     pub attitude: Attitude,
     /// The same rotation integrated as a quaternion from the same stage body rates.
     pub shadow: Quaternion,
@@ -40,10 +41,12 @@ impl FlightState {
         }
     }
 
+    /// Altitude, m (−z in NED).
     pub fn altitude(&self) -> f64 {
         -self.position_ned.z
     }
 
+    /// Velocity in NED, m/s.
     pub fn velocity_ned(&self) -> Vector3<f64> {
         self.attitude.earth_from_body() * self.velocity_body
     }
@@ -89,6 +92,7 @@ pub struct RigidBodyIntegrator {
 }
 
 impl RigidBodyIntegrator {
+    /// An integrator from `initial`, whose attitude it converts into the chart `scheme` holds it in.
     pub fn new(initial: FlightState, scheme: Scheme, config: SwitchingConfig) -> Self {
         let switching = ChartSwitching::new(scheme, config);
         let attitude = switching.initial(&initial.attitude);
@@ -105,22 +109,27 @@ impl RigidBodyIntegrator {
         }
     }
 
+    /// The state now.
     pub fn state(&self) -> &FlightState {
         &self.state
     }
 
+    /// Time integrated so far, s.
     pub fn t(&self) -> f64 {
         self.t
     }
 
+    /// Steps taken so far.
     pub fn steps(&self) -> u64 {
         self.steps
     }
 
+    /// Every chart switch so far, in order.
     pub fn switches(&self) -> &[ChartSwitch] {
         self.switching.log()
     }
 
+    /// The scheme it integrates with.
     pub fn scheme(&self) -> Scheme {
         self.switching.scheme()
     }

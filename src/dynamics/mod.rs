@@ -2,6 +2,9 @@
 //! atmosphere, and one RK4 over the whole state with the attitude in the extended Euler angles
 //! (or, for comparison, a quaternion).
 
+// Part of the library's public API: every public item says what it is.
+#![warn(missing_docs)]
+
 pub mod atmosphere;
 pub mod integrator;
 pub mod rigid_body;

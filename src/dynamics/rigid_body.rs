@@ -39,6 +39,7 @@ impl MassProperties {
         Self::new(mass, inertia)
     }
 
+    /// Mass (kg) and inertia tensor about the c.g. in body axes (kg·m²); refused unless the mass is positive and the tensor symmetric, positive definite and physical (each principal moment at most the sum of the others).
     pub fn new(mass: f64, inertia: Matrix3<f64>) -> Result<Self, BadMassProperties> {
         if !(mass.is_finite() && mass > 0.0) {
             return Err(BadMassProperties(format!(
@@ -66,6 +67,7 @@ impl MassProperties {
         })
     }
 
+    /// I⁻¹, computed once.
     pub fn inertia_inverse(&self) -> &Matrix3<f64> {
         &self.inertia_inverse
     }
@@ -86,17 +88,24 @@ pub struct Wrench {
 /// What the force model sees of the state at an RK4 stage.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Motion {
+    /// Position, m, NED.
     pub position_ned: Vector3<f64>,
+    /// Velocity, m/s, body axes.
     pub velocity_body: Vector3<f64>,
+    /// Body rates (p, q, r), rad/s.
     pub omega_body: Vector3<f64>,
 }
 
 /// The full state with the attitude in chart `A`: the vector RK4 integrates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodyState<A> {
+    /// Position, m, NED.
     pub position_ned: Vector3<f64>,
+    /// Velocity, m/s, body axes.
     pub velocity_body: Vector3<f64>,
+    /// The attitude in chart `A`.
     pub attitude: A,
+    /// Body rates (p, q, r), rad/s.
     pub omega_body: Vector3<f64>,
     /// Shadow quaternion: the same rotation integrated as a quaternion in the same RK4 stages.
     pub shadow: Quaternion,
@@ -116,6 +125,7 @@ impl<A: OdeState> OdeState for BodyState<A> {
 }
 
 impl<A: ChartCoordinates> BodyState<A> {
+    /// What the force model sees of this state.
     pub fn motion(&self) -> Motion {
         Motion {
             position_ned: self.position_ned,
