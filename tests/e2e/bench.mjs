@@ -1,4 +1,10 @@
-// The web benchmark (`cargo xtask bench-web`): node bench.mjs BASE_URL PATH_TO_WASM
+// The web benchmark (`cargo xtask bench-web`):
+//   node bench.mjs BASE_URL PATH_TO_WASM [BASELINE_URL BASELINE_WASM]
+//
+// With a baseline (the smallest eframe + wgpu app, one triangle, built with the same profile
+// and wasm-opt: xtask/web-baseline), every figure is also measured for it in the same browser,
+// loads alternating, and printed as stereoflight's ratio to it: on a software GPU an absolute
+// time says more about the machine than about the program.
 //
 // Prints, for the release build: the .wasm transfer size gzipped; the cold load to the app's
 // first frame on 127.0.0.1 in headless Chromium (a fresh browser context each time, so nothing
@@ -17,14 +23,20 @@ import { execSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import zlib from 'node:zlib';
+import { PNG } from 'pngjs';
 import { launch, waitForApp, EXPECTED_BACKEND } from './lib.mjs';
 
-const [base, wasmPath] = process.argv.slice(2);
+const [base, wasmPath, baselineBase, baselineWasm] = process.argv.slice(2);
 const wasm = fs.readFileSync(wasmPath);
 const gzipped = zlib.gzipSync(wasm, { level: 9 }).length;
 const js = fs.readFileSync(wasmPath.replace(/_bg\.wasm$/, '.js'));
 const jsGzipped = zlib.gzipSync(js, { level: 9 }).length;
 console.log(`wasm: ${(wasm.length / 1e6).toFixed(2)} MB raw, ${(gzipped / 1e6).toFixed(2)} MB gzipped (goal ≤ 2.5 MB); JS glue ${(jsGzipped / 1e3).toFixed(1)} kB gzipped`);
+if (baselineWasm) {
+  const b = fs.readFileSync(baselineWasm);
+  const bz = zlib.gzipSync(b, { level: 9 }).length;
+  console.log(`baseline wasm: ${(b.length / 1e6).toFixed(2)} MB raw, ${(bz / 1e6).toFixed(2)} MB gzipped; stereoflight / baseline ${(gzipped / bz).toFixed(2)}`);
+}
 
 // Resolves in the page when the app has drawn its first frame, with performance.now().
 const FIRST_FRAME = `
@@ -38,6 +50,62 @@ const FIRST_FRAME = `
   });`;
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+// Whether a screenshot shows more than the page's background: over 2% of its pixels differ
+// from its top-left pixel by more than 24 levels (the app's "Loading…" line alone stays under).
+function nonBlank(buffer) {
+  const png = PNG.sync.read(buffer);
+  const d = png.data;
+  let differing = 0;
+  for (let i = 0; i < d.length; i += 16) {
+    if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) differing += 1;
+  }
+  return differing > 0.02 * (d.length / 16);
+}
+
+// Milliseconds from the start of navigation to the first non-blank screenshot, taken one after
+// another as fast as the browser gives them (what a user would see first, compositor included).
+async function firstNonBlank(browser, url) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  const start = Date.now();
+  await page.goto(url);
+  let ms = NaN;
+  while (Date.now() - start < 60_000) {
+    if (nonBlank(await page.screenshot())) {
+      ms = Date.now() - start;
+      break;
+    }
+  }
+  await context.close();
+  return ms;
+}
+
+// The cold load to the first frame in the page (performance.now() from navigation start).
+async function coldLoad(browser, url) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.addInitScript(FIRST_FRAME);
+  const page = await context.newPage();
+  await page.goto(url);
+  const ms = await page.evaluate(() => window.__firstFrame);
+  await context.close();
+  return ms;
+}
+
+// The baseline's frame: eframe's CPU time per frame over `seconds`, as for the app.
+async function baselineFrame(browser, variant, settle, before) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(`${baselineBase}/index.html`);
+  const backend = await waitForApp(page);
+  if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`baseline ${variant}: backend ${backend}`);
+  const note = before ? before() : '';
+  await page.waitForTimeout(settle);
+  const m = await measure(page, 10);
+  m.note = note;
+  await context.close();
+  return m;
+}
 
 // Every process's pid and command line (those that end meanwhile are left out).
 function processes() {
@@ -106,7 +174,7 @@ async function measure(page, seconds) {
   const mainS = busiest ? spent(main0, main1, busiest) : NaN;
   const perFrame = (s) => (frames > 0 ? (s * 1000) / frames : NaN);
   return {
-    mean: stats.mean_ms, app: stats.app_ms, fps: frames / ((t1[0] - t0[0]) / 1000),
+    mean: stats.mean_ms, app: stats.app_ms ?? NaN, fps: frames / ((t1[0] - t0[0]) / 1000),
     rendererMs: perFrame(rendererS), mainMs: perFrame(mainS), frames, steal,
   };
 }
@@ -160,39 +228,61 @@ async function hammerheadFrame(browser, variant, settle, before) {
   return { backend, m };
 }
 
-const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (lab, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}'); host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
+const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (model, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}'); host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
+
+const ratio = (a, b) => (b > 0 ? (a / b).toFixed(2) : 'n/a');
+const baseLine = (m) => `${m.mean.toFixed(2)} ms a frame; main thread ${m.mainMs.toFixed(1)} ms a frame; ${m.fps.toFixed(1)} frames/s; host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
 
 for (const variant of ['webgpu', 'webgl']) {
   const loads = [];
+  const baseLoads = [];
+  const shots = [];
+  const baseShots = [];
   const loadTicks = machineTicks();
   let loadSteal = 0;
   let backend;
   let plain;
+  let basePlain;
   let browser = await launch(variant);
   try {
+    // Alternating, so both see the same machine.
     for (let i = 0; i < 5; i++) {
-      const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-      await context.addInitScript(FIRST_FRAME);
-      const page = await context.newPage();
-      await page.goto(`${base}/index.html`);
-      loads.push(await page.evaluate(() => window.__firstFrame));
-      await context.close();
+      loads.push(await coldLoad(browser, `${base}/index.html`));
+      if (baselineBase) baseLoads.push(await coldLoad(browser, `${baselineBase}/index.html`));
+    }
+    for (let i = 0; i < 3; i++) {
+      shots.push(await firstNonBlank(browser, `${base}/index.html`));
+      if (baselineBase) baseShots.push(await firstNonBlank(browser, `${baselineBase}/index.html`));
     }
     loadSteal = stealShare(loadTicks, machineTicks());
     ({ backend, m: plain } = await hammerheadFrame(browser, variant, 8000));
+    if (baselineBase) basePlain = await baselineFrame(browser, variant, 8000);
   } finally {
     await browser.close();
   }
   browser = await launch(variant, STEADY_FLAGS);
   let steady;
+  let baseSteady;
   try {
     ({ m: steady } = await hammerheadFrame(browser, variant, 3000,
       () => (pinRenderer() ? '' : '; one core: not pinned')));
+    if (baselineBase) {
+      baseSteady = await baselineFrame(browser, variant, 3000,
+        () => (pinRenderer() ? '' : '; one core: not pinned'));
+    }
   } finally {
     await browser.close();
   }
-  console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${loads.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 1000 ms; host's steal ${(100 * loadSteal).toFixed(0)}%)`);
+  const list = (xs) => xs.map((x) => x.toFixed(0)).join(', ');
+  console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${list(loads)}; goal ≤ 1000 ms; host's steal ${(100 * loadSteal).toFixed(0)}%)`);
+  console.log(`${backend}: first non-blank screenshot ${median(shots).toFixed(0)} ms (median of ${shots.length}: ${list(shots)})`);
   console.log(`${backend}: CPU time per frame during the hammerhead, all views (goal ≤ 4 ms):`);
   console.log(`  steady (all wasm optimised, main thread on its own core): ${line(steady)}`);
   console.log(`  as it is, 9 s after load:                                ${line(plain)}`);
+  if (baselineBase) {
+    console.log(`${backend} baseline (one triangle): cold load to first frame ${median(baseLoads).toFixed(0)} ms (${list(baseLoads)}); first non-blank screenshot ${median(baseShots).toFixed(0)} ms (${list(baseShots)})`);
+    console.log(`  steady: ${baseLine(baseSteady)}`);
+    console.log(`  as it is: ${baseLine(basePlain)}`);
+    console.log(`${backend} ratios, stereoflight / baseline: load to first frame ${ratio(median(loads), median(baseLoads))}; first non-blank screenshot ${ratio(median(shots), median(baseShots))}; steady frame ${ratio(steady.mean, baseSteady.mean)}; frame as it is ${ratio(plain.mean, basePlain.mean)}`);
+  }
 }

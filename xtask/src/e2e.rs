@@ -5,7 +5,10 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use crate::web::{Profile, build_web, serve_in_background};
+use crate::web::{
+    Profile, build_wasm, build_web, build_web_linted, serve_folder_in_background,
+    serve_in_background,
+};
 use crate::{apt_install, root, run, run_counting, succeeds, target_dir};
 
 fn e2e_dir() -> PathBuf {
@@ -46,17 +49,25 @@ pub fn ensure_node_modules() -> Result<(), String> {
     if fresh {
         return Ok(());
     }
+    if !succeeds("npm", &["--version"]) {
+        return Err("npm is not installed (sudo apt-get install nodejs npm)".into());
+    }
     let mut npm = Command::new("npm");
     npm.args(["ci", "--no-audit", "--no-fund"])
         .current_dir(&dir);
     run(npm)
 }
 
-/// Prepares everything the browser needs and serves the app; returns the base URL.
-pub fn prepare(profile: Profile) -> Result<String, String> {
+/// Prepares everything the browser needs and serves the app (its build linted when `lint`);
+/// returns the base URL.
+pub fn prepare(profile: Profile, lint: bool) -> Result<String, String> {
     ensure_browser()?;
     ensure_node_modules()?;
-    build_web(profile)?;
+    if lint {
+        build_web_linted(profile)?;
+    } else {
+        build_web(profile)?;
+    }
     let port = serve_in_background(0)?;
     Ok(format!("http://127.0.0.1:{port}"))
 }
@@ -74,7 +85,7 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
 /// The browser tests of the app and of embedding, on both paths; screenshots go to
 /// target/e2e-shots.
 pub fn test() -> Result<(u64, u64), String> {
-    let base = prepare(Profile::Dev)?;
+    let base = prepare(Profile::Dev, true)?;
     let shots = target_dir().join("e2e-shots");
     let shots = shots.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
@@ -95,13 +106,33 @@ pub fn test() -> Result<(u64, u64), String> {
     }
 }
 
-/// `cargo xtask bench-web`: the release build's transfer size, cold load to first frame, and
-/// CPU time per frame during a hammerhead with every view showing.
+/// The baseline app of the web benchmark (`xtask/web-baseline`: eframe and wgpu drawing one
+/// triangle), built with the app's profile into `target/web-baseline/` beside its page, and
+/// served; returns its base URL.
+fn prepare_baseline(profile: Profile) -> Result<String, String> {
+    let dir = target_dir().join("web-baseline");
+    build_wasm("web-baseline", &dir.join("pkg"), profile, false)?;
+    let page = root().join("xtask/web-baseline/page");
+    for file in ["index.html", "main.js"] {
+        std::fs::copy(page.join(file), dir.join(file))
+            .map_err(|e| format!("cannot copy {file} to {}: {e}", dir.display()))?;
+    }
+    let port = serve_folder_in_background(dir, 0)?;
+    Ok(format!("http://127.0.0.1:{port}"))
+}
+
+/// `cargo xtask bench-web`: the release build's transfer size, cold load to first frame (in
+/// the page, and by the first non-blank screenshot), and CPU time per frame during a hammerhead
+/// with every view showing, each beside the same measure of the baseline app and as a ratio
+/// to it.
 pub fn bench() -> Result<(), String> {
-    let base = prepare(Profile::Release)?;
+    let base = prepare(Profile::Release, false)?;
+    let baseline = prepare_baseline(Profile::Release)?;
     let wasm = root().join("web/pkg/stereoflight_bg.wasm");
     let wasm = wasm.to_string_lossy();
-    let (_, _, ok) = run_node("bench.mjs", &[&base, &wasm])?;
+    let baseline_wasm = target_dir().join("web-baseline/pkg/web_baseline_bg.wasm");
+    let baseline_wasm = baseline_wasm.to_string_lossy();
+    let (_, _, ok) = run_node("bench.mjs", &[&base, &wasm, &baseline, &baseline_wasm])?;
     if ok {
         Ok(())
     } else {

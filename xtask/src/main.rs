@@ -5,6 +5,7 @@
 //! as root) or says exactly what is missing.
 
 mod e2e;
+mod vendor;
 mod web;
 
 use std::path::{Path, PathBuf};
@@ -13,10 +14,10 @@ use std::process::{Command, ExitCode};
 const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
-  test    the whole test suite: cargo fmt --check, clippy -D warnings (natively and for the
-          wasm build), every test (and the core's alone, without the renderer), a build of
-          the benchmarks, and the browser tests on WebGPU and WebGL2 (installs what it
-          needs first)
+  test    the whole test suite: cargo fmt --check, the vendored crate against its patch,
+          every build linted by clippy -D warnings (natively and for wasm), every test, each
+          benchmark run once, the doctests, cargo doc -D warnings, the core alone without the
+          renderer, and the browser tests on WebGPU and WebGL2 (installs what it needs first)
   bench   run the benchmarks (criterion) and print their figures
   build-web [--release]
           build the browser app into web/pkg (wasm-bindgen as a library; release adds LTO
@@ -25,7 +26,10 @@ tasks:
           the web build's gzipped size, cold load to first frame and CPU time per frame
           in headless Chromium
   serve [--dev] [--port N]
-          build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080";
+          build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080
+  vendor [--check]
+          make vendor/egui-wgpu again from the published crate and vendor/egui-wgpu.patch
+          (--check: only compare)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -42,12 +46,13 @@ fn main() -> ExitCode {
         },
         Some("serve") => web::serve(&args[1..]),
         Some("bench-web") => e2e::bench(),
+        Some("vendor") => vendor::vendor(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
         }
         Some(other) => Err(format!(
-            "unknown task '{other}' (valid: test, bench, build-web, bench-web, serve)\n\n{USAGE}"
+            "unknown task '{other}' (valid: test, bench, build-web, bench-web, serve, vendor)\n\n{USAGE}"
         )),
         None => Err(USAGE.to_string()),
     };
@@ -85,9 +90,11 @@ pub(crate) fn cargo() -> Command {
 pub(crate) fn run(mut command: Command) -> Result<(), String> {
     let shown = format!("{command:?}");
     eprintln!("xtask: running {shown}");
+    let start = std::time::Instant::now();
     let status = command
         .status()
         .map_err(|e| format!("cannot start {shown}: {e}"))?;
+    eprintln!("xtask: took {:.0} s", start.elapsed().as_secs_f64());
     if status.success() {
         Ok(())
     } else {
@@ -123,7 +130,7 @@ fn ensure_components() -> Result<(), String> {
 }
 
 /// Debian packages the tests need, with why, and a file that shows each is installed.
-const SYSTEM_PACKAGES: [(&str, &str, &str); 2] = [
+const SYSTEM_PACKAGES: [(&str, &str, &str); 3] = [
     (
         "libvulkan1",
         "the Vulkan loader, for the offscreen rendering tests",
@@ -133,6 +140,11 @@ const SYSTEM_PACKAGES: [(&str, &str, &str); 2] = [
         "mesa-vulkan-drivers",
         "Mesa's lavapipe, a software GPU for the offscreen rendering tests",
         "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json",
+    ),
+    (
+        "curl",
+        "downloads the published egui-wgpu to check vendor/ against its patch",
+        "/usr/bin/curl",
     ),
 ];
 
@@ -187,40 +199,69 @@ fn ensure_system_packages() -> Result<(), String> {
     ))
 }
 
+/// Where the toolchain's clippy-driver is (beside rustc, in its sysroot).
+fn clippy_driver() -> Result<PathBuf, String> {
+    let sysroot = Command::new("rustc")
+        .args(["--print", "sysroot"])
+        .output()
+        .map_err(|e| format!("cannot run rustc: {e}"))?;
+    let driver = PathBuf::from(String::from_utf8_lossy(&sysroot.stdout).trim())
+        .join("bin")
+        .join(if cfg!(windows) {
+            "clippy-driver.exe"
+        } else {
+            "clippy-driver"
+        });
+    if driver.exists() {
+        Ok(driver)
+    } else {
+        Err(format!(
+            "{} is missing: install the Rust component 'clippy'",
+            driver.display()
+        ))
+    }
+}
+
+/// A cargo command whose builds also lint: the workspace's crates are compiled by
+/// clippy-driver (rustc with clippy's lints), every warning an error. It is `cargo clippy
+/// -D warnings` and the build in one pass over the code, where `cargo clippy` alone would check
+/// every dependency once more in a configuration nothing else reuses.
+pub(crate) fn linted_cargo() -> Result<Command, String> {
+    let mut command = cargo();
+    command
+        .env("RUSTC_WORKSPACE_WRAPPER", clippy_driver()?)
+        .env("RUSTFLAGS", "-D warnings");
+    Ok(command)
+}
+
+/// The whole suite. Every build lints (see [`linted_cargo`]), and the native builds share one
+/// configuration (release, with the same flags): the tests, the benches (run once each, as
+/// tests), the examples, the doctests, the API docs and the core without the renderer reuse
+/// each other's dependencies.
 fn test() -> Result<(), String> {
+    let start = std::time::Instant::now();
     ensure_components()?;
     ensure_system_packages()?;
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--", "--check"]);
     run(fmt)?;
-    let mut clippy = cargo();
-    clippy.args([
-        "clippy",
-        "--workspace",
-        "--all-targets",
-        "--",
-        "-D",
-        "warnings",
-    ]);
-    run(clippy)?;
-    // The browser entry point (src/web.rs, src/web/) builds only for wasm: lint it there too.
+    vendor::vendor(&["--check".to_string()])?;
     web::ensure_wasm_target()?;
-    let mut wasm_clippy = cargo();
-    wasm_clippy.args([
-        "clippy",
-        "--lib",
-        "--target",
-        "wasm32-unknown-unknown",
-        "--",
-        "-D",
-        "warnings",
-    ]);
-    run(wasm_clippy)?;
-    let mut tests = cargo();
-    tests.args(["test", "--workspace", "--release"]);
+    let mut tests = linted_cargo()?;
+    tests.args(["test", "--workspace", "--release", "--all-targets"]);
     let (mut passed, mut failed) = run_counting_tests(tests)?;
+    let mut doctests = linted_cargo()?;
+    doctests.args(["test", "--workspace", "--release", "--doc"]);
+    let (p, f) = run_counting_tests(doctests)?;
+    passed += p;
+    failed += f;
+    // The library's documentation builds without a warning (broken links, missing docs).
+    let mut doc = linted_cargo()?;
+    doc.args(["doc", "--release", "--no-deps", "--lib"])
+        .env("RUSTDOCFLAGS", "-D warnings");
+    run(doc)?;
     // The simulation core must build and pass on its own, without the renderer.
-    let mut core = cargo();
+    let mut core = linted_cargo()?;
     core.args([
         "test",
         "--release",
@@ -232,11 +273,8 @@ fn test() -> Result<(), String> {
     let (core_passed, core_failed) = run_counting_tests(core)?;
     passed += core_passed;
     failed += core_failed;
-    // The benchmarks must keep compiling; running them is `cargo xtask bench`.
-    let mut benches = cargo();
-    benches.args(["bench", "--no-run"]);
-    run(benches)?;
-    // The browser end-to-end tests, on WebGPU and on WebGL2.
+    // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
+    // entry point, src/web.rs and src/web/, which only build for wasm).
     match e2e::test() {
         Ok((p, f)) => {
             passed += p;
@@ -247,7 +285,10 @@ fn test() -> Result<(), String> {
             return Err(e);
         }
     }
-    println!("xtask: {passed} passed, {failed} failed");
+    println!(
+        "xtask: {passed} passed, {failed} failed in {:.0} s",
+        start.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 
@@ -261,6 +302,7 @@ pub(crate) fn run_counting(
     use std::io::{BufRead, BufReader};
     let shown = format!("{command:?}");
     eprintln!("xtask: running {shown}");
+    let start = std::time::Instant::now();
     let mut child = command
         .stdout(std::process::Stdio::piped())
         .spawn()
@@ -276,6 +318,7 @@ pub(crate) fn run_counting(
         }
     }
     let status = child.wait().map_err(|e| format!("{shown}: {e}"))?;
+    eprintln!("xtask: took {:.0} s", start.elapsed().as_secs_f64());
     Ok((passed, failed, status.success()))
 }
 
@@ -298,11 +341,9 @@ pub(crate) fn count_before(text: &str, label: &str) -> u64 {
         .unwrap_or(0)
 }
 
+/// Every benchmark target (`benches/*.rs`), each printing its figures.
 fn bench() -> Result<(), String> {
-    for name in ["attitude", "flight", "render", "frame"] {
-        let mut benches = cargo();
-        benches.args(["bench", "--bench", name]);
-        run(benches)?;
-    }
-    Ok(())
+    let mut benches = cargo();
+    benches.args(["bench", "--benches"]);
+    run(benches)
 }

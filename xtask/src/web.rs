@@ -50,10 +50,33 @@ pub fn ensure_wasm_target() -> Result<(), String> {
 
 /// Builds `web/pkg/` (stereoflight.js + stereoflight_bg.wasm).
 pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
+    build_wasm("stereoflight", &web_dir().join("pkg"), profile, false)
+}
+
+/// The same, its build linted as the tests' builds are ([`crate::linted_cargo`]).
+pub fn build_web_linted(profile: Profile) -> Result<PathBuf, String> {
+    build_wasm("stereoflight", &web_dir().join("pkg"), profile, true)
+}
+
+/// Builds workspace package `package`'s library for the browser into `out` (`<name>.js` and
+/// `<name>_bg.wasm`, with `-` in the package's name as `_`), linted by clippy when `lint`, and
+/// returns the wasm's path.
+pub fn build_wasm(
+    package: &str,
+    out: &Path,
+    profile: Profile,
+    lint: bool,
+) -> Result<PathBuf, String> {
     ensure_wasm_target()?;
-    let mut build = cargo();
+    let mut build = if lint {
+        crate::linted_cargo()?
+    } else {
+        cargo()
+    };
     build.args([
         "rustc",
+        "-p",
+        package,
         "--lib",
         "--crate-type",
         "cdylib",
@@ -63,23 +86,23 @@ pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
         profile.cargo_profile(),
     ]);
     run(build)?;
+    let name = package.replace('-', "_");
     let wasm = target_dir()
         .join("wasm32-unknown-unknown")
         .join(profile.cargo_profile())
-        .join("stereoflight.wasm");
-    let out = web_dir().join("pkg");
-    std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+        .join(format!("{name}.wasm"));
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     eprintln!("xtask: wasm-bindgen {} → {}", wasm.display(), out.display());
     wasm_bindgen_cli_support::Bindgen::new()
         .input_path(&wasm)
-        .out_name("stereoflight")
+        .out_name(&name)
         .web(true)
         .map_err(|e| format!("wasm-bindgen: {e}"))?
         .omit_default_module_path(false)
         .typescript(false)
-        .generate(&out)
+        .generate(out)
         .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
-    let bound = out.join("stereoflight_bg.wasm");
+    let bound = out.join(format!("{name}_bg.wasm"));
     if profile == Profile::Release {
         optimise(&bound)?;
     }
@@ -96,7 +119,8 @@ pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
 /// caller; see [`optimise`].
 const ONE_CALLER_INLINE_MAX_SIZE: u32 = 500;
 
-/// `wasm-opt -Os` from npm's binaryen (installed by `npm ci` in tests/e2e), when present.
+/// `wasm-opt -Os` from npm's binaryen, which `npm ci` in tests/e2e installs (run here if it has
+/// not been: every release build is optimised, whether or not the browser tests were run).
 ///
 /// By default binaryen inlines every function that has one caller, whatever its size. That
 /// merged egui's text layout into one 125 kB function and wgpu-core's command encoding into a
@@ -110,11 +134,13 @@ const ONE_CALLER_INLINE_MAX_SIZE: u32 = 500;
 fn optimise(wasm: &Path) -> Result<(), String> {
     let wasm_opt = root().join("tests/e2e/node_modules/.bin/wasm-opt");
     if !wasm_opt.exists() {
-        eprintln!(
-            "xtask: {} not found (run `npm ci` in tests/e2e); the wasm is not shrunk further",
-            wasm_opt.display()
-        );
-        return Ok(());
+        eprintln!("xtask: getting binaryen's wasm-opt: npm ci in tests/e2e");
+        crate::e2e::ensure_node_modules().map_err(|e| {
+            format!(
+                "{e}\nthe release build needs wasm-opt from npm's binaryen: install Node.js and npm \
+                 (sudo apt-get install nodejs npm), or build with --dev"
+            )
+        })?;
     }
     let optimised = wasm.with_extension("opt.wasm");
     let mut opt = Command::new(&wasm_opt);
@@ -207,10 +233,15 @@ fn respond(mut stream: TcpStream, root: &Path) {
 /// Serves `web/` on 127.0.0.1:`port` (0: any free port) in background threads; returns the
 /// bound port.
 pub fn serve_in_background(port: u16) -> Result<u16, String> {
+    serve_folder_in_background(web_dir(), port)
+}
+
+/// Serves the files under `root` on 127.0.0.1:`port` (0: any free port) in background threads;
+/// returns the bound port.
+pub fn serve_folder_in_background(root: PathBuf, port: u16) -> Result<u16, String> {
     let listener = TcpListener::bind(("127.0.0.1", port))
         .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
     let port = listener.local_addr().map_err(|e| e.to_string())?.port();
-    let root = web_dir();
     std::thread::spawn(move || {
         for stream in listener.incoming().flatten() {
             let root = root.clone();

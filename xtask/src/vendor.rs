@@ -1,0 +1,126 @@
+//! `cargo xtask vendor [--check]`: the patched copy of egui-wgpu in `vendor/` made again from
+//! the crate as published on crates.io and `vendor/egui-wgpu.patch`, so the copy is never more
+//! than the published crate plus that patch (`vendor/README.md` says what the patch does and
+//! what would let it go). With `--check` it only compares, and fails on any difference.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::{root, run, target_dir};
+
+/// The patched crate: its name and the version its copy started from.
+const CRATE: (&str, &str) = ("egui-wgpu", "0.37.0");
+/// Files of a published crate that its vendored copy leaves out (cargo's packaging records).
+const PACKAGING: [&str; 3] = [".cargo_vcs_info.json", "Cargo.lock", "Cargo.toml.orig"];
+
+pub fn vendor(args: &[String]) -> Result<(), String> {
+    let check = match args {
+        [] => false,
+        [flag] if flag == "--check" => true,
+        other => {
+            return Err(format!(
+                "unknown option '{}' for vendor (valid: --check)",
+                other.join(" ")
+            ));
+        }
+    };
+    let (name, version) = CRATE;
+    let work = target_dir().join("vendor");
+    std::fs::create_dir_all(&work).map_err(|e| format!("cannot create {}: {e}", work.display()))?;
+    let archive = work.join(format!("{name}-{version}.crate"));
+    if !archive.exists() {
+        let url = format!("https://static.crates.io/crates/{name}/{name}-{version}.crate");
+        let mut curl = Command::new("curl");
+        curl.args(["--fail", "--silent", "--show-error", "--location", "-o"])
+            .arg(&archive)
+            .arg(&url);
+        run(curl).map_err(|e| format!("{e}\ncannot download {url} (needs curl and crates.io)"))?;
+    }
+    let fresh = work.join(format!("{name}-{version}"));
+    if fresh.exists() {
+        std::fs::remove_dir_all(&fresh)
+            .map_err(|e| format!("cannot clear {}: {e}", fresh.display()))?;
+    }
+    let mut untar = Command::new("tar");
+    untar.arg("xzf").arg(&archive).arg("-C").arg(&work);
+    run(untar)?;
+    for file in PACKAGING {
+        std::fs::remove_file(fresh.join(file)).ok();
+    }
+    let patch = root().join(format!("vendor/{name}.patch"));
+    let mut apply = Command::new("git");
+    apply.arg("apply").arg(&patch).current_dir(&fresh);
+    run(apply).map_err(|e| {
+        format!(
+            "{e}\n{} no longer applies to {name} {version}",
+            patch.display()
+        )
+    })?;
+    let vendored = root().join("vendor").join(name);
+    let differences = compare(&fresh, &vendored)?;
+    if check {
+        if differences.is_empty() {
+            eprintln!(
+                "xtask: vendor/{name} is {name} {version} as published, plus vendor/{name}.patch"
+            );
+            Ok(())
+        } else {
+            Err(format!(
+                "vendor/{name} is not {name} {version} plus vendor/{name}.patch: {} differ \
+                 (after changing the copy, write the patch again: see vendor/README.md)",
+                differences.join(", ")
+            ))
+        }
+    } else {
+        std::fs::remove_dir_all(&vendored).ok();
+        copy_tree(&fresh, &vendored)?;
+        eprintln!("xtask: vendor/{name} made again from {name} {version} and its patch");
+        Ok(())
+    }
+}
+
+/// Every file, relative to `dir`, sorted.
+fn files(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let entries =
+            std::fs::read_dir(&d).map_err(|e| format!("cannot read {}: {e}", d.display()))?;
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if let Ok(relative) = path.strip_prefix(dir) {
+                out.push(relative.to_path_buf());
+            }
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// The relative paths whose contents differ between two trees (or that only one has).
+fn compare(a: &Path, b: &Path) -> Result<Vec<String>, String> {
+    let (fa, fb) = (files(a)?, files(b)?);
+    let mut all: Vec<&PathBuf> = fa.iter().chain(fb.iter()).collect();
+    all.sort();
+    all.dedup();
+    Ok(all
+        .into_iter()
+        .filter(|p| std::fs::read(a.join(p)).ok() != std::fs::read(b.join(p)).ok())
+        .map(|p| p.display().to_string())
+        .collect())
+}
+
+fn copy_tree(from: &Path, to: &Path) -> Result<(), String> {
+    for file in files(from)? {
+        let target = to.join(&file);
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent)
+                .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+        }
+        std::fs::copy(from.join(&file), &target)
+            .map_err(|e| format!("cannot copy to {}: {e}", target.display()))?;
+    }
+    Ok(())
+}
