@@ -48,8 +48,14 @@ pub fn vendor(args: &[String]) -> Result<(), String> {
         std::fs::remove_file(fresh.join(file)).ok();
     }
     let patch = root().join(format!("vendor/{name}.patch"));
+    // Inside a repository (target/ is one's) `git apply` would patch paths relative to its
+    // root and skip the rest: the ceiling makes it treat the folder as no repository's.
     let mut apply = Command::new("git");
-    apply.arg("apply").arg(&patch).current_dir(&fresh);
+    apply
+        .arg("apply")
+        .arg(&patch)
+        .current_dir(&fresh)
+        .env("GIT_CEILING_DIRECTORIES", &work);
     run(apply).map_err(|e| {
         format!(
             "{e}\n{} no longer applies to {name} {version}",
