@@ -11,7 +11,9 @@ mod simulate;
 
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+#[cfg(feature = "app")]
+use clap::Args;
+use clap::{Parser, Subcommand};
 
 use crate::attitude::Scheme;
 
