@@ -95,3 +95,67 @@ fn the_phone_layout_is_steady_and_fits_the_width() {
         }
     }
 }
+
+/// The views' rectangles of the layout of `query` at `size`, after it settles, with teach mode
+/// on or off.
+fn views_of(query: &str, size: egui::Vec2, teach: bool) -> Vec<(String, egui::Rect)> {
+    let (mut app, notices) = HeadlessApp::new(query, size);
+    assert!(notices.is_empty(), "{query}: {notices:?}");
+    app.bench.teach = teach;
+    app.idle(6);
+    app.rects()
+        .into_iter()
+        .filter(|(k, _)| k.starts_with("view:"))
+        .collect()
+}
+
+#[test]
+fn teach_mode_puts_each_explanation_under_its_view_and_keeps_every_view() {
+    let room = stereoflight::ui::EXPLANATION_ROOM;
+    let layouts = [
+        ("", egui::vec2(1280.0, 720.0)),
+        ("", egui::vec2(1600.0, 1000.0)),
+        ("", egui::vec2(390.0, 844.0)),
+        ("view=sphere", egui::vec2(1280.0, 720.0)),
+        ("view=threshold", egui::vec2(1280.0, 720.0)),
+        ("view=compare", egui::vec2(1280.0, 720.0)),
+        ("view=overview&ui=minimal", egui::vec2(1280.0, 720.0)),
+    ];
+    for (query, size) in layouts {
+        let plain = views_of(query, size, false);
+        let taught = views_of(query, size, true);
+        let names =
+            |v: &[(String, egui::Rect)]| v.iter().map(|(k, _)| k.clone()).collect::<Vec<_>>();
+        assert_eq!(
+            names(&taught),
+            names(&plain),
+            "{query} at {size:?}: teach mode lost a view"
+        );
+        for ((name, t), (_, p)) in taught.iter().zip(&plain) {
+            assert!(
+                t.width() >= p.width() - 1.0 && t.height() >= p.height() - room - 1.0,
+                "{query} at {size:?}: in teach mode '{name}' is {t:?}, outside it {p:?}"
+            );
+            // On the screen (the phone's views stack in a scrolling column: there only across).
+            let on_screen = if size.x < 720.0 {
+                t.left() >= -0.5 && t.right() <= size.x + 0.5
+            } else {
+                egui::Rect::from_min_size(egui::Pos2::ZERO, size)
+                    .expand(0.5)
+                    .contains_rect(*t)
+            };
+            assert!(
+                on_screen,
+                "{query} at {size:?}: '{name}' {t:?} is off the screen"
+            );
+        }
+        for (i, (a, ra)) in taught.iter().enumerate() {
+            for (b, rb) in &taught[i + 1..] {
+                assert!(
+                    ra.intersect(*rb).area() < 1.0,
+                    "{query} at {size:?}: in teach mode '{a}' {ra:?} and '{b}' {rb:?} overlap"
+                );
+            }
+        }
+    }
+}

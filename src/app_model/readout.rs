@@ -1,10 +1,16 @@
-//! What the readouts, plots, the JS API and the tests read off one moment of a flight.
+//! What the views, readouts, plots, the JS API and the tests read off the model: the moment
+//! shown (the latest, or the one scrubbed to), in every chart; the trails, the path flown and
+//! the plotted series up to it; and compare mode's twin beside it.
 
+use nalgebra::{Vector2, Vector3};
 use serde::Serialize;
 
-use crate::attitude::{Attitude, Chart, EulerConditioning, Representations};
+use super::history_memo;
+use super::{AppModel, MAX_POINTS, PLOT_POINTS, TRAIL_POINTS, TRAIL_SECONDS};
+use crate::attitude::{Attitude, Chart, ChartSwitch, EulerConditioning, Representations, exact};
 use crate::autopilot::Figure;
 use crate::sim::{Sample, Simulation};
+use crate::sphere::{Plane, Symbol};
 
 /// The attitude of one moment in every chart, for readouts, the JS API and tests.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -83,5 +89,108 @@ pub(super) fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
         digits_lost: conditioning.digits_lost,
         airspeed: sample.state.velocity_body.norm(),
         altitude: sample.state.altitude(),
+    }
+}
+
+impl AppModel {
+    /// The sample the views show: the scrubbed one, or the latest.
+    pub fn shown(&self) -> &Sample {
+        let history = self.sim.history();
+        let index = self
+            .scrub
+            .unwrap_or(history.len().saturating_sub(1))
+            .min(history.len().saturating_sub(1));
+        &history[index]
+    }
+
+    /// The twin's sample at the shown moment.
+    pub fn twin_shown(&self) -> Option<&Sample> {
+        let twin = self.twin.as_ref()?;
+        let t = self.shown().t;
+        let history = twin.history();
+        let i = history.partition_point(|s| s.t < t - 1e-9);
+        history.get(i.min(history.len().saturating_sub(1)))
+    }
+
+    fn shown_index(&self) -> usize {
+        self.scrub
+            .unwrap_or(self.sim.history().len().saturating_sub(1))
+    }
+
+    /// Switches up to the shown moment.
+    pub fn switches(&self) -> impl Iterator<Item = &ChartSwitch> {
+        let t = self.shown().t;
+        self.sim.switches().iter().filter(move |s| s.t <= t + 1e-12)
+    }
+
+    /// The shown attitude in every chart.
+    pub fn readout(&self) -> Readout {
+        readout_of(self.shown(), &self.sim)
+    }
+
+    /// Readout of the twin at the shown moment.
+    pub fn twin_readout(&self) -> Option<Readout> {
+        Some(readout_of(self.twin_shown()?, self.twin.as_ref()?))
+    }
+
+    /// Picks of the last `seconds` up to the shown moment (see [`history_memo::picks`]).
+    fn recent(&self, seconds: f64, max_points: usize) -> impl Iterator<Item = (u64, &Sample)> {
+        let history = self.sim.history();
+        let end = self.shown_index() + 1;
+        let t_end = self.shown().t;
+        let start = history.partition_point(|s| s.t < t_end - seconds);
+        history_memo::picks(history, self.sim.dropped(), start, end, max_points)
+    }
+
+    /// The last [`TRAIL_SECONDS`] of A's projection on the nadir and on the zenith plane, oldest
+    /// first (points where it is finite, within 50 of the centre): one attitude matrix per
+    /// sample serves both planes, and a sample's points are kept for the next frame.
+    pub fn trails(&self) -> (Vec<Vector2<f64>>, Vec<Vector2<f64>>) {
+        let project = |s: &Sample| {
+            let a = Symbol::from_matrix(&s.state.attitude.earth_from_body()).a;
+            let on = |plane: Plane| plane.project(&a).filter(|p| p.norm() < 50.0);
+            (on(Plane::Nadir), on(Plane::Zenith))
+        };
+        let points = self
+            .trail_memo
+            .values(self.recent(TRAIL_SECONDS, TRAIL_POINTS), project);
+        (
+            points.iter().filter_map(|p| p.0).collect(),
+            points.iter().filter_map(|p| p.1).collect(),
+        )
+    }
+
+    /// The path flown so far (NED, m), oldest first.
+    pub fn flight_path(&self) -> Vec<Vector3<f64>> {
+        self.recent(f64::INFINITY, MAX_POINTS)
+            .map(|(_, s)| s.state.position_ned)
+            .collect()
+    }
+
+    /// The history as plot points, up to the shown moment.
+    pub fn plot_points(&self) -> Vec<PlotPoint> {
+        self.plot_memo
+            .values(self.recent(f64::INFINITY, PLOT_POINTS), plot_point)
+    }
+
+    /// The twin's history as plot points.
+    pub fn twin_plot_points(&self) -> Vec<PlotPoint> {
+        let Some(twin) = &self.twin else {
+            return Vec::new();
+        };
+        let t_end = self.shown().t;
+        let history = twin.history();
+        let end = history.partition_point(|s| s.t <= t_end + 1e-9);
+        let picks = history_memo::picks(history, twin.dropped(), 0, end, PLOT_POINTS);
+        self.twin_plot_memo.values(picks, plot_point)
+    }
+
+    /// Geodesic distance between the two runs' attitudes at the shown moment, rad.
+    pub fn divergence(&self) -> Option<f64> {
+        let twin = self.twin_shown()?;
+        Some(exact::geodesic_distance(
+            &self.shown().state.attitude.earth_from_body(),
+            &twin.state.attitude.earth_from_body(),
+        ))
     }
 }

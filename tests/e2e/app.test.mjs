@@ -196,6 +196,42 @@ try {
     await p.context().close();
   });
 
+  await check('teach mode keeps every view on screen and drawn, each explanation under its view', async () => {
+    for (const viewport of [{ width: 1280, height: 720 }, { width: 1600, height: 1000 }]) {
+      const p = await openPage(browser, `${base}/index.html`, { viewport });
+      await waitForApp(p);
+      await p.waitForTimeout(1500);
+      const names = ['view:main', 'view:sphere', 'view:nadir', 'view:zenith'];
+      const before = {};
+      for (const n of names) before[n] = await widget(p, n);
+      const button = await widget(p, 'teach');
+      await p.mouse.click(button.x + button.w / 2, button.y + button.h / 2);
+      await p.waitForTimeout(2000);
+      const buffer = await shot(p, `9-teach-${viewport.width}`);
+      const rects = [];
+      for (const n of names) {
+        const r = await widget(p, n);
+        rects.push([n, r]);
+        assert(r.x >= 0 && r.y >= 0 && r.x + r.w <= viewport.width + 0.5 && r.y + r.h <= viewport.height + 0.5,
+          `${viewport.width}×${viewport.height}: in teach mode ${n} ${JSON.stringify(r)} is off the page`);
+        assert(r.w >= before[n].w - 1 && r.h >= before[n].h - 41,
+          `${viewport.width}×${viewport.height}: ${n} shrank from ${JSON.stringify(before[n])} to ${JSON.stringify(r)}`);
+        const stats = pixelStats(buffer, r);
+        assert(stats.variance > 50 && stats.colours > 12, `${n} looks undrawn in teach mode: ${JSON.stringify(stats)}`);
+      }
+      for (let i = 0; i < rects.length; i++) {
+        for (let j = i + 1; j < rects.length; j++) {
+          const [a, ra] = rects[i];
+          const [b, rb] = rects[j];
+          const w = Math.min(ra.x + ra.w, rb.x + rb.w) - Math.max(ra.x, rb.x);
+          const h = Math.min(ra.y + ra.h, rb.y + rb.h) - Math.max(ra.y, rb.y);
+          assert(w <= 1 || h <= 1, `in teach mode ${a} and ${b} overlap`);
+        }
+      }
+      await p.context().close();
+    }
+  });
+
   await check('a 390-px phone at DPR 3 lays out without a resize loop', async () => {
     const phone = await openPage(browser, `${base}/index.html`, {
       viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true,

@@ -1,0 +1,82 @@
+//! What floats over the layout: the minimal UI's readout, the notices of bad options, and the
+//! window of keys.
+
+use eframe::egui::{self, Color32, RichText};
+
+use super::{Workbench, keys, readouts, time};
+use crate::app_model::AppModel;
+
+impl Workbench {
+    pub(super) fn minimal_overlay(&mut self, ui: &mut egui::Ui, model: &AppModel) {
+        let r = model.readout();
+        egui::Frame::new()
+            .fill(Color32::from_black_alpha(150))
+            .corner_radius(6.0)
+            .inner_margin(6.0)
+            .show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    readouts::chart_indicator(ui, r.chart);
+                    time::play_pause(ui, model, self);
+                    let e = r.euler_deg;
+                    ui.label(
+                        RichText::new(format!("ψ {:+.1}° θ {:+.1}° φ {:+.1}°", e[0], e[1], e[2]))
+                            .monospace()
+                            .color(Color32::from_gray(230)),
+                    );
+                    if let Some((name, _)) = model.sim().maneuver() {
+                        ui.label(
+                            RichText::new(format!("{name}: {}", r.phase))
+                                .color(Color32::from_gray(200)),
+                        );
+                    }
+                });
+            });
+    }
+
+    pub(super) fn notices_overlay(&mut self, ctx: &egui::Context) {
+        if self.notices.is_empty() {
+            return;
+        }
+        let mut dismiss = false;
+        egui::Area::new(egui::Id::unique("notices"))
+            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
+            .order(egui::Order::Foreground)
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style())
+                    .fill(Color32::from_rgb(90, 50, 20))
+                    .show(ui, |ui| {
+                        ui.set_max_width(520.0);
+                        for n in &self.notices {
+                            ui.label(
+                                RichText::new(format!("{}: {}", n.key, n.message))
+                                    .color(Color32::from_rgb(255, 225, 190)),
+                            );
+                        }
+                        dismiss = ui.button("OK").clicked();
+                    });
+            });
+        if dismiss {
+            self.notices.clear();
+        }
+    }
+
+    pub(super) fn help_window(&mut self, ctx: &egui::Context) {
+        let mut open = true;
+        egui::Window::new("Keys")
+            .open(&mut open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
+            .show(ctx, |ui| {
+                egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                    for (key, what) in keys::HELP {
+                        ui.label(RichText::new(key).monospace().strong());
+                        ui.label(what);
+                        ui.end_row();
+                    }
+                });
+                ui.label("Click a view first so the page has the keyboard.");
+            });
+        self.help_open = open;
+    }
+}
