@@ -3,17 +3,49 @@
 
 mod support;
 
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 use serde_json::Value;
 use support::*;
 
+/// Runs the binary; a run that has not ended after a minute is killed and fails the test (a
+/// hang is a defect, not a slow test).
 fn stereoflight(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+    use std::io::Read;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_stereoflight"))
         .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    // Read both pipes while waiting, so a long output cannot block the child.
+    let drain = |mut pipe: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            pipe.read_to_end(&mut bytes).ok();
+            bytes
+        })
+    };
+    let stdout = drain(Box::new(child.stdout.take().expect("piped")));
+    let stderr = drain(Box::new(child.stderr.take().expect("piped")));
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("the binary can be waited for") {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(60) {
+            child.kill().ok();
+            panic!("stereoflight {args:?} did not end within 60 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: stdout.join().expect("stdout read"),
+        stderr: stderr.join().expect("stderr read"),
+    }
 }
 
 fn json(args: &[&str]) -> Value {
@@ -319,6 +351,13 @@ fn integrate_rejects_bad_input_in_one_line() {
         r#"{"initial": {"matrix": [[1,0,0],[0,1,0],[0,0,1]]}, "dt": 0.01, "threshold_deg": 20, "segments": [{"duration": 1, "body_rates_deg_s": [0, 10, 0]}]}"#,
     );
     rejects(&["integrate", &file_threshold], &["20°"]);
+    // Two segments whose step counts saturate wrapped an unchecked sum below the limit: the run
+    // never ended.
+    let huge = write(
+        "huge.json",
+        r#"{"initial": {"euler_deg": [0, 0, 0]}, "dt": 0.01, "segments": [{"duration": 1e20, "body_rates": [0, 0, 0]}, {"duration": 1, "body_rates": [0, 0, 0]}]}"#,
+    );
+    rejects(&["integrate", &huge], &["segment 1 of 2", "1000000000"]);
     // ...and a flag overrides the file.
     let ok = json(&["integrate", &file_threshold, "--threshold-deg", "45"]);
     assert_eq!(ok["steps"], 100);

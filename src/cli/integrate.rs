@@ -91,11 +91,14 @@ pub(super) fn run(args: &IntegrateArgs) -> Result<String, CliError> {
             "--dt {dt} must be a positive number of seconds"
         )));
     }
-    let steps = scenario.total_steps(dt);
-    if steps > MAX_STEPS {
+    if let Err(i) = scenario.total_steps(dt, MAX_STEPS) {
+        let segment = &scenario.segments[i];
         return Err(CliError::Usage(format!(
-            "dt = {dt} s over {} s would take {steps} steps (at most {MAX_STEPS}); choose a larger dt",
-            scenario.duration()
+            "at dt = {dt} s, segment {} of {} (duration {} s) takes the run past {MAX_STEPS} steps; \
+             choose a larger dt or shorter segments",
+            i + 1,
+            scenario.segments.len(),
+            segment.duration
         )));
     }
     let integrator = scenario

@@ -118,12 +118,19 @@ impl KinematicScenario {
         ((duration / dt).round() as u64).max(1)
     }
 
-    /// Total steps at step `dt`.
-    pub fn total_steps(&self, dt: f64) -> u64 {
-        self.segments
-            .iter()
-            .map(|s| Self::steps_in(s.duration, dt))
-            .sum()
+    /// Total steps at step `dt`, if it is at most `limit`; otherwise the (0-based) index of the
+    /// segment that takes the count past it. Summed with checked arithmetic: two segments of
+    /// saturated counts (a 1e20 s segment) once wrapped the total below the limit, and the run
+    /// never ended.
+    pub fn total_steps(&self, dt: f64, limit: u64) -> Result<u64, usize> {
+        let mut total: u64 = 0;
+        for (i, s) in self.segments.iter().enumerate() {
+            total = total
+                .checked_add(Self::steps_in(s.duration, dt))
+                .filter(|&t| t <= limit)
+                .ok_or(i)?;
+        }
+        Ok(total)
     }
 
     /// Total duration, s.
