@@ -134,3 +134,9 @@ pub mod ui;
 mod wasm_hypot;
 #[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod web;
+
+/// The README's Rust examples, compiled and run as doctests so that they cannot drift from the
+/// library.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

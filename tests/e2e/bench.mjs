@@ -92,21 +92,6 @@ async function coldLoad(browser, url) {
   return ms;
 }
 
-// The baseline's frame: eframe's CPU time per frame over `seconds`, as for the app.
-async function baselineFrame(browser, variant, settle, before) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-  const page = await context.newPage();
-  await page.goto(`${baselineBase}/index.html`);
-  const backend = await waitForApp(page);
-  if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`baseline ${variant}: backend ${backend}`);
-  const note = before ? before() : '';
-  await page.waitForTimeout(settle);
-  const m = await measure(page, 10);
-  m.note = note;
-  await context.close();
-  return m;
-}
-
 // Every process's pid and command line (those that end meanwhile are left out).
 function processes() {
   const out = [];
@@ -210,23 +195,30 @@ function pinRenderer() {
   return true;
 }
 
-// Opens the app, waits `settle` ms, starts the hammerhead and measures `seconds` of it.
-async function hammerheadFrame(browser, variant, settle, before) {
+// Opens `url` (the app's page, or with `app` false another's), waits `settle` ms, starts the
+// hammerhead (the app only) and measures 10 s of frames.
+async function hammerheadFrame(browser, variant, settle, before, url = `${base}/index.html`, app = true) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();
-  await page.goto(`${base}/index.html`);
+  await page.goto(url);
   const backend = await waitForApp(page);
-  if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`${variant}: backend ${backend}`);
+  if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`${url} on ${variant}: backend ${backend}`);
   const note = before ? before() : '';
   await page.waitForTimeout(settle);
-  await page.evaluate(() => window.stereoflight.runManeuver('hammerhead'));
-  await page.waitForTimeout(1000);
+  if (app) {
+    await page.evaluate(() => window.stereoflight.runManeuver('hammerhead'));
+    await page.waitForTimeout(1000);
+  }
   const m = await measure(page, 10);
-  m.phase = (await page.evaluate(() => JSON.parse(window.stereoflight.state()))).phase;
+  m.phase = app ? (await page.evaluate(() => JSON.parse(window.stereoflight.state()))).phase : '';
   m.note = note;
   await context.close();
   return { backend, m };
 }
+
+// The baseline's frame, measured as the app's.
+const baselineFrame = async (browser, variant, settle, before) =>
+  (await hammerheadFrame(browser, variant, settle, before, `${baselineBase}/index.html`, false)).m;
 
 const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (model, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}'); host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
 
