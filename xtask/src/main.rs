@@ -225,12 +225,15 @@ fn clippy_driver() -> Result<PathBuf, String> {
 /// A cargo command whose builds also lint: the workspace's crates are compiled by
 /// clippy-driver (rustc with clippy's lints), every warning an error. It is `cargo clippy
 /// -D warnings` and the build in one pass over the code, where `cargo clippy` alone would check
-/// every dependency once more in a configuration nothing else reuses.
+/// every dependency once more in a configuration nothing else reuses. The lint level goes to
+/// clippy-driver alone (`CLIPPY_ARGS`, as `cargo clippy -- -D warnings` passes it), not through
+/// `RUSTFLAGS`, which would change every dependency's build and share nothing with a plain
+/// `cargo build`.
 pub(crate) fn linted_cargo() -> Result<Command, String> {
     let mut command = cargo();
     command
         .env("RUSTC_WORKSPACE_WRAPPER", clippy_driver()?)
-        .env("RUSTFLAGS", "-D warnings");
+        .env("CLIPPY_ARGS", "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__");
     Ok(command)
 }
 
@@ -247,11 +250,22 @@ fn test() -> Result<(), String> {
     run(fmt)?;
     vendor::vendor(&["--check".to_string()])?;
     web::ensure_wasm_target()?;
+    // xtask has no tests: it is linted in the build that runs it, not built again for release.
+    let mut xtask = linted_cargo()?;
+    xtask.args(["build", "--package", "xtask"]);
+    run(xtask)?;
     let mut tests = linted_cargo()?;
-    tests.args(["test", "--workspace", "--release", "--all-targets"]);
+    tests.args([
+        "test",
+        "--workspace",
+        "--exclude",
+        "xtask",
+        "--release",
+        "--all-targets",
+    ]);
     let (mut passed, mut failed) = run_counting_tests(tests)?;
     let mut doctests = linted_cargo()?;
-    doctests.args(["test", "--workspace", "--release", "--doc"]);
+    doctests.args(["test", "--workspace", "--exclude", "xtask", "--release", "--doc"]);
     let (p, f) = run_counting_tests(doctests)?;
     passed += p;
     failed += f;
@@ -341,9 +355,11 @@ pub(crate) fn count_before(text: &str, label: &str) -> u64 {
         .unwrap_or(0)
 }
 
-/// Every benchmark target (`benches/*.rs`), each printing its figures.
+/// Every benchmark target (`benches/*.rs`), each printing its figures. Built with the release
+/// profile (the bench profile's settings are the same), so the benches reuse the tests' and the
+/// command line's dependencies.
 fn bench() -> Result<(), String> {
     let mut benches = cargo();
-    benches.args(["bench", "--benches"]);
+    benches.args(["bench", "--profile", "release", "--benches"]);
     run(benches)
 }
