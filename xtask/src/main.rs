@@ -233,7 +233,10 @@ pub(crate) fn linted_cargo() -> Result<Command, String> {
     let mut command = cargo();
     command
         .env("RUSTC_WORKSPACE_WRAPPER", clippy_driver()?)
-        .env("CLIPPY_ARGS", "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__");
+        .env(
+            "CLIPPY_ARGS",
+            "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
+        );
     Ok(command)
 }
 
@@ -265,7 +268,14 @@ fn test() -> Result<(), String> {
     ]);
     let (mut passed, mut failed) = run_counting_tests(tests)?;
     let mut doctests = linted_cargo()?;
-    doctests.args(["test", "--workspace", "--exclude", "xtask", "--release", "--doc"]);
+    doctests.args([
+        "test",
+        "--workspace",
+        "--exclude",
+        "xtask",
+        "--release",
+        "--doc",
+    ]);
     let (p, f) = run_counting_tests(doctests)?;
     passed += p;
     failed += f;
