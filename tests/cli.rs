@@ -632,3 +632,95 @@ fn render_without_an_adapter_says_how_to_get_one() {
     );
     assert!(!stderr.contains("panicked"));
 }
+
+/// A reader that has gone (`| head`) or a full disk behind stdout: `convert` and `integrate`
+/// end with a quiet exit or one line, never a panic (issue 16, item 9; `println!` panicked with
+/// exit status 101, "failed printing to stdout").
+#[test]
+fn a_closed_or_full_stdout_is_no_panic() {
+    let hh = "assets/scenarios/kinematic/hammerhead.json";
+    for args in [
+        &["convert", "--from", "euler", "--deg", "15", "0", "35"][..],
+        &["integrate", hh][..],
+    ] {
+        let run = |stdout: Stdio| {
+            Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+                .args(args)
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .stdout(stdout)
+                .stderr(Stdio::piped())
+                .output()
+                .expect("the binary runs")
+        };
+        // The read end closed before the program starts: every write meets a broken pipe.
+        let (reader, writer) = std::io::pipe().expect("a pipe");
+        drop(reader);
+        let closed = run(Stdio::from(writer));
+        let stderr = String::from_utf8_lossy(&closed.stderr);
+        assert_eq!(
+            closed.status.code(),
+            Some(0),
+            "{args:?} into a closed pipe: {stderr}"
+        );
+        assert!(
+            stderr.is_empty(),
+            "{args:?} into a closed pipe said: {stderr}"
+        );
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .expect("/dev/full");
+        let out = run(Stdio::from(full));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(1),
+            "{args:?} into a full disk: {stderr}"
+        );
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("cannot write") && !stderr.contains("panicked"),
+            "{args:?}: {stderr}"
+        );
+    }
+}
+
+/// Output files are written whole or not at all (issue 16, item 8): an output that cannot be
+/// put in place leaves nothing behind, and an output named like the input is refused before
+/// anything is written.
+#[test]
+fn outputs_are_whole_or_absent_and_never_the_input() {
+    let dir = TempDir::new("outputs");
+    let scenario = dir.join("hammerhead.toml");
+    let original = std::fs::read_to_string("assets/scenarios/hammerhead.toml").unwrap();
+    std::fs::write(&scenario, &original).unwrap();
+    let scenario_arg = scenario.to_string_lossy().into_owned();
+    rejects(
+        &["simulate", &scenario_arg, "--out", &scenario_arg],
+        &["is the input file"],
+    );
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), original);
+    // A folder where the file should go: the rename fails, and no partial file is left.
+    let blocked = dir.join("blocked.csv");
+    std::fs::create_dir(&blocked).unwrap();
+    let out = stereoflight(&[
+        "simulate",
+        &scenario_arg,
+        "--out",
+        &blocked.to_string_lossy(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("cannot write") && stderr.contains("blocked.csv"),
+        "{stderr}"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("partial"))
+        .collect();
+    assert!(leftovers.is_empty(), "left behind: {leftovers:?}");
+    assert!(blocked.is_dir());
+}

@@ -5,6 +5,7 @@
 mod convert;
 mod integrate;
 mod json;
+mod output_file;
 #[cfg(feature = "app")]
 mod render;
 mod simulate;
@@ -117,18 +118,32 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Command::Render(args) => render::run(&args),
     };
     match result {
-        Ok(output) => {
-            if !output.is_empty() {
-                println!("{output}");
-            }
-            ExitCode::SUCCESS
-        }
+        Ok(output) => print_output(&output),
         Err(CliError::Usage(message)) => {
             eprintln!("error: {message}");
             ExitCode::from(2)
         }
         Err(CliError::Failure(message)) => {
             eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Writes a command's output to stdout. A reader that stops early (`| head`) ends the run
+/// quietly, as it would end any Unix tool; another write error (a full disk behind a
+/// redirection) is one line and exit status 1. `println!` would panic on either.
+fn print_output(output: &str) -> ExitCode {
+    use std::io::Write;
+    if output.is_empty() {
+        return ExitCode::SUCCESS;
+    }
+    let mut stdout = std::io::stdout().lock();
+    match writeln!(stdout, "{output}").and_then(|()| stdout.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: cannot write the output: {e}");
             ExitCode::from(1)
         }
     }

@@ -8,7 +8,7 @@ use clap::Args;
 use crate::attitude::{Attitude, Euler, Scheme, SwitchingConfig};
 use crate::scenario::FlightScenario;
 
-use super::{CliError, parse_finite};
+use super::{CliError, output_file, parse_finite};
 
 #[derive(Debug, Args)]
 pub struct RenderArgs {
@@ -71,13 +71,20 @@ pub(super) fn run(args: &RenderArgs) -> Result<String, CliError> {
             args.out.display()
         )));
     }
+    if let Some(scenario) = &args.scenario {
+        output_file::not_an_input(&args.out, scenario)?;
+    }
     let config = SwitchingConfig::from_degrees(args.threshold_deg, 0.0)
         .map_err(|e| CliError::Usage(e.to_string()))?;
     let (earth_from_body, chart, trail_nadir, trail_zenith, position_ned, flight_path) =
         match (&args.scenario, args.t) {
             (Some(path), Some(t)) => {
                 let shown = path.display();
-                let is_json = path.extension().and_then(|e| e.to_str()) == Some("json");
+                // As `simulate` reads them: .json (any case) is JSON, anything else TOML.
+                let is_json = path
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .is_some_and(|e| e.eq_ignore_ascii_case("json"));
                 let text = std::fs::read_to_string(path)
                     .map_err(|e| CliError::Usage(format!("cannot read scenario '{shown}': {e}")))?;
                 let mut scenario = FlightScenario::parse(&text, is_json)
@@ -154,9 +161,11 @@ pub(super) fn run(args: &RenderArgs) -> Result<String, CliError> {
     let (width, height) = args.size;
     let picture = offscreen::render_picture(&gpu, &mut renderer, &scene, width, height)
         .map_err(|e| CliError::Failure(e.to_string()))?;
+    let mut png = std::io::Cursor::new(Vec::new());
     picture
-        .save(&args.out)
-        .map_err(|e| CliError::Failure(format!("cannot write '{}': {e}", args.out.display())))?;
+        .write_to(&mut png, image::ImageFormat::Png)
+        .map_err(|e| CliError::Failure(format!("cannot encode the PNG: {e}")))?;
+    output_file::write_whole(&args.out, png.get_ref())?;
     eprintln!(
         "wrote {} ({width}×{height}, {} view, rendered on {} via {:?})",
         args.out.display(),

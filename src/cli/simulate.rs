@@ -7,7 +7,7 @@ use clap::Args;
 
 use crate::scenario::{FlightScenario, write_csv, write_json};
 
-use super::CliError;
+use super::{CliError, output_file};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -19,6 +19,9 @@ pub struct SimulateArgs {
 }
 
 pub(super) fn run(args: &SimulateArgs) -> Result<String, CliError> {
+    if let Some(out) = &args.out {
+        output_file::not_an_input(out, &args.scenario)?;
+    }
     let path = args.scenario.display();
     let extension = |p: &std::path::Path| {
         p.extension()
@@ -79,8 +82,7 @@ pub(super) fn run(args: &SimulateArgs) -> Result<String, CliError> {
     written.map_err(|e| CliError::Failure(format!("cannot write the trajectory: {e}")))?;
     match &args.out {
         Some(out) => {
-            std::fs::write(out, &buffer)
-                .map_err(|e| CliError::Failure(format!("cannot write '{}': {e}", out.display())))?;
+            output_file::write_whole(out, &buffer)?;
             let charts: Vec<String> = run
                 .switches
                 .iter()
