@@ -46,29 +46,16 @@ impl HeadlessApp {
     /// options gave.
     pub fn new(query: &str, size: egui::Vec2) -> (Self, Vec<Notice>) {
         let (options, mut notices) = AppOptions::from_query(query);
-        Self::with_options(&options, size, &mut notices)
-    }
-
-    fn with_options(
-        options: &AppOptions,
-        size: egui::Vec2,
-        notices: &mut Vec<Notice>,
-    ) -> (Self, Vec<Notice>) {
-        let (model, model_notices) = AppModel::new(options);
+        let (model, model_notices) = AppModel::new(&options);
         notices.extend(model_notices);
         let app = Self {
             model,
-            bench: Workbench::new(options, vec![]),
+            bench: Workbench::new(&options, vec![]),
             ctx: egui::Context::default(),
             size,
             frame: 0,
         };
-        (app, std::mem::take(notices))
-    }
-
-    /// Frames run so far.
-    pub fn frames(&self) -> u64 {
-        self.frame
+        (app, notices)
     }
 
     /// One frame with `events` and no GPU: the views draw a placeholder of their size. Returns
