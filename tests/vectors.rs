@@ -352,3 +352,68 @@ fn wrapping_matches_the_stored_convention() {
         }
     }
 }
+
+/// `near_pole.json` (made with SciPy by `tests/vectors/make_near_pole.py`): 1e-8° … 1° from each
+/// pole, every route from a matrix, a quaternion or Euler angles to each chart is exact to its
+/// conditioning, and agrees with SciPy's own quaternion of the same matrix.
+#[test]
+fn near_pole_conversions_are_exact_to_their_conditioning() {
+    let mut checked = 0;
+    for case in cases("near_pole.json") {
+        let id = case["id"].as_str().unwrap();
+        let [psi, theta, phi] = vec3(&case["euler_rad"]);
+        let euler = Euler::new(psi, theta, phi);
+        let m = matrix(&case["matrix"]);
+        let [w, x, y, z] = vec4(&case["quat_wxyz"]);
+        let q = Quaternion::new(w, x, y, z);
+        let tol = f(&case["tol_angle"]);
+        let n = &case["nadir"];
+        let (lam, mu, sigma) = (f(&n["lam"]), f(&n["mu"]), f(&n["sigma"]));
+        let tol_lm = f(&n["tol_lam_mu"]);
+        let scipy_sigma = f(&case["scipy_sigma"]);
+        for (route, c) in [
+            ("matrix", Nadir::from_matrix(&m)),
+            ("quaternion", q.to_nadir()),
+            ("euler", euler.to_nadir()),
+        ] {
+            let c = c.unwrap_or_else(|e| panic!("{id}: {route}→nadir: {e}"));
+            let err = angle_err(c.sigma, sigma);
+            assert!(err <= tol, "{id}: {route}→σ off by {err:e} > {tol:e}");
+            let err = angle_err(c.sigma, scipy_sigma);
+            assert!(err <= 2.0 * tol, "{id}: {route}→σ vs SciPy {err:e}");
+            assert!((c.lambda - lam).abs() <= tol_lm, "{id}: {route}→λn");
+            assert!((c.mu - mu).abs() <= tol_lm, "{id}: {route}→μn");
+        }
+        let z = &case["zenith"];
+        let (lam, mu, delta) = (f(&z["lam"]), f(&z["mu"]), f(&z["delta"]));
+        let tol_lm = f(&z["tol_lam_mu"]);
+        let scipy_delta = f(&case["scipy_delta"]);
+        for (route, c) in [
+            ("matrix", Zenith::from_matrix(&m)),
+            ("quaternion", q.to_zenith()),
+            ("euler", euler.to_zenith()),
+        ] {
+            let c = c.unwrap_or_else(|e| panic!("{id}: {route}→zenith: {e}"));
+            let err = angle_err(c.delta, delta);
+            assert!(err <= tol, "{id}: {route}→δ off by {err:e} > {tol:e}");
+            let err = angle_err(c.delta, scipy_delta);
+            assert!(err <= 2.0 * tol, "{id}: {route}→δ vs SciPy {err:e}");
+            assert!((c.lambda - lam).abs() <= tol_lm, "{id}: {route}→λz");
+            assert!((c.mu - mu).abs() <= tol_lm, "{id}: {route}→μz");
+        }
+        // Euler angles themselves: ψ and φ alone are as ill-conditioned there as the far chart's
+        // angle; the angle about the vertical that the near chart keeps is not.
+        let e = Euler::from_matrix(&m);
+        let err = if case["pole"] == "nose-up" {
+            angle_err(e.psi - e.phi, delta)
+        } else {
+            angle_err(e.psi + e.phi, sigma)
+        };
+        assert!(
+            err <= tol,
+            "{id}: matrix→Euler about the vertical off by {err:e}"
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 102);
+}

@@ -202,15 +202,38 @@ fn euler_rate(
     Euler::new(turn, q * c_phi - r * s_phi, p + turn * s_theta)
 }
 
-/// δ = ψ − φ from the matrix: atan2(a23 − a12, a22 + a13), well conditioned nose-up
-/// (|(a23 − a12, a22 + a13)| = 1 + sin θ).
+/// δ = ψ − φ from the matrix, to its conditioning at every attitude (docs/spec/formulas.md §4).
+/// Nose-up (a31 ≤ 0), atan2(a23 − a12, a22 + a13), whose two arguments have length 1 + sin θ ≥ 1.
+/// Nose-down that length shrinks as 1 + sin θ ≈ d²/2 at a distance d from the pole, and the atan2
+/// would lose every digit (an error of 2ε/d²); there δ = 2ψ − σ, with ψ = atan2(a21, a11) and σ
+/// from its well-conditioned form, whose error 2ε/d is the conditioning of δ itself: a change of ε
+/// in the matrix moves ψ, and so δ, by about that much.
 pub(crate) fn zenith_delta_from_matrix(m: &Matrix3<f64>) -> f64 {
+    if m[(2, 0)] > 0.0 {
+        wrap_pi(2.0 * m[(1, 0)].atan2(m[(0, 0)]) - nadir_sigma_well_conditioned(m))
+    } else {
+        zenith_delta_well_conditioned(m)
+    }
+}
+
+/// σ = ψ + φ from the matrix, to its conditioning at every attitude: the mirror image of
+/// [`zenith_delta_from_matrix`]. Nose-down (a31 ≥ 0), atan2(−(a12 + a23), a22 − a13), of length
+/// 1 − sin θ ≥ 1; nose-up, σ = 2ψ − δ.
+pub(crate) fn nadir_sigma_from_matrix(m: &Matrix3<f64>) -> f64 {
+    if m[(2, 0)] < 0.0 {
+        wrap_pi(2.0 * m[(1, 0)].atan2(m[(0, 0)]) - zenith_delta_well_conditioned(m))
+    } else {
+        nadir_sigma_well_conditioned(m)
+    }
+}
+
+/// atan2(a23 − a12, a22 + a13): δ where 1 + sin θ is not small.
+fn zenith_delta_well_conditioned(m: &Matrix3<f64>) -> f64 {
     (m[(1, 2)] - m[(0, 1)]).atan2(m[(1, 1)] + m[(0, 2)])
 }
 
-/// σ = ψ + φ from the matrix: atan2(−(a12 + a23), a22 − a13), well conditioned nose-down
-/// (|(a12 + a23, a22 − a13)| = 1 − sin θ).
-pub(crate) fn nadir_sigma_from_matrix(m: &Matrix3<f64>) -> f64 {
+/// atan2(−(a12 + a23), a22 − a13): σ where 1 − sin θ is not small.
+fn nadir_sigma_well_conditioned(m: &Matrix3<f64>) -> f64 {
     (-(m[(0, 1)] + m[(1, 2)])).atan2(m[(1, 1)] - m[(0, 2)])
 }
 

@@ -85,8 +85,8 @@ impl Nadir {
     }
 
     /// Inverse of the a_ij (docs/spec/formulas.md §4): λ_n = a11/(1 + a31), μ_n = a21/(1 + a31),
-    /// σ = atan2(−(a12 + a23), a22 − a13). For a31 < 0, 1 + a31 is computed as
-    /// (a11² + a21²)/(1 − a31), which has no cancellation. Fails only at nose-up.
+    /// σ exact to its conditioning (see `nadir_sigma_from_matrix`). For a31 < 0, 1 + a31 is
+    /// computed as (a11² + a21²)/(1 − a31), which has no cancellation. Fails only at nose-up.
     pub fn from_matrix(m: &Matrix3<f64>) -> Result<Self, ChartSingular> {
         let (a11, a21, a31) = (m[(0, 0)], m[(1, 0)], m[(2, 0)]);
         let horizontal_sq = a11 * a11 + a21 * a21;

@@ -84,7 +84,7 @@ impl Zenith {
     }
 
     /// Inverse of the a_ij (docs/spec/formulas.md §4): λ_z = a11/(1 − a31), μ_z = a21/(1 − a31),
-    /// δ = atan2(a23 − a12, a22 + a13); for a31 > 0, 1 − a31 = (a11² + a21²)/(1 + a31).
+    /// δ exact to its conditioning (see `zenith_delta_from_matrix`); for a31 > 0, 1 − a31 = (a11² + a21²)/(1 + a31).
     /// Fails only at nose-down.
     pub fn from_matrix(m: &Matrix3<f64>) -> Result<Self, ChartSingular> {
         let (a11, a21, a31) = (m[(0, 0)], m[(1, 0)], m[(2, 0)]);
