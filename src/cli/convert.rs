@@ -28,7 +28,7 @@ pub struct ConvertArgs {
     /// Angles (ψ θ φ, σ, δ) are in degrees instead of radians
     #[arg(long)]
     pub deg: bool,
-    /// The values; negative numbers need no `--`
+    /// The values; negative numbers (-1e-5, -inf) need no `--`
     #[arg(required = true, allow_negative_numbers = true, value_name = "V")]
     pub values: Vec<String>,
 }

@@ -93,11 +93,57 @@ pub enum CliError {
     Failure(String),
 }
 
+/// Parses the command line as clap does, except that any token Rust reads as a number is a
+/// value, never a flag. clap's `allow_negative_numbers` knows `-1`, `-0.5` and `-1e5` only; it
+/// takes `-1e-5`, `-6.4E-05`, `-inf` and `-nan` for short flags, though the CLI's own output
+/// (`-6.12e-17`) is full of such numbers. A finite one is respelt without an exponent, with the
+/// same value to the last bit (Rust's shortest round-trip decimal); a non-finite one is refused
+/// here, by name, since no option takes it.
+pub fn parse_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Cli, ParseError> {
+    let mut line = Vec::new();
+    let mut after_terminator = false;
+    for arg in args {
+        let respelt = match arg.to_str() {
+            Some(text) if !after_terminator && text.starts_with('-') && text.len() > 1 => {
+                match text.trim().parse::<f64>() {
+                    Ok(v) if text.bytes().any(|b| b.is_ascii_alphabetic()) => {
+                        if !v.is_finite() {
+                            return Err(ParseError::NotFinite(text.to_string()));
+                        }
+                        Some(format!("{v}").into())
+                    }
+                    _ => None,
+                }
+            }
+            Some("--") => {
+                after_terminator = true;
+                None
+            }
+            _ => None,
+        };
+        line.push(respelt.unwrap_or(arg));
+    }
+    Cli::try_parse_from(line).map_err(ParseError::Clap)
+}
+
+/// Why a command line did not parse.
+#[derive(Debug)]
+pub enum ParseError {
+    /// `-inf`, `-nan` and the like, which no option accepts.
+    NotFinite(String),
+    /// Everything else, as clap says it.
+    Clap(clap::Error),
+}
+
 /// Parses `args` and runs the command, printing JSON on stdout and errors on stderr.
 pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> ExitCode {
-    let cli = match Cli::try_parse_from(args) {
+    let cli = match parse_args(args) {
         Ok(cli) => cli,
-        Err(e) => return report_clap_error(e),
+        Err(ParseError::Clap(e)) => return report_clap_error(e),
+        Err(ParseError::NotFinite(value)) => {
+            eprintln!("error: '{value}' is not a finite number: every number must be finite");
+            return ExitCode::from(2);
+        }
     };
     let Some(command) = cli.command else {
         #[cfg(feature = "app")]

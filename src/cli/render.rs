@@ -22,7 +22,7 @@ pub struct RenderArgs {
     #[arg(long, requires = "t")]
     pub scenario: Option<PathBuf>,
     /// Time in the scenario, s
-    #[arg(long, value_parser = parse_finite, requires = "scenario")]
+    #[arg(long, value_parser = parse_finite, allow_negative_numbers = true, requires = "scenario")]
     pub t: Option<f64>,
     /// Picture size, WIDTHxHEIGHT
     #[arg(long, default_value = "1280x720", value_parser = parse_size)]
