@@ -304,6 +304,15 @@ mod tests {
     }
 
     #[test]
+    fn a_huge_attitude_angle_is_reduced_exactly() {
+        let (o, notices) = AppOptions::from_query("attitude=0,1e20,-1e20");
+        assert!(notices.is_empty());
+        let e = o.attitude.expect("an attitude").canonical();
+        assert_eq!(e.to_degrees()[1], -80.0);
+        assert_eq!(e, Euler::from_degrees(0.0, -80.0, 80.0).canonical());
+    }
+
+    #[test]
     fn percent_decoding_is_forgiving() {
         assert_eq!(percent_decode("15%2C0%2C35"), "15,0,35");
         assert_eq!(percent_decode("a+b"), "a b");

@@ -203,3 +203,44 @@ fn negative_numbers_reach_the_projects_messages() {
             .exists()
     );
 }
+
+/// Huge finite angles are reduced exactly (degrees) or to the last ulp (radians), never folded
+/// into a wrong vertical.
+#[test]
+fn huge_angles_are_reduced_exactly() {
+    let deg = printed(&["convert", "--from", "euler", "--deg", "0", "1e20", "0"]);
+    assert_eq!(deg["euler_deg"][1].as_f64(), Some(-80.0));
+    assert_eq!(deg["theta_deg"].as_f64(), Some(-80.0));
+    let plain = printed(&["convert", "--from", "euler", "--deg", "0", "-80", "0"]);
+    assert_eq!(deg["matrix"], plain["matrix"]);
+    assert_eq!(deg["nadir"], plain["nadir"]);
+
+    let rad = printed(&["convert", "--from", "euler", "1e308", "1e308", "1e308"]);
+    for key in ["euler", "nadir", "zenith", "quaternion"] {
+        let values = rad[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key}: {rad}"));
+        assert!(values.iter().all(|v| v.as_f64().is_some()), "{key}: {rad}");
+    }
+    // 1e308 rad ≡ 2.6710203145624654 rad (mpmath, 400 digits).
+    let reduced = printed(&[
+        "convert",
+        "--from",
+        "euler",
+        "2.6710203145624654",
+        "2.6710203145624654",
+        "2.6710203145624654",
+    ]);
+    let nums = |v: &Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    for key in ["euler", "nadir", "zenith", "quaternion"] {
+        for (a, b) in nums(&rad[key]).iter().zip(nums(&reduced[key])) {
+            assert!((a - b).abs() <= 1e-14, "{key}: {a} vs {b}");
+        }
+    }
+}

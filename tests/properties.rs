@@ -256,3 +256,39 @@ fn rejects_thresholds_outside_the_allowed_range() {
     assert!(SwitchingConfig::from_degrees(30.0, 0.0).is_ok());
     assert!(SwitchingConfig::from_degrees(75.0, 10.0).is_ok());
 }
+
+proptest! {
+    /// Degrees of any size reduce exactly: for an integer value beyond 2^53 the remainder mod 360
+    /// computed in integers is the one [`wrap_degrees`] returns, to the last bit.
+    #[test]
+    fn huge_degrees_reduce_exactly(mantissa in 1u64 << 52..1u64 << 53, shift in 0u32..74, negative: bool) {
+        use stereoflight::attitude::angle::wrap_degrees;
+        let magnitude = (mantissa as u128) << shift;
+        let x = if negative { -(magnitude as f64) } else { magnitude as f64 };
+        let r = (magnitude % 360) as f64;
+        let r = if negative { -r } else { r };
+        let expected = if r > 180.0 { r - 360.0 } else if r <= -180.0 { r + 360.0 } else { r };
+        prop_assert_eq!(wrap_degrees(x), expected, "{}", x);
+        let e = Euler::from_degrees(0.0, x, 0.0).canonical();
+        let want = Euler::from_degrees(0.0, expected, 0.0).canonical();
+        prop_assert_eq!(e, want);
+    }
+
+    /// Radians of any size reduce to within an ulp of the angle whose sine and cosine they have.
+    #[test]
+    fn huge_radians_reduce_to_the_same_sine_and_cosine(x in prop_oneof![-1e308..1e308f64, -1e9..1e9f64]) {
+        let r = stereoflight::attitude::angle::wrap_pi(x);
+        prop_assert!(r > -PI && r <= PI);
+        prop_assert!((r.sin() - x.sin()).abs() <= 4e-16 && (r.cos() - x.cos()).abs() <= 4e-16);
+        let e = Euler::new(x, x, x);
+        let m = e.earth_from_body();
+        let c = e.canonical();
+        prop_assert!(c.theta.abs() <= FRAC_PI_2);
+        prop_assert!((c.earth_from_body() - m).abs().max() <= 2e-15);
+        for chart in [e.to_nadir().ok().map(|n| n.earth_from_body()), e.to_zenith().ok().map(|z| z.earth_from_body())] {
+            if let Some(cm) = chart {
+                prop_assert!((cm - m).abs().max() <= 1e-13, "{}", x);
+            }
+        }
+    }
+}

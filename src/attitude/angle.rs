@@ -11,6 +11,12 @@ pub fn wrap_pi(angle: f64) -> f64 {
 }
 
 /// Wraps to (−half_turn, half_turn]: π for radians, 180 for degrees.
+///
+/// Within three half-turns one turn is added or taken. Beyond, degrees are reduced exactly
+/// ([`wrap_degrees`]); radians by atan2(sin x, cos x), whose sine and cosine reduce their
+/// argument exactly (Payne–Hanek in the platform's libm and in Rust's wasm libm), so that even
+/// 1e308 rad comes back within an ulp of its true remainder instead of `rem_euclid`'s, which
+/// is off by up to |x|·1e-16 (hundreds of turns at 1e20).
 #[inline]
 pub fn wrap_half_turn(angle: f64, half_turn: f64) -> f64 {
     let turn = 2.0 * half_turn;
@@ -20,13 +26,32 @@ pub fn wrap_half_turn(angle: f64, half_turn: f64) -> f64 {
         angle - turn
     } else if angle <= -half_turn && angle > -3.0 * half_turn {
         angle + turn
-    } else {
-        let wrapped = angle.rem_euclid(turn);
-        if wrapped > half_turn {
-            wrapped - turn
+    } else if half_turn == 180.0 {
+        wrap_degrees(angle)
+    } else if angle.is_finite() {
+        let (s, c) = angle.sin_cos();
+        let wrapped = s.atan2(c) * (half_turn / PI);
+        if wrapped <= -half_turn {
+            half_turn
         } else {
             wrapped
         }
+    } else {
+        f64::NAN
+    }
+}
+
+/// An angle in degrees reduced to (−180°, 180°] exactly, to the last bit, for any finite value:
+/// `%` is exact in floating point, and so is the one turn added or taken after it (both operands
+/// are within a factor two of each other, Sterbenz's lemma). 1e20° is 280°, so −80°.
+pub fn wrap_degrees(angle: f64) -> f64 {
+    let r = angle % 360.0;
+    if r > 180.0 {
+        r - 360.0
+    } else if r <= -180.0 {
+        r + 360.0
+    } else {
+        r
     }
 }
 
@@ -69,6 +94,27 @@ pub fn angle_difference(a: f64, b: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn huge_angles_reduce_exactly() {
+        // 10^20 = 280 (mod 360): 10^20 ≡ 0 (mod 8) and ≡ 10 (mod 45).
+        assert_eq!(wrap_degrees(1e20), -80.0);
+        assert_eq!(wrap_degrees(-1e20), 80.0);
+        assert_eq!(wrap_degrees(540.0), 180.0);
+        assert_eq!(wrap_degrees(-540.0), 180.0);
+        assert_eq!(wrap_half_turn(1e20, 180.0), -80.0);
+        assert!(wrap_degrees(f64::MAX).abs() <= 180.0);
+        // 1e6 rad: mpmath (50 digits) gives 1e6 − 159155·2π = −0.357564167085735044…
+        assert!((wrap_pi(1e6) - (-0.357_564_167_085_735_04)).abs() <= 1e-16);
+        // and 1e20 rad: −0.701352157715345382… (mpmath, 60 digits).
+        assert!((wrap_pi(1e20) - (-0.701_352_157_715_345_4)).abs() <= 1e-16);
+        for x in [1e308, -1e308, 1e20, 3.0e15] {
+            let r = wrap_pi(x);
+            assert!(r > -PI && r <= PI, "{x}: {r}");
+            assert!((r.sin() - x.sin()).abs() < 1e-15 && (r.cos() - x.cos()).abs() < 1e-15);
+        }
+        assert!(wrap_pi(f64::INFINITY).is_nan());
+    }
 
     #[test]
     fn sin_cos_near_agrees_with_sin_cos() {

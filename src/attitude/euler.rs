@@ -8,7 +8,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::angle::{POLE_TOLERANCE, sin_cos_near, wrap_half_turn, wrap_pi};
+use super::angle::{POLE_TOLERANCE, sin_cos_near, wrap_degrees, wrap_half_turn, wrap_pi};
 use super::chart::{Chart, ChartCoordinates, ChartSingular};
 use super::nadir::Nadir;
 use super::ode::OdeState;
@@ -32,12 +32,14 @@ impl Euler {
         Self { psi, theta, phi }
     }
 
-    /// From angles in degrees (the edge of the program: CLI, files, UI).
+    /// From angles in degrees (the edge of the program: CLI, files, URL, JS API, UI). Each is
+    /// first reduced exactly to (−180°, 180°] ([`wrap_degrees`]): converting 1e20° to radians
+    /// first would lose every digit of its remainder, so 1e20° is −80°, as it must be.
     pub fn from_degrees(psi_deg: f64, theta_deg: f64, phi_deg: f64) -> Self {
         Self::new(
-            psi_deg.to_radians(),
-            theta_deg.to_radians(),
-            phi_deg.to_radians(),
+            wrap_degrees(psi_deg).to_radians(),
+            wrap_degrees(theta_deg).to_radians(),
+            wrap_degrees(phi_deg).to_radians(),
         )
     }
 
@@ -104,6 +106,9 @@ impl Euler {
     /// Nadir coordinates by Eqs. (8)–(9) directly, not through R, so σ = ψ + φ stays exact beside
     /// the poles. Fails only at nose-up, the nadir chart's pole.
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
+        if self.is_beyond_a_turn() {
+            return self.canonical().to_nadir();
+        }
         if self.is_at_pole(1.0) {
             return Err(ChartSingular {
                 chart: Chart::Nadir,
@@ -120,6 +125,9 @@ impl Euler {
 
     /// Zenith coordinates by Eqs. (14)–(15) directly. Fails only at nose-down.
     pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
+        if self.is_beyond_a_turn() {
+            return self.canonical().to_zenith();
+        }
         if self.is_at_pole(-1.0) {
             return Err(ChartSingular {
                 chart: Chart::Zenith,
@@ -134,6 +142,15 @@ impl Euler {
         ))
     }
 
+    /// Whether an angle is more than a turn out (1e20 rad, say), where θ/2 + π/4 would lose its
+    /// π/4 and ψ + φ its digits: such angles go through [`Euler::canonical`], which reduces them
+    /// exactly. (False for NaN, which stays NaN.)
+    fn is_beyond_a_turn(&self) -> bool {
+        [self.psi, self.theta, self.phi]
+            .iter()
+            .any(|a| a.abs() > std::f64::consts::TAU)
+    }
+
     /// Whether the nose is at the vertical `sign` (+1 up, −1 down) up to rounding of θ, which
     /// grows with |θ| for a non-canonical θ.
     fn is_at_pole(&self, sign: f64) -> bool {
@@ -145,8 +162,12 @@ impl Euler {
 /// The folding of [`Euler::canonical`] in units where a half turn is `half_turn` (π or 180).
 fn canonical_in([psi, theta, phi]: [f64; 3], half_turn: f64) -> [f64; 3] {
     let quarter = 0.5 * half_turn;
-    let mut theta_c = wrap_half_turn(theta, half_turn);
-    let (mut psi, mut phi) = (psi, phi);
+    // Reduced first, so that the half-turn added below is not lost beside a huge ψ or φ.
+    let (mut psi, mut theta_c, mut phi) = (
+        wrap_half_turn(psi, half_turn),
+        wrap_half_turn(theta, half_turn),
+        wrap_half_turn(phi, half_turn),
+    );
     if theta_c > quarter {
         theta_c = half_turn - theta_c;
         psi += half_turn;
@@ -157,7 +178,7 @@ fn canonical_in([psi, theta, phi]: [f64; 3], half_turn: f64) -> [f64; 3] {
         phi += half_turn;
     }
     let to_radians = PI / half_turn;
-    if (theta_c * to_radians).cos() <= POLE_TOLERANCE * (theta * to_radians).abs().max(1.0) {
+    if (theta_c * to_radians).cos() <= POLE_TOLERANCE {
         let about_vertical = if theta_c > 0.0 { psi - phi } else { psi + phi };
         return [
             wrap_half_turn(about_vertical, half_turn),

@@ -4,6 +4,7 @@ use clap::{Args, ValueEnum};
 use nalgebra::Matrix3;
 use serde::Serialize;
 
+use crate::attitude::angle::wrap_degrees;
 use crate::attitude::{Attitude, Euler, Nadir, Representations, Zenith};
 use crate::scenario::{check_rotation, unit_quaternion};
 
@@ -94,7 +95,14 @@ pub(super) fn run(args: &ConvertArgs) -> Result<String, CliError> {
         )));
     }
     let v = parse_values(args)?;
-    let angle = |x: f64| if args.deg { x.to_radians() } else { x };
+    // Degrees are reduced exactly before they become radians (1e20° is −80°).
+    let angle = |x: f64| {
+        if args.deg {
+            wrap_degrees(x).to_radians()
+        } else {
+            x
+        }
+    };
     if args.deg && matches!(args.from, InputChart::Quaternion | InputChart::Matrix) {
         return Err(CliError::Usage(format!(
             "--deg applies to angles (--from euler, nadir, zenith); {name} values have no unit"
