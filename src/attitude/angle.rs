@@ -105,7 +105,7 @@ mod tests {
         assert_eq!(wrap_half_turn(1e20, 180.0), -80.0);
         assert!(wrap_degrees(f64::MAX).abs() <= 180.0);
         // 1e6 rad: mpmath (50 digits) gives 1e6 − 159155·2π = −0.357564167085735044…
-        assert!((wrap_pi(1e6) - (-0.357_564_167_085_735_04)).abs() <= 1e-16);
+        assert!((wrap_pi(1e6) - (-0.357_564_167_085_735)).abs() <= 1e-16);
         // and 1e20 rad: −0.701352157715345382… (mpmath, 60 digits).
         assert!((wrap_pi(1e20) - (-0.701_352_157_715_345_4)).abs() <= 1e-16);
         for x in [1e308, -1e308, 1e20, 3.0e15] {
