@@ -285,10 +285,12 @@ proptest! {
         let c = e.canonical();
         prop_assert!(c.theta.abs() <= FRAC_PI_2);
         prop_assert!((c.earth_from_body() - m).abs().max() <= 2e-15);
-        for chart in [e.to_nadir().ok().map(|n| n.earth_from_body()), e.to_zenith().ok().map(|z| z.earth_from_body())] {
-            if let Some(cm) = chart {
-                prop_assert!((cm - m).abs().max() <= 1e-13, "{}", x);
-            }
+        let charts = [
+            e.to_nadir().ok().map(|n| n.earth_from_body()),
+            e.to_zenith().ok().map(|z| z.earth_from_body()),
+        ];
+        for cm in charts.into_iter().flatten() {
+            prop_assert!((cm - m).abs().max() <= 1e-13, "{}", x);
         }
     }
 }
