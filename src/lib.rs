@@ -117,6 +117,7 @@ pub mod autopilot;
 pub mod cli;
 pub mod dynamics;
 mod named_enum;
+pub mod number_text;
 pub mod options;
 pub mod scenario;
 pub mod sim;

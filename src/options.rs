@@ -104,6 +104,22 @@ pub const KEYS: [&str; 7] = [
     "aircraft",
 ];
 
+/// The most characters of a value a notice quotes; a 100 kB value once filled the window.
+const QUOTED_CHARS: usize = 40;
+/// The most notices one set of options gives; more are folded into the last.
+const MAX_NOTICES: usize = 12;
+
+/// `value` as a notice quotes it: whole when short, else its start, an ellipsis and its length.
+pub fn quoted(value: &str) -> String {
+    let length = value.chars().count();
+    if length <= QUOTED_CHARS {
+        value.to_string()
+    } else {
+        let start: String = value.chars().take(QUOTED_CHARS - 8).collect();
+        format!("{start}… ({length} characters)")
+    }
+}
+
 fn one_of<T: Copy>(
     key: &str,
     value: &str,
@@ -116,7 +132,8 @@ fn one_of<T: Copy>(
         .ok_or_else(|| Notice {
             key: key.into(),
             message: format!(
-                "unknown value '{value}' (valid: {}); using the default",
+                "unknown value '{}' (valid: {}); using the default",
+                quoted(value),
                 all.iter().map(|v| name(*v)).collect::<Vec<_>>().join(", ")
             ),
         })
@@ -124,17 +141,54 @@ fn one_of<T: Copy>(
 
 impl AppOptions {
     /// From `key=value` pairs (already percent-decoded), later keys winning; returns the options
-    /// and one notice per value that could not be used.
+    /// and a notice per value that could not be used. Unknown keys make one notice together, and
+    /// beyond [`MAX_NOTICES`] the rest are counted in the last (5 000 unknown keys once made
+    /// 5 000 notices and a frame 3.5× slower).
     pub fn from_pairs<'a>(
         pairs: impl IntoIterator<Item = (&'a str, &'a str)>,
     ) -> (Self, Vec<Notice>) {
         let mut options = Self::default();
         let mut notices = Vec::new();
+        let mut unknown = Vec::new();
         for (key, value) in pairs {
             let value = value.trim();
-            if let Err(notice) = options.set(key, value) {
+            if !KEYS.contains(&key) && !matches!(key, "width" | "height") {
+                unknown.push(key);
+            } else if let Err(notice) = options.set(key, value) {
                 notices.push(notice);
             }
+        }
+        if !unknown.is_empty() {
+            const LISTED: usize = 5;
+            let mut names: Vec<String> = unknown
+                .iter()
+                .take(LISTED)
+                .map(|k| format!("'{}'", quoted(k)))
+                .collect();
+            if unknown.len() > LISTED {
+                names.push(format!("… ({} in all)", unknown.len()));
+            }
+            notices.push(Notice {
+                key: if unknown.len() == 1 {
+                    quoted(unknown[0])
+                } else {
+                    "options".into()
+                },
+                message: format!(
+                    "unknown option{} {} (valid: {}); ignored",
+                    if unknown.len() == 1 { "" } else { "s" },
+                    names.join(", "),
+                    KEYS.join(", ")
+                ),
+            });
+        }
+        if notices.len() > MAX_NOTICES {
+            let more = notices.len() - (MAX_NOTICES - 1);
+            notices.truncate(MAX_NOTICES - 1);
+            notices.push(Notice {
+                key: "options".into(),
+                message: format!("and {more} more values that could not be used"),
+            });
         }
         (options, notices)
     }
@@ -156,7 +210,7 @@ impl AppOptions {
     /// Sets one option; a bad key or value leaves the options as they were.
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), Notice> {
         let notice = |message: String| Notice {
-            key: key.into(),
+            key: quoted(key),
             message,
         };
         match key {
@@ -172,7 +226,8 @@ impl AppOptions {
             "threshold" => {
                 let deg: f64 = value.parse().map_err(|_| {
                     notice(format!(
-                        "'{value}' is not a number (valid: 30 to 75 degrees); using the default"
+                        "'{}' is not a number (valid: 30 to 75 degrees); using the default",
+                        quoted(value)
                     ))
                 })?;
                 SwitchingConfig::from_degrees(deg, 0.0)
@@ -184,10 +239,11 @@ impl AppOptions {
                     .split(',')
                     .map(|v| v.trim().parse::<f64>())
                     .collect::<Result<_, _>>()
-                    .map_err(|_| notice(format!("'{value}' is not ψ,θ,φ in degrees (e.g. 15,0,35); using trimmed level flight")))?;
+                    .map_err(|_| notice(format!("'{}' is not ψ,θ,φ in degrees (e.g. 15,0,35); using trimmed level flight", quoted(value))))?;
                 if numbers.len() != 3 || numbers.iter().any(|v| !v.is_finite()) {
                     return Err(notice(format!(
-                        "'{value}' must be three finite numbers ψ,θ,φ in degrees (e.g. 15,0,35); using trimmed level flight"
+                        "'{}' must be three finite numbers ψ,θ,φ in degrees (e.g. 15,0,35); using trimmed level flight",
+                        quoted(value)
                     )));
                 }
                 self.attitude = Some(Euler::from_degrees(numbers[0], numbers[1], numbers[2]));
@@ -198,7 +254,8 @@ impl AppOptions {
                     "0" | "false" | "no" => false,
                     _ => {
                         return Err(notice(format!(
-                            "unknown value '{value}' (valid: 1, 0, true, false); using the default"
+                            "unknown value '{}' (valid: 1, 0, true, false); using the default",
+                            quoted(value)
                         )));
                     }
                 }
@@ -207,7 +264,8 @@ impl AppOptions {
                 let names = builtin_names();
                 if !names.contains(&value) {
                     return Err(notice(format!(
-                        "unknown aircraft '{value}' (valid: {}); using the default",
+                        "unknown aircraft '{}' (valid: {}); using the default",
+                        quoted(value),
                         names.join(", ")
                     )));
                 }
@@ -297,10 +355,31 @@ mod tests {
         assert!(text[4].contains("huge") && text[4].contains("minimal"));
         assert!(text[5].contains("maybe"));
         assert!(text[6].contains("cessna") && text[6].contains("extra300"));
-        assert!(text[7].starts_with("colour:") && text[7].contains("maneuver"));
-        assert!(text[8].contains("abc"));
+        assert!(text[7].contains("abc"));
+        assert!(text[8].starts_with("colour:") && text[8].contains("maneuver"));
         let (_, notices) = AppOptions::from_query("attitude=1,NaN,3");
         assert_eq!(notices.len(), 1);
+    }
+
+    #[test]
+    fn notices_quote_short_and_fold_many() {
+        let long = "x".repeat(100_000);
+        let (_, notices) = AppOptions::from_query(&format!("view={long}&{long}=1"));
+        assert_eq!(notices.len(), 2);
+        for n in &notices {
+            let text = n.to_string();
+            assert!(text.chars().count() < 300, "{}", text.len());
+        }
+        assert!(notices[0].message.contains("(100000 characters)"));
+        let many: Vec<String> = (0..5000).map(|i| format!("k{i}=1")).collect();
+        let (o, notices) = AppOptions::from_query(&format!("{}&view=sphere", many.join("&")));
+        assert_eq!(o.view, AppView::Sphere);
+        assert_eq!(notices.len(), 1, "{notices:?}");
+        assert!(notices[0].message.contains("'k0'") && notices[0].message.contains("5000 in all"));
+        let repeated: Vec<&str> = (0..50).map(|_| "threshold=abc").collect();
+        let (_, notices) = AppOptions::from_query(&repeated.join("&"));
+        assert_eq!(notices.len(), MAX_NOTICES);
+        assert!(notices.last().unwrap().message.contains("39 more"));
     }
 
     #[test]

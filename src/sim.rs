@@ -14,11 +14,87 @@ use crate::aircraft::{Aircraft, ControlInputs, Surfaces, TrimError};
 use crate::attitude::{Attitude, Chart, ChartSwitch, Scheme, SwitchingConfig};
 use crate::autopilot::{Figure, FlightContext, Maneuver};
 use crate::dynamics::{FlightState, RigidBodyIntegrator};
+use crate::number_text::Shown;
 
 /// Default step: 1/240 s.
 pub const DEFAULT_DT: f64 = 1.0 / 240.0;
-/// Default altitude of a trimmed start, m (there is no terrain; the figures need room).
+/// Default altitude of a trimmed start, m (the figures need room above the ground).
 pub const START_ALTITUDE: f64 = 1500.0;
+
+/// Why a simulation stopped stepping on its own; it stays stopped until it is reset, rewound
+/// or given a new state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Halt {
+    /// The aircraft reached the ground, altitude 0 m (flat ground at sea level; see
+    /// [`SimConfig::ground`]).
+    GroundContact {
+        /// The time of the step that reached the ground, s.
+        t: f64,
+        /// Airspeed there, m/s.
+        airspeed: f64,
+        /// Descent rate there, m/s (positive down).
+        descent_rate: f64,
+    },
+    /// A quantity of the state left the finite numbers. Nothing is guessed about the cause: the
+    /// quantity, the time and the last finite state are what is known.
+    NonFinite {
+        /// The time of the step that produced it, s.
+        t: f64,
+        /// The first quantity that was not finite: attitude, angular velocity, velocity,
+        /// position.
+        quantity: &'static str,
+        /// The state one step before.
+        last: FlightState,
+    },
+}
+
+impl std::fmt::Display for Halt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::GroundContact {
+                t,
+                airspeed,
+                descent_rate,
+            } => write!(
+                f,
+                "ground contact at t = {t:.3} s (airspeed {airspeed:.1} m/s, descending at \
+                 {descent_rate:.1} m/s); the flight ends there"
+            ),
+            Self::NonFinite { t, quantity, last } => {
+                let omega = scaled_norm(&last.omega_body).to_degrees();
+                write!(
+                    f,
+                    "the {quantity} became non-finite at t = {t:.3} s; one step before, the \
+                     attitude was θ = {:.4}° in the {} chart, airspeed {} m/s, |ω| = {} °/s, \
+                     altitude {} m",
+                    last.attitude.theta().to_degrees(),
+                    last.attitude.chart(),
+                    Shown(round6(scaled_norm(&last.velocity_body))),
+                    Shown(round6(omega)),
+                    Shown(round6(last.altitude())),
+                )
+            }
+        }
+    }
+}
+
+/// |v| without overflow: [1e155, 0, 0] is 1e155, not inf.
+fn scaled_norm(v: &Vector3<f64>) -> f64 {
+    let largest = v.amax();
+    if largest > 0.0 && largest.is_finite() {
+        largest * (v / largest).norm()
+    } else {
+        v.norm()
+    }
+}
+
+/// Six significant digits, for messages.
+fn round6(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.5e}").parse().unwrap_or(x)
+}
 
 /// How a simulation is set up.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +110,9 @@ pub struct SimConfig {
     pub max_steps_per_advance: u32,
     /// Samples kept in the history ring buffer.
     pub history_capacity: usize,
+    /// Whether the flight ends on reaching the ground (altitude 0 m): true by default; false
+    /// flies on through it, as the flight model itself would.
+    pub ground: bool,
 }
 
 impl Default for SimConfig {
@@ -44,6 +123,7 @@ impl Default for SimConfig {
             switching: SwitchingConfig::default(),
             max_steps_per_advance: 64,
             history_capacity: 240 * 120,
+            ground: true,
         }
     }
 }
@@ -92,12 +172,12 @@ pub struct Simulation {
     dropped: u64,
     start: FlightState,
     start_surfaces: Surfaces,
-    blew_up: bool,
+    halt: Option<Halt>,
 }
 
 /// A time scale outside ×0.1–×4.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("time scale {0} is out of range (allowed 0.1–4)")]
+#[error("time scale {} is out of range (allowed 0.1–4)", crate::number_text::Shown(*.0))]
 pub struct BadTimeScale(pub f64);
 
 impl Simulation {
@@ -135,7 +215,7 @@ impl Simulation {
             time_scale: 1.0,
             history: VecDeque::with_capacity(config.history_capacity.min(1 << 20)),
             dropped: 0,
-            blew_up: false,
+            halt: None,
         };
         sim.record();
         sim
@@ -171,9 +251,14 @@ impl Simulation {
         &self.inputs
     }
 
-    /// Every chart switch so far, in order.
+    /// The chart switches so far, in order (in a very long flight the first and the latest).
     pub fn switches(&self) -> &[ChartSwitch] {
         self.integrator.switches()
+    }
+
+    /// The bounded switch log, with the count of switches it let go.
+    pub fn switch_log(&self) -> &crate::attitude::SwitchLog {
+        self.integrator.switch_log()
     }
 
     /// The recorded steps, oldest first (at most `history_capacity`).
@@ -198,10 +283,16 @@ impl Simulation {
         self.time_scale
     }
 
-    /// Whether the state has left the finite numbers (plain Euler angles at the vertical); the
-    /// simulation stops stepping until it is reset.
+    /// Whether the state has left the finite numbers; the simulation stops stepping until it is
+    /// reset ([`Simulation::halt`] says what and when).
     pub fn blew_up(&self) -> bool {
-        self.blew_up
+        matches!(self.halt, Some(Halt::NonFinite { .. }))
+    }
+
+    /// Why the simulation stopped stepping on its own, if it did: ground contact or a
+    /// non-finite state.
+    pub fn halt(&self) -> Option<Halt> {
+        self.halt
     }
 
     /// The figure phase now, or "manual".
@@ -260,7 +351,7 @@ impl Simulation {
         self.accumulator = 0.0;
         self.history.clear();
         self.dropped = 0;
-        self.blew_up = false;
+        self.halt = None;
         self.record();
     }
 
@@ -272,7 +363,7 @@ impl Simulation {
             FlightState::new(s.position_ned, s.velocity_body, s.omega_body, attitude),
             t,
         );
-        self.blew_up = false;
+        self.halt = None;
         self.record();
     }
 
@@ -296,7 +387,7 @@ impl Simulation {
         self.inputs = surfaces.to_inputs(&self.aircraft.controls);
         self.pilot = Pilot::Manual;
         self.accumulator = 0.0;
-        self.blew_up = false;
+        self.halt = None;
         self.record();
     }
 
@@ -314,7 +405,7 @@ impl Simulation {
         self.inputs = sample.inputs;
         self.pilot = Pilot::Manual;
         self.accumulator = 0.0;
-        self.blew_up = false;
+        self.halt = None;
         self.record();
         true
     }
@@ -342,9 +433,10 @@ impl Simulation {
 
     /// One fixed step (also while paused: the single-step button).
     pub fn step(&mut self) {
-        if self.blew_up {
+        if self.halt.is_some() {
             return;
         }
+        let before = *self.integrator.state();
         let dt = self.config.dt;
         if let Pilot::Figure(_, maneuver) = &mut self.pilot {
             let ctx = FlightContext {
@@ -363,8 +455,19 @@ impl Simulation {
         self.integrator.step(&aircraft.mass, dt, |motion| {
             aircraft.wrench(motion, &surfaces)
         });
-        if !self.integrator.state().is_finite() {
-            self.blew_up = true;
+        let after = self.integrator.state();
+        if let Some(quantity) = after.first_non_finite() {
+            self.halt = Some(Halt::NonFinite {
+                t: self.integrator.t(),
+                quantity,
+                last: before,
+            });
+        } else if self.config.ground && after.altitude() <= 0.0 && before.altitude() > 0.0 {
+            self.halt = Some(Halt::GroundContact {
+                t: self.integrator.t(),
+                airspeed: after.velocity_body.norm(),
+                descent_rate: after.velocity_ned().z,
+            });
         }
         self.record();
     }

@@ -421,3 +421,45 @@ fn teach_mode_puts_the_aircraft_at_any_attitude_in_the_right_chart() {
     sim.step();
     assert!(sim.t() > t && sim.state().is_finite());
 }
+
+/// A state that leaves the finite numbers stops the simulation and says which quantity did,
+/// when, and what the state was one step before, without guessing why.
+#[test]
+fn a_non_finite_state_halts_with_its_quantity_and_the_last_finite_state() {
+    use nalgebra::Vector3;
+    use stereoflight::aircraft::Surfaces;
+    use stereoflight::attitude::{Attitude, Euler};
+    use stereoflight::dynamics::FlightState;
+    use stereoflight::sim::Halt;
+    let aircraft = Aircraft::builtin("extra300").unwrap();
+    let state = FlightState::new(
+        Vector3::new(0.0, 0.0, -1000.0),
+        Vector3::new(1e155, 0.0, 0.0),
+        Vector3::zeros(),
+        Attitude::Euler(Euler::new(0.0, 0.1, 0.0)),
+    );
+    let mut sim =
+        Simulation::from_state(aircraft, state, Surfaces::default(), SimConfig::default());
+    for _ in 0..100 {
+        sim.step();
+    }
+    let Some(halt @ Halt::NonFinite { t, quantity, last }) = sim.halt() else {
+        panic!("no halt: {:?}", sim.halt());
+    };
+    assert!(sim.blew_up());
+    assert!(last.is_finite() && t > 0.0, "{halt:?}");
+    let text = halt.to_string();
+    assert!(
+        text.contains(&format!("the {quantity} became non-finite at t = ")),
+        "{text}"
+    );
+    assert!(
+        text.contains("one step before") && text.contains("e155 m/s"),
+        "{text}"
+    );
+    let stopped = sim.t();
+    sim.step();
+    assert_eq!(sim.t(), stopped, "a halted simulation stays stopped");
+    sim.reset();
+    assert!(sim.halt().is_none());
+}

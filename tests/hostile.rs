@@ -244,3 +244,199 @@ fn huge_angles_are_reduced_exactly() {
         }
     }
 }
+
+/// A file in `dir` with `text`, its path as a string.
+fn file(dir: &TempDir, name: &str, text: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// Only the files the test wrote itself are in `dir`: no partial output was left behind.
+fn nothing_left_but(dir: &TempDir, inputs: &[&str]) {
+    for entry in std::fs::read_dir(dir.path()).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(inputs.contains(&name.as_str()), "left behind: {name}");
+    }
+}
+
+/// `dt = 1e-7` over 20 s once ran on with memory growing 95 MB/s; now it is refused with the
+/// limit, and nothing is written.
+#[test]
+fn a_flight_with_too_many_steps_is_refused_with_the_limit() {
+    let dir = TempDir::new("hostile-steps");
+    let f = file(
+        &dir,
+        "fast.toml",
+        "aircraft = \"extra300\"\nduration = 20\ndt = 1e-7\n[[inputs]]\nt = 0\n",
+    );
+    let out = dir.join("out.csv").to_string_lossy().into_owned();
+    let message = refused(&["simulate", &f, "--out", &out]);
+    assert!(
+        message.contains("2.000e8 steps") && message.contains("limit is 2e7"),
+        "{message}"
+    );
+    nothing_left_but(&dir, &["fast.toml"]);
+}
+
+/// Absurd initial states are refused against stated physical ranges, naming the value.
+#[test]
+fn absurd_initial_states_are_refused() {
+    let dir = TempDir::new("hostile-initial");
+    for (name, initial, needles) in [
+        (
+            "fast.toml",
+            "velocity_body = [1e300, 0, 0]",
+            &["1e300", "0…300 m/s"][..],
+        ),
+        (
+            "deep.toml",
+            "altitude_m = -50000\ntrim_speed = 60",
+            &["-50000", "0…20000 m"],
+        ),
+        (
+            "spin.toml",
+            "omega_body_deg_s = [0, 5000, 0]",
+            &["5000", "±2000 °/s"],
+        ),
+    ] {
+        let f = file(
+            &dir,
+            name,
+            &format!("aircraft = \"extra300\"\nduration = 2\n[initial]\n{initial}\n"),
+        );
+        let message = refused(&["simulate", &f]);
+        for needle in needles {
+            assert!(message.contains(needle), "{name}: {message}");
+        }
+    }
+    // Huge values are named in exponent form, not as 301 digits.
+    let f = file(
+        &dir,
+        "coarse.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"loop\"\ndt = 1e300\n",
+    );
+    let message = refused(&["simulate", &f]);
+    assert!(
+        message.contains("dt = 1e300 s") && message.len() < 200,
+        "{message}"
+    );
+}
+
+/// An hour of random stick once ended 233 km below the ground without a word; now the flight
+/// ends at the ground, and says so, unless the scenario asks to fly on.
+#[test]
+fn a_flight_ends_at_the_ground() {
+    let dir = TempDir::new("hostile-ground");
+    let mut text = String::from("aircraft = \"extra300\"\nduration = 3600\n");
+    let mut seed = 7u32;
+    for t in 0..3600 {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        let pitch = (seed >> 8) as f64 / (1u32 << 24) as f64 * 2.0 - 1.0;
+        text.push_str(&format!(
+            "[[inputs]]\nt = {t}\npitch = {pitch:.3}\nthrottle = 1.0\n"
+        ));
+    }
+    let f = file(&dir, "random.toml", &text);
+    let out = dir.join("random.json").to_string_lossy().into_owned();
+    let run = run_cli(&["simulate", &f, "--out", &out]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "{stderr}");
+    assert!(stderr.contains("ground contact at t = "), "{stderr}");
+    let doc: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(doc["end"]["reason"], "ground-contact", "{}", doc["end"]);
+    let t_end = doc["end"]["t"].as_f64().unwrap();
+    assert!(t_end < 3600.0, "{t_end}");
+    let last = doc["samples"].as_array().unwrap().last().unwrap().clone();
+    assert!(last["altitude_m"].as_f64().unwrap() <= 0.0, "{last}");
+    assert!(last["altitude_m"].as_f64().unwrap() > -10.0, "{last}");
+
+    let on = file(
+        &dir,
+        "on.toml",
+        &text.replacen(
+            "duration = 3600\n",
+            "duration = 60\nground = false\noutput_interval = 1\n",
+            1,
+        ),
+    );
+    let out = dir.join("on.json").to_string_lossy().into_owned();
+    let run = run_cli(&["simulate", &on, "--out", &out]);
+    assert!(run.status.success());
+    let doc: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(doc["end"]["reason"], "duration");
+}
+
+/// A billion allowed steps of a fast loop once aborted out of memory keeping every switch; the
+/// log keeps the first and latest switches and counts them all.
+#[test]
+fn integrate_keeps_a_bounded_switch_log() {
+    let dir = TempDir::new("hostile-switches");
+    let f = file(
+        &dir,
+        "fast-loop.json",
+        r#"{"initial": {"euler_deg": [0, 0, 0]}, "dt": 0.001,
+            "segments": [{"duration": 2000, "body_rates": [0, 60, 0]}]}"#,
+    );
+    let out = run_cli(&["integrate", &f]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let kept = doc["switches"].as_array().unwrap().len() as u64;
+    let total = doc["switch_count"].as_u64().unwrap();
+    let omitted = doc["switches_omitted"].as_u64().unwrap();
+    // 60 rad/s for 2000 s is 19 099 turns, four switches each.
+    assert!(total > 70_000, "{total}");
+    assert_eq!(kept + omitted, total);
+    assert!(kept <= 30_000, "{kept}");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("switches"));
+}
+
+/// A UTF-8 byte-order mark, as some editors write, is not a syntax error.
+#[test]
+fn a_byte_order_mark_is_ignored() {
+    let dir = TempDir::new("hostile-bom");
+    let f = file(
+        &dir,
+        "bom.toml",
+        "\u{feff}aircraft = \"extra300\"\nmaneuver = \"loop\"\noutput_interval = 1\n",
+    );
+    let out = run_cli(&["simulate", &f]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let f = file(
+        &dir,
+        "bom.json",
+        "\u{feff}{\"initial\": {\"euler_deg\": [0, 0, 0]}, \"dt\": 0.01, \"segments\": [{\"duration\": 1, \"body_rates\": [0, 0.5, 0]}]}",
+    );
+    let out = run_cli(&["integrate", &f]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A misspelt `WGPU_BACKEND` is named as such, not answered with "install lavapipe".
+#[test]
+fn a_bogus_wgpu_backend_is_named() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+        .args(["render", "--out", "/tmp/stereoflight-never.png"])
+        .env("WGPU_BACKEND", "bogus")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("'bogus'") && stderr.contains("valid: vulkan"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("lavapipe"), "{stderr}");
+    assert!(!std::path::Path::new("/tmp/stereoflight-never.png").exists());
+}

@@ -159,3 +159,37 @@ fn teach_mode_puts_each_explanation_under_its_view_and_keeps_every_view() {
         }
     }
 }
+
+/// A dive into the ground ends the flight there, and the app says so over the views with a way
+/// on (Reset), instead of flying on below the ground.
+#[test]
+fn a_flight_into_the_ground_stops_there_and_says_so() {
+    use stereoflight::attitude::Euler;
+    use stereoflight::sim::Halt;
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(1280.0, 720.0));
+    app.model.set_attitude(Euler::from_degrees(0.0, -80.0, 0.0));
+    app.model.set_time_scale(4.0).unwrap();
+    app.model.play();
+    let mut frames = 0;
+    while app.model.sim().halt().is_none() && frames < 2000 {
+        app.run(vec![]);
+        frames += 1;
+    }
+    let halt = app.model.sim().halt();
+    assert!(
+        matches!(halt, Some(Halt::GroundContact { .. })),
+        "{halt:?} after {frames} frames"
+    );
+    let t = app.model.sim().t();
+    assert!(app.model.sim().state().altitude() <= 0.0);
+    app.idle(3);
+    assert_eq!(app.model.sim().t(), t, "the flight stays stopped");
+    assert!(
+        app.rects().iter().any(|(k, _)| k == "halt"),
+        "no notice of the halt"
+    );
+    app.model.reset();
+    app.idle(2);
+    assert!(app.model.sim().halt().is_none());
+    assert!(!app.rects().iter().any(|(k, _)| k == "halt"));
+}

@@ -266,6 +266,8 @@ impl Aircraft {
 
     /// Parses and validates TOML text; `origin` names it in errors.
     pub fn from_toml(text: &str, origin: &str) -> Result<Self, AircraftError> {
+        // A byte-order mark (as some Windows editors write) is not part of the text.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let file = toml::from_str(text).map_err(|e| AircraftError::Invalid {
             name: origin.to_string(),
             message: one_line(&e.to_string()),
@@ -323,7 +325,8 @@ impl Aircraft {
         for (key, value) in positive {
             if !(value.is_finite() && value > 0.0) {
                 return Err(invalid(format!(
-                    "{key} = {value} must be a positive number"
+                    "{key} = {} must be a positive number",
+                    crate::number_text::Shown(value)
                 )));
             }
         }
@@ -361,13 +364,13 @@ impl Aircraft {
         if file.propulsion.efficiency > 1.0 {
             return Err(invalid(format!(
                 "propulsion.efficiency = {} must be at most 1",
-                file.propulsion.efficiency
+                crate::number_text::Shown(file.propulsion.efficiency)
             )));
         }
         if file.propulsion.prop_spin.abs() != 1.0 {
             return Err(invalid(format!(
                 "propulsion.prop_spin = {} must be 1 (clockwise from the cockpit) or -1",
-                file.propulsion.prop_spin
+                crate::number_text::Shown(file.propulsion.prop_spin)
             )));
         }
         let s = file.speeds;

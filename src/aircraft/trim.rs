@@ -39,10 +39,10 @@ pub struct Trim {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrimError {
     /// The speed is not a positive number.
-    #[error("trim speed {0} m/s must be a positive number")]
+    #[error("trim speed {} m/s must be a positive number", crate::number_text::Shown(*.0))]
     BadSpeed(f64),
     /// No level flight exists at that speed (too slow, or beyond the power).
-    #[error("{aircraft} cannot fly level at {airspeed} m/s: {reason}")]
+    #[error("{aircraft} cannot fly level at {} m/s: {reason}", crate::number_text::Shown(*.airspeed))]
     Infeasible {
         /// The aircraft's title.
         aircraft: String,

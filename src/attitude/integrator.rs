@@ -57,9 +57,14 @@ impl AttitudeIntegrator {
         self.steps
     }
 
-    /// Every chart switch so far, in order.
+    /// The chart switches so far, in order (in a very long run the first and the latest ones).
     pub fn switches(&self) -> &[ChartSwitch] {
         self.switching.log()
+    }
+
+    /// The bounded switch log, with the count of switches it let go.
+    pub fn switch_log(&self) -> &crate::attitude::SwitchLog {
+        self.switching.switch_log()
     }
 
     /// The scheme it integrates with.

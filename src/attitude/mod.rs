@@ -19,6 +19,7 @@ pub mod integrator;
 pub mod nadir;
 pub mod ode;
 pub mod quaternion;
+pub mod switch_log;
 pub mod switching;
 pub mod zenith;
 
@@ -29,5 +30,6 @@ pub use integrator::AttitudeIntegrator;
 pub use nadir::Nadir;
 pub use ode::{OdeState, rk4_step};
 pub use quaternion::Quaternion;
+pub use switch_log::SwitchLog;
 pub use switching::{ChartSwitch, ChartSwitching, ConfigError, Scheme, SwitchingConfig};
 pub use zenith::Zenith;

@@ -17,6 +17,7 @@ use super::chart::{Attitude, Chart, ChartCoordinates};
 use super::euler::Euler;
 use super::nadir::Nadir;
 use super::ode::rk4_step;
+use super::switch_log::SwitchLog;
 use super::zenith::Zenith;
 
 /// How the attitude is integrated.
@@ -50,14 +51,16 @@ pub struct SwitchingConfig {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ConfigError {
     #[error(
-        "threshold Θ = {0}° is out of range (allowed {min}°–{max}°; above ~80° the Euler chart's errors grow 10×–10⁵×)",
+        "threshold Θ = {}° is out of range (allowed {min}°–{max}°; above ~80° the Euler chart's errors grow 10×–10⁵×)",
+        crate::number_text::Shown(*.0),
         min = SwitchingConfig::THRESHOLD_MIN_DEG,
         max = SwitchingConfig::THRESHOLD_MAX_DEG
     )]
     /// Θ outside 30°–75°.
     Threshold(f64),
     #[error(
-        "hysteresis {0}° is out of range (allowed 0°–{max}°; 0.5° already removes chattering)",
+        "hysteresis {}° is out of range (allowed 0°–{max}°; 0.5° already removes chattering)",
+        crate::number_text::Shown(*.0),
         max = SwitchingConfig::HYSTERESIS_MAX_DEG
     )]
     /// The hysteresis outside 0°–10°.
@@ -131,7 +134,7 @@ pub struct ChartSwitching {
     euler_leave_theta: f64,
     /// A zenith or nadir state leaves its regime when f² = λ² + μ² exceeds this.
     vertical_leave_f_squared: f64,
-    log: Vec<ChartSwitch>,
+    log: SwitchLog,
 }
 
 impl ChartSwitching {
@@ -154,7 +157,7 @@ impl ChartSwitching {
             config,
             euler_leave_theta,
             vertical_leave_f_squared,
-            log: Vec::new(),
+            log: SwitchLog::default(),
         }
     }
 
@@ -168,8 +171,14 @@ impl ChartSwitching {
         self.config
     }
 
-    /// Every switch made so far, in order.
+    /// The switches made so far, in order: all of them, or in a very long run the first and the
+    /// latest ones ([`SwitchLog`]).
     pub fn log(&self) -> &[ChartSwitch] {
+        self.log.kept()
+    }
+
+    /// The bounded log itself, with the count of switches it let go.
+    pub fn switch_log(&self) -> &SwitchLog {
         &self.log
     }
 

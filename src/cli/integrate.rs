@@ -35,6 +35,10 @@ struct IntegrateOutput {
     #[serde(rename = "final")]
     final_attitude: FinalAttitude,
     steps: u64,
+    /// Every switch of the run, kept or not.
+    switch_count: u64,
+    /// Switches left out of `switches` (between its first 10 000 and its latest ones).
+    switches_omitted: u64,
     switches: Vec<SwitchOutput>,
 }
 
@@ -88,7 +92,8 @@ pub(super) fn run(args: &IntegrateArgs) -> Result<String, CliError> {
     let dt = args.dt.unwrap_or(scenario.dt);
     if dt <= 0.0 {
         return Err(CliError::Usage(format!(
-            "--dt {dt} must be a positive number of seconds"
+            "--dt {} must be a positive number of seconds",
+            crate::number_text::Shown(dt)
         )));
     }
     if let Err(i) = scenario.total_steps(dt, MAX_STEPS) {
@@ -116,11 +121,21 @@ pub(super) fn run(args: &IntegrateArgs) -> Result<String, CliError> {
             state: attitude.coordinates(),
         },
         steps: integrator.steps(),
+        switch_count: integrator.switch_log().total(),
+        switches_omitted: integrator.switch_log().omitted(),
         switches: integrator
             .switches()
             .iter()
             .map(SwitchOutput::from)
             .collect(),
     };
+    if output.switches_omitted > 0 {
+        eprintln!(
+            "note: {} switches; `switches` holds the first {} and the latest {}",
+            output.switch_count,
+            crate::attitude::switch_log::KEEP_FIRST,
+            output.switches.len() - crate::attitude::switch_log::KEEP_FIRST
+        );
+    }
     to_json(&output)
 }

@@ -9,6 +9,19 @@ use super::CliError;
 
 /// Writes `bytes` to `path` atomically (a rename on the same file system).
 pub(super) fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    write_streamed(path, |w| {
+        w.write_all(bytes)
+            .map_err(|e| CliError::Failure(format!("cannot write '{}': {e}", path.display())))
+    })
+}
+
+/// Lets `write` stream into a temporary file beside `path`, buffered, and renames it over `path`
+/// only when `write` succeeded and everything reached the disk; otherwise the temporary file is
+/// removed and `path` is left as it was.
+pub(super) fn write_streamed<T>(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<T, CliError>,
+) -> Result<T, CliError> {
     let shown = path.display();
     let name = path
         .file_name()
@@ -19,13 +32,22 @@ pub(super) fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
         _ => Path::new("."),
     };
     let partial = dir.join(format!(".{name}.partial-{}", std::process::id()));
-    let written = std::fs::File::create(&partial)
-        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
-        .and_then(|()| std::fs::rename(&partial, path));
-    written.map_err(|e| {
+    let cannot = |e: std::io::Error| CliError::Failure(format!("cannot write '{shown}': {e}"));
+    let file = std::fs::File::create(&partial).map_err(cannot)?;
+    let mut buffered = std::io::BufWriter::with_capacity(1 << 16, file);
+    let result = write(&mut buffered).and_then(|value| {
+        let file = buffered
+            .into_inner()
+            .map_err(|e| cannot(std::io::Error::other(e.to_string())))?;
+        file.sync_all()
+            .and_then(|()| std::fs::rename(&partial, path))
+            .map_err(cannot)?;
+        Ok(value)
+    });
+    if result.is_err() {
         std::fs::remove_file(&partial).ok();
-        CliError::Failure(format!("cannot write '{shown}': {e}"))
-    })
+    }
+    result
 }
 
 /// Refuses an output that is one of the command's inputs (it would be destroyed).

@@ -156,7 +156,10 @@ pub(super) fn run(args: &RenderArgs) -> Result<String, CliError> {
         .with_trails(&trail_nadir, &trail_zenith)
         .with_flight(position_ned, &flight_path);
     let scene = crate::scene::build(&input, &ViewSettings::new(args.view));
-    let gpu = offscreen::Gpu::headless().map_err(|e| CliError::Failure(e.to_string()))?;
+    let gpu = offscreen::Gpu::headless().map_err(|e| match e {
+        offscreen::RenderError::BadBackend(_) => CliError::Usage(e.to_string()),
+        _ => CliError::Failure(e.to_string()),
+    })?;
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue, offscreen::FORMAT);
     let (width, height) = args.size;
     let picture = offscreen::render_picture(&gpu, &mut renderer, &scene, width, height)

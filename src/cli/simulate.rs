@@ -5,7 +5,14 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use crate::scenario::{FlightScenario, write_csv, write_json};
+use std::io::Write;
+
+use crate::attitude::SwitchLog;
+use crate::scenario::{
+    FlightEnd, FlightScenario, FlightSummary, FlyError, JsonTrajectory, write_csv_header,
+    write_csv_row,
+};
+use crate::sim::Halt;
 
 use super::{CliError, output_file};
 
@@ -57,58 +64,92 @@ pub(super) fn run(args: &SimulateArgs) -> Result<String, CliError> {
         .map_err(|e| CliError::Usage(format!("cannot read scenario '{path}': {e}")))?;
     let scenario = FlightScenario::parse(&text, is_json)
         .map_err(|e| CliError::Usage(format!("scenario '{path}': {e}")))?;
-    let run = scenario
-        .run()
-        .map_err(|e| CliError::Usage(format!("scenario '{path}': {e}")))?;
-    if run.blew_up {
+    let summary = match &args.out {
+        Some(out) => output_file::write_streamed(out, |w| {
+            fly_into(&scenario, out_json, w).map_err(|e| fly_error(&e, &path))
+        })?,
+        None => {
+            let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
+            let flown = fly_into(&scenario, out_json, &mut stdout).and_then(|summary| {
+                stdout.flush()?;
+                Ok(summary)
+            });
+            match flown {
+                Ok(summary) => summary,
+                // A reader that stops early (`| head`) is not an error.
+                Err(FlyError::Write(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+                    return Ok(String::new());
+                }
+                Err(e) => return Err(fly_error(&e, &path)),
+            }
+        }
+    };
+    match summary.ended {
+        FlightEnd::Halted(halt @ Halt::NonFinite { .. }) => {
+            eprintln!("warning: {halt}; the trajectory stops there");
+        }
+        FlightEnd::Halted(halt @ Halt::GroundContact { .. }) => eprintln!("note: {halt}"),
+        _ => {}
+    }
+    if let Some(out) = &args.out {
         eprintln!(
-            "warning: the state became non-finite at t = {:.3} s (plain Euler angles at the vertical); the trajectory stops there",
-            run.rows.last().map_or(0.0, |r| r.t)
+            "wrote {} rows to {}; chart switches: {}",
+            summary.rows,
+            out.display(),
+            describe_switches(&summary.switches)
         );
     }
-    let mut buffer = Vec::new();
-    let written = if out_json {
-        write_json(
-            &mut buffer,
+    Ok(String::new())
+}
+
+/// Flies `scenario`, writing each row into `out` as it is made (CSV, or one JSON object).
+fn fly_into(
+    scenario: &FlightScenario,
+    json: bool,
+    out: &mut dyn Write,
+) -> Result<FlightSummary, FlyError> {
+    // The start is made first: a scenario that cannot start writes nothing.
+    let sim = scenario.simulation()?;
+    if json {
+        let mut document = JsonTrajectory::begin(
+            out,
             &scenario.aircraft.name,
             scenario.config.scheme.name(),
             scenario.config.dt,
-            &run.switches,
-            &run.rows,
-        )
+        )?;
+        let summary = scenario.fly_from(sim, None, |row| document.row(out, row))?;
+        document.finish(out, &summary.switches, &summary.ended, summary.end)?;
+        Ok(summary)
     } else {
-        write_csv(&mut buffer, &run.rows)
-    };
-    written.map_err(|e| CliError::Failure(format!("cannot write the trajectory: {e}")))?;
-    match &args.out {
-        Some(out) => {
-            output_file::write_whole(out, &buffer)?;
-            let charts: Vec<String> = run
-                .switches
-                .iter()
-                .map(|w| format!("{} → {} at {:.2} s", w.from, w.to, w.t))
-                .collect();
-            eprintln!(
-                "wrote {} rows to {}; chart switches: {}",
-                run.rows.len(),
-                out.display(),
-                if charts.is_empty() {
-                    "none".into()
-                } else {
-                    charts.join(", ")
-                }
-            );
-            Ok(String::new())
-        }
-        None => {
-            use std::io::Write;
-            match std::io::stdout().write_all(&buffer) {
-                // A reader that stops early (`| head`) is not an error.
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Failure(
-                    format!("cannot write the trajectory: {e}"),
-                )),
-                _ => Ok(String::new()),
-            }
+        write_csv_header(out)?;
+        scenario.fly_from(sim, None, |row| write_csv_row(out, row))
+    }
+}
+
+/// A write error is a failure (exit 1); a flight the scenario cannot fly is bad input (exit 2).
+fn fly_error(e: &FlyError, path: &impl std::fmt::Display) -> CliError {
+    match e {
+        FlyError::Write(_) => CliError::Failure(e.to_string()),
+        FlyError::Scenario(_) | FlyError::StepLimit { .. } => {
+            CliError::Usage(format!("scenario '{path}': {e}"))
         }
     }
+}
+
+/// The switches for the summary line: all of a short flight, the first ten of a long one.
+fn describe_switches(log: &SwitchLog) -> String {
+    const SHOWN: usize = 10;
+    let kept = log.kept();
+    if kept.is_empty() {
+        return "none".into();
+    }
+    let mut text: Vec<String> = kept
+        .iter()
+        .take(SHOWN)
+        .map(|w| format!("{} → {} at {:.2} s", w.from, w.to, w.t))
+        .collect();
+    if log.total() > SHOWN as u64 {
+        text.push(format!("… {} in all", log.total()));
+    }
+    text.join(", ")
 }

@@ -59,6 +59,23 @@ impl FlightState {
         )
     }
 
+    /// The first quantity of the state (in this order: attitude, angular velocity, velocity,
+    /// position) that is not finite, or `None` when all are.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
+        if !self.attitude.is_finite() {
+            Some("attitude")
+        } else if !finite(&self.omega_body) {
+            Some("angular velocity")
+        } else if !finite(&self.velocity_body) {
+            Some("velocity")
+        } else if !finite(&self.position_ned) {
+            Some("position")
+        } else {
+            None
+        }
+    }
+
     /// Whether every number of the state is finite (plain Euler angles can leave them).
     pub fn is_finite(&self) -> bool {
         self.position_ned.iter().all(|v| v.is_finite())
@@ -124,9 +141,14 @@ impl RigidBodyIntegrator {
         self.steps
     }
 
-    /// Every chart switch so far, in order.
+    /// The chart switches so far, in order (in a very long run the first and the latest ones).
     pub fn switches(&self) -> &[ChartSwitch] {
         self.switching.log()
+    }
+
+    /// The bounded switch log, with the count of switches it let go.
+    pub fn switch_log(&self) -> &crate::attitude::SwitchLog {
+        self.switching.switch_log()
     }
 
     /// The scheme it integrates with.

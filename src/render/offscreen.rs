@@ -14,6 +14,10 @@ pub enum RenderError {
         "no GPU adapter found ({0}). On a machine without a GPU install Mesa's software Vulkan driver, lavapipe: sudo apt-get install mesa-vulkan-drivers"
     )]
     NoAdapter(String),
+    #[error(
+        "WGPU_BACKEND = '{0}' names no backend (valid: vulkan, metal, dx12, gl, or a comma-separated list of them); unset it to let the program choose"
+    )]
+    BadBackend(String),
     #[error("the GPU device could not be created: {0}")]
     Device(String),
     #[error("reading the picture back failed: {0}")]
@@ -45,7 +49,7 @@ impl Gpu {
                 ..Default::default()
             }))
         };
-        let adapter = match wgpu::Backends::from_env() {
+        let adapter = match backends_from_env()? {
             Some(backends) => request(backends),
             None => request(wgpu::Backends::PRIMARY).or_else(|_| request(wgpu::Backends::GL)),
         }
@@ -63,6 +67,25 @@ impl Gpu {
             adapter: adapter.get_info(),
         })
     }
+}
+
+/// `WGPU_BACKEND`, checked: wgpu itself skips a name it does not know, so a typo gave "no
+/// adapter" and the advice to install lavapipe. Every name must be one wgpu knows.
+fn backends_from_env() -> Result<Option<wgpu::Backends>, RenderError> {
+    let Ok(text) = std::env::var("WGPU_BACKEND") else {
+        return Ok(None);
+    };
+    const KNOWN: [&str; 9] = [
+        "vulkan", "vk", "dx12", "d3d12", "metal", "mtl", "opengl", "gles", "gl",
+    ];
+    let all_known = text
+        .to_lowercase()
+        .split(',')
+        .all(|name| KNOWN.contains(&name.trim()));
+    if !all_known {
+        return Err(RenderError::BadBackend(crate::options::quoted(&text)));
+    }
+    Ok(Some(wgpu::Backends::from_comma_list(&text)))
 }
 
 /// An RGBA8 picture, rows top to bottom.

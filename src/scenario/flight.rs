@@ -10,6 +10,7 @@
 //! threshold_deg = 60.0           # optional
 //! hysteresis_deg = 0.0           # optional
 //! output_interval = 0.05         # s between output rows, optional (default: every step)
+//! ground = true                  # optional: the flight ends on reaching altitude 0 m (false: flies on)
 //!
 //! [initial]                      # optional; default: trimmed at the figure's entry speed
 //! trim_speed = 75.0              # m/s, trimmed level flight …
@@ -36,7 +37,8 @@ use crate::aircraft::{Aircraft, ControlInputs, Surfaces};
 use crate::attitude::{Attitude, Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;
 use crate::dynamics::FlightState;
-use crate::sim::{DEFAULT_DT, START_ALTITUDE, SimConfig, Simulation};
+use crate::number_text::Shown;
+use crate::sim::{DEFAULT_DT, Halt, START_ALTITUDE, SimConfig, Simulation};
 
 /// A flight scenario that could not be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -71,6 +73,8 @@ struct File {
     hysteresis_deg: Option<f64>,
     #[serde(default)]
     output_interval: Option<f64>,
+    #[serde(default)]
+    ground: Option<bool>,
     #[serde(default)]
     initial: Option<InitialFile>,
     #[serde(default)]
@@ -142,9 +146,25 @@ pub struct FlightScenario {
 /// The longest flight one scenario may ask for, s of simulated time.
 pub const MAX_DURATION: f64 = 4.0 * 3600.0;
 
+/// The most steps one flight may take (an hour at dt = 0.18 ms; about 30 s of computing).
+/// `dt = 1e-7` once passed and ran on without end; a duration that needs more is refused when
+/// the file is read, and a figure that has not ended by then stops with an error.
+pub const MAX_FLIGHT_STEPS: u64 = 20_000_000;
+
+/// The physical ranges an explicit initial state must lie in (the flight model's own: the
+/// atmosphere is tabulated from −500 m to 20 km, and no aircraft here flies faster than
+/// 150 m/s or rolls faster than 720 °/s).
+pub const ALTITUDE_RANGE_M: (f64, f64) = (0.0, 20_000.0);
+/// See [`ALTITUDE_RANGE_M`]: the largest airspeed of an initial state, m/s.
+pub const MAX_INITIAL_SPEED: f64 = 300.0;
+/// See [`ALTITUDE_RANGE_M`]: the largest body rate of an initial state, °/s, per axis.
+pub const MAX_INITIAL_RATE_DEG_S: f64 = 2000.0;
+
 impl FlightScenario {
     /// Parses TOML (`is_json` false) or JSON text and validates it.
     pub fn parse(text: &str, is_json: bool) -> Result<Self, FlightScenarioError> {
+        // A byte-order mark (as some Windows editors write) is not part of the text.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let file: File = if is_json {
             serde_json::from_str(text).map_err(|e| {
                 let message = super::kinematic::strip_position(&e.to_string());
@@ -199,13 +219,13 @@ impl FlightScenario {
         Ok(sim)
     }
 
-    /// The inputs of a schedule at time `t`.
+    /// The inputs of a schedule at time `t`: those of the last entry that has begun, found by
+    /// binary search (a linear scan from the end made a 200 000-entry schedule ten times slower).
     pub fn scheduled_inputs(schedule: &[(f64, ControlInputs)], t: f64) -> ControlInputs {
-        schedule
-            .iter()
-            .rev()
-            .find(|(start, _)| *start <= t + 1e-12)
-            .map(|(_, inputs)| *inputs)
+        let begun = schedule.partition_point(|(start, _)| *start <= t + 1e-12);
+        begun
+            .checked_sub(1)
+            .map(|i| schedule[i].1)
             .unwrap_or_default()
     }
 }
@@ -218,11 +238,19 @@ fn finite3(what: &str, v: [f64; 3]) -> Result<Vector3<f64>, FlightScenarioError>
     }
 }
 
+/// `[x, y, z]` as messages show numbers.
+fn shown3(v: &Vector3<f64>) -> String {
+    format!("[{}, {}, {}]", Shown(v.x), Shown(v.y), Shown(v.z))
+}
+
 fn positive(what: &str, v: f64) -> Result<f64, FlightScenarioError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(invalid(format!("{what} = {v} must be a positive number")))
+        Err(invalid(format!(
+            "{what} = {} must be a positive number",
+            Shown(v)
+        )))
     }
 }
 
@@ -253,20 +281,21 @@ impl File {
                     ] {
                         if !(-1.0..=1.0).contains(&v) {
                             return Err(invalid(format!(
-                                "inputs[{i}].{name} = {v} is out of range (−1…1)"
+                                "inputs[{i}].{name} = {} is out of range (−1…1)",
+                                Shown(v)
                             )));
                         }
                     }
                     if !(0.0..=1.0).contains(&entry.throttle) {
                         return Err(invalid(format!(
                             "inputs[{i}].throttle = {} is out of range (0…1)",
-                            entry.throttle
+                            Shown(entry.throttle)
                         )));
                     }
                     if i > 0 && entry.t < self.inputs[i - 1].t {
                         return Err(invalid(format!(
                             "inputs[{i}].t = {} comes before inputs[{}].t",
-                            entry.t,
+                            Shown(entry.t),
                             i - 1
                         )));
                     }
@@ -288,7 +317,8 @@ impl File {
                 let d = positive("duration", d)?;
                 if d > MAX_DURATION {
                     return Err(invalid(format!(
-                        "duration = {d} s is longer than {MAX_DURATION} s"
+                        "duration = {} s is longer than {MAX_DURATION} s",
+                        Shown(d)
                     )));
                 }
                 Some(d)
@@ -301,8 +331,21 @@ impl File {
         let dt = positive("dt", self.dt.unwrap_or(DEFAULT_DT))?;
         if dt > 0.1 {
             return Err(invalid(format!(
-                "dt = {dt} s is too coarse for the flight model (at most 0.1 s)"
+                "dt = {} s is too coarse for the flight model (at most 0.1 s)",
+                Shown(dt)
             )));
+        }
+        if let Some(d) = duration {
+            let steps = d / dt;
+            if steps > MAX_FLIGHT_STEPS as f64 {
+                return Err(invalid(format!(
+                    "duration = {} s at dt = {} s is {steps:.3e} steps; the limit is \
+                     {MAX_FLIGHT_STEPS:.0e} (e.g. an hour at dt = 0.18 ms): use a larger dt or a \
+                     shorter duration",
+                    Shown(d),
+                    Shown(dt)
+                )));
+            }
         }
         let scheme = self
             .scheme
@@ -319,7 +362,8 @@ impl File {
         let output_interval = match self.output_interval {
             Some(v) if !(v.is_finite() && v >= 0.0) => {
                 return Err(invalid(format!(
-                    "output_interval = {v} must be a non-negative number of seconds"
+                    "output_interval = {} must be a non-negative number of seconds",
+                    Shown(v)
                 )));
             }
             Some(v) => v,
@@ -336,6 +380,7 @@ impl File {
                 dt,
                 scheme,
                 switching,
+                ground: self.ground.unwrap_or(true),
                 ..SimConfig::default()
             },
             output_interval,
@@ -357,9 +402,12 @@ impl File {
             throttle: None,
         });
         let altitude = initial.altitude_m.unwrap_or(START_ALTITUDE);
-        if !altitude.is_finite() {
+        let (low, high) = ALTITUDE_RANGE_M;
+        if !(low..=high).contains(&altitude) {
             return Err(invalid(format!(
-                "initial.altitude_m = {altitude} must be a number"
+                "initial.altitude_m = {} is out of range ({low}…{high} m: the ground to \
+                 the top of the tabulated atmosphere)",
+                Shown(altitude)
             )));
         }
         let explicit = initial.euler_deg.is_some()
@@ -379,14 +427,38 @@ impl File {
                     .velocity_body
                     .unwrap_or([aircraft.speeds.trim, 0.0, 0.0]),
             )?;
+            // Scaled, so that [1e300, 0, 0] is 1e300 m/s and not an overflow to inf.
+            let largest = velocity.amax();
+            let speed = if largest > 0.0 {
+                largest * (velocity / largest).norm()
+            } else {
+                0.0
+            };
+            if speed > MAX_INITIAL_SPEED {
+                return Err(invalid(format!(
+                    "initial.velocity_body = {} has an airspeed of {} m/s; the range is \
+                     0…{MAX_INITIAL_SPEED} m/s",
+                    shown3(&velocity),
+                    Shown(speed)
+                )));
+            }
             let omega = finite3(
                 "initial.omega_body_deg_s",
                 initial.omega_body_deg_s.unwrap_or([0.0; 3]),
             )?;
+            if let Some(w) = omega.iter().find(|w| w.abs() > MAX_INITIAL_RATE_DEG_S) {
+                return Err(invalid(format!(
+                    "initial.omega_body_deg_s = {} has a rate of {} °/s; the range is \
+                     ±{MAX_INITIAL_RATE_DEG_S} °/s per axis",
+                    shown3(&omega),
+                    Shown(*w)
+                )));
+            }
             let throttle = initial.throttle.unwrap_or(0.5);
             if !(0.0..=1.0).contains(&throttle) {
                 return Err(invalid(format!(
-                    "initial.throttle = {throttle} is out of range (0…1)"
+                    "initial.throttle = {} is out of range (0…1)",
+                    Shown(throttle)
                 )));
             }
             return Ok(Start::State {
@@ -405,7 +477,8 @@ impl File {
         let heading = initial.heading_deg.unwrap_or(0.0);
         if !heading.is_finite() {
             return Err(invalid(format!(
-                "initial.heading_deg = {heading} must be a number"
+                "initial.heading_deg = {} must be a number",
+                Shown(heading)
             )));
         }
         Ok(Start::Trim {
@@ -416,57 +489,174 @@ impl File {
     }
 }
 
-/// The result of a flown scenario.
+/// The result of a flown scenario, its rows held in memory ([`FlightScenario::fly`] streams them
+/// instead).
 #[derive(Debug, Clone)]
 pub struct FlightRun {
+    /// Every output row.
     pub rows: Vec<super::TrajectoryRow>,
+    /// The chart switches (the first and latest ones of a very long flight).
     pub switches: Vec<crate::attitude::ChartSwitch>,
-    /// Whether plain Euler angles left the finite numbers (the run stopped there).
-    pub blew_up: bool,
+    /// How the flight ended.
+    pub ended: FlightEnd,
     /// The time the run ended, s.
     pub end: f64,
+}
+
+impl FlightRun {
+    /// Whether the state left the finite numbers (the run stopped there).
+    pub fn blew_up(&self) -> bool {
+        matches!(self.ended, FlightEnd::Halted(Halt::NonFinite { .. }))
+    }
+}
+
+/// How a flight ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FlightEnd {
+    /// The scenario's duration was flown.
+    Duration,
+    /// The figure was done.
+    FigureDone,
+    /// The caller's stop time was reached.
+    Stop,
+    /// The simulation halted: ground contact or a non-finite state.
+    Halted(Halt),
+}
+
+/// What a streamed flight left behind besides its rows.
+#[derive(Debug, Clone)]
+pub struct FlightSummary {
+    /// Rows written.
+    pub rows: u64,
+    /// The switch log, bounded.
+    pub switches: crate::attitude::SwitchLog,
+    /// How the flight ended.
+    pub ended: FlightEnd,
+    /// The time the run ended, s.
+    pub end: f64,
+}
+
+/// Why a flight could not be flown to its end.
+#[derive(Debug, thiserror::Error)]
+pub enum FlyError {
+    /// The scenario could not start (an untrimmable entry, say).
+    #[error("{0}")]
+    Scenario(#[from] FlightScenarioError),
+    /// A row could not be written.
+    #[error("cannot write the trajectory: {0}")]
+    Write(#[from] std::io::Error),
+    /// A figure without a duration had not ended within [`MAX_FLIGHT_STEPS`].
+    #[error(
+        "the figure had not ended after {steps:.0e} steps (t = {t:.1} s at dt = {} s), the \
+         limit of one flight: give a duration or a larger dt",
+        Shown(*.dt)
+    )]
+    StepLimit {
+        /// Steps taken.
+        steps: u64,
+        /// Time reached, s.
+        t: f64,
+        /// The step, s.
+        dt: f64,
+    },
 }
 
 impl FlightScenario {
     /// Flies the scenario: the figure until it is done (or `duration`), or the schedule for
     /// `duration`, recording a row every `output_interval`.
-    pub fn run(&self) -> Result<FlightRun, FlightScenarioError> {
+    pub fn run(&self) -> Result<FlightRun, FlyError> {
         self.run_until(None)
     }
 
     /// [`FlightScenario::run`], stopping early at time `stop` if it comes first.
-    pub fn run_until(&self, stop: Option<f64>) -> Result<FlightRun, FlightScenarioError> {
-        let mut sim = self.simulation()?;
+    pub fn run_until(&self, stop: Option<f64>) -> Result<FlightRun, FlyError> {
+        let mut rows = Vec::new();
+        let summary = self.fly(stop, |row| {
+            rows.push(row.clone());
+            Ok(())
+        })?;
+        Ok(FlightRun {
+            rows,
+            switches: summary.switches.kept().to_vec(),
+            ended: summary.ended,
+            end: summary.end,
+        })
+    }
+
+    /// Flies the scenario, handing each output row to `row` as it is made, so that memory does
+    /// not grow with the flight (a one-hour flight at one row a step once held 715 MB). At most
+    /// [`MAX_FLIGHT_STEPS`] steps; an error from `row` ends the flight with that error.
+    pub fn fly(
+        &self,
+        stop: Option<f64>,
+        row: impl FnMut(&super::TrajectoryRow) -> std::io::Result<()>,
+    ) -> Result<FlightSummary, FlyError> {
+        self.fly_from(self.simulation()?, stop, row)
+    }
+
+    /// [`FlightScenario::fly`] from a simulation made by [`FlightScenario::simulation`], so that
+    /// a caller can learn that the scenario cannot start (an untrimmable entry) before it writes
+    /// anything.
+    pub fn fly_from(
+        &self,
+        mut sim: Simulation,
+        stop: Option<f64>,
+        mut row: impl FnMut(&super::TrajectoryRow) -> std::io::Result<()>,
+    ) -> Result<FlightSummary, FlyError> {
         let dt = self.config.dt;
         let limit = self
             .duration
             .unwrap_or(MAX_DURATION)
             .min(stop.unwrap_or(f64::INFINITY));
-        let mut rows = vec![super::TrajectoryRow::from_simulation(&sim)];
+        let mut written = 0u64;
+        let mut emit = |sim: &Simulation, written: &mut u64| {
+            *written += 1;
+            row(&super::TrajectoryRow::from_simulation(sim))
+        };
+        emit(&sim, &mut written)?;
+        let mut last_row_t = sim.t();
         let mut next_row = self.output_interval;
-        while sim.t() + 0.5 * dt < limit {
+        let mut steps = 0u64;
+        let ended = loop {
+            if sim.t() + 0.5 * dt >= limit {
+                break if stop.is_some_and(|s| s <= self.duration.unwrap_or(MAX_DURATION)) {
+                    FlightEnd::Stop
+                } else {
+                    FlightEnd::Duration
+                };
+            }
+            if steps >= MAX_FLIGHT_STEPS {
+                return Err(FlyError::StepLimit {
+                    steps,
+                    t: sim.t(),
+                    dt,
+                });
+            }
             if let Pilot::Schedule(schedule) = &self.pilot {
                 sim.set_manual_inputs(Self::scheduled_inputs(schedule, sim.t()));
             }
             sim.step();
-            if sim.blew_up() {
-                break;
+            steps += 1;
+            if let Some(halt) = sim.halt() {
+                break FlightEnd::Halted(halt);
             }
             if sim.t() + 1e-9 >= next_row {
-                rows.push(super::TrajectoryRow::from_simulation(&sim));
+                emit(&sim, &mut written)?;
+                last_row_t = sim.t();
                 next_row += self.output_interval;
             }
             if self.duration.is_none() && sim.maneuver().is_some_and(|(_, done)| done) {
-                break;
+                break FlightEnd::FigureDone;
             }
+        };
+        // The last state is always a row (a non-finite one too: it says where it went).
+        if last_row_t + 0.5 * dt < sim.t() {
+            emit(&sim, &mut written)?;
         }
-        if rows.last().is_none_or(|r| r.t + 0.5 * dt < sim.t()) {
-            rows.push(super::TrajectoryRow::from_simulation(&sim));
-        }
-        Ok(FlightRun {
-            rows,
-            switches: sim.switches().to_vec(),
-            blew_up: sim.blew_up(),
+        Ok(FlightSummary {
+            rows: written,
+            switches: sim.switch_log().clone(),
+            ended,
             end: sim.t(),
         })
     }

@@ -104,6 +104,8 @@ pub const MAX_STEPS: u64 = 1_000_000_000;
 impl KinematicScenario {
     /// Parses and validates JSON text.
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
+        // A byte-order mark (as some Windows editors write) is not part of the text.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let file: KinematicFile =
             serde_json::from_str(text).map_err(|e| ScenarioError::Syntax {
                 line: e.line(),
@@ -200,7 +202,7 @@ impl KinematicFile {
         if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(invalid(format!(
                 "dt = {} must be a positive number of seconds",
-                self.dt
+                crate::number_text::Shown(self.dt)
             )));
         }
         if self.segments.is_empty() {
@@ -258,7 +260,7 @@ impl SegmentFile {
         if !(self.duration.is_finite() && self.duration >= 0.0) {
             return Err(invalid(format!(
                 "segments[{index}].duration = {} must be a non-negative number of seconds",
-                self.duration
+                crate::number_text::Shown(self.duration)
             )));
         }
         let omega = match (self.body_rates, self.body_rates_deg_s) {

@@ -6,9 +6,11 @@ pub mod flight;
 pub mod kinematic;
 pub mod trajectory;
 
-pub use flight::{FlightScenario, FlightScenarioError};
+pub use flight::{
+    FlightEnd, FlightRun, FlightScenario, FlightScenarioError, FlightSummary, FlyError,
+};
 pub use kinematic::{
     IntegrationBlewUp, KinematicScenario, MAX_STEPS, NotARotation, ROTATION_TOLERANCE, RateSegment,
     ScenarioError, check_rotation, unit_quaternion,
 };
-pub use trajectory::{TrajectoryRow, write_csv, write_json};
+pub use trajectory::{JsonTrajectory, TrajectoryRow, write_csv, write_csv_header, write_csv_row};

@@ -4,9 +4,10 @@ use std::io::{self, Write};
 
 use serde::Serialize;
 
+use super::flight::FlightEnd;
 use crate::aircraft::air_angles;
-use crate::attitude::ChartSwitch;
-use crate::sim::Simulation;
+use crate::attitude::SwitchLog;
+use crate::sim::{Halt, Simulation};
 
 /// One instant of a flight. Angles in degrees where the name says `_deg`, else radians; chart
 /// coordinates as the chart holds them (ψ θ φ in rad, λ μ σ, λ μ δ, or w x y z).
@@ -91,63 +92,70 @@ const CSV_HEADER: &str = "t,north_m,east_m,down_m,altitude_m,v_north,v_east,v_do
 
 /// CSV with a header; `chart_1…chart_4` are the active chart's coordinates (`chart_4` only for
 /// the quaternion).
-pub fn write_csv(out: &mut impl Write, rows: &[TrajectoryRow]) -> io::Result<()> {
-    writeln!(out, "{CSV_HEADER}")?;
-    for r in rows {
-        let c = &r.chart_coordinates;
-        let coordinate = |i: usize| c.get(i).map_or(String::new(), |v| format!("{v:?}"));
-        let numbers = [
-            r.t,
-            r.north_m,
-            r.east_m,
-            r.down_m,
-            r.altitude_m,
-            r.v_north,
-            r.v_east,
-            r.v_down,
-            r.airspeed,
-            r.alpha_deg,
-            r.beta_deg,
-            r.psi_deg,
-            r.theta_deg,
-            r.phi_deg,
-        ];
-        let after = [
-            r.qw,
-            r.qx,
-            r.qy,
-            r.qz,
-            r.p,
-            r.q,
-            r.r,
-            r.elevator_deg,
-            r.aileron_deg,
-            r.rudder_deg,
-            r.throttle,
-        ];
-        // `{:?}` is the shortest text that reads back to the same f64 (1e-18, not 0.000…).
-        let join = |values: &[f64]| {
-            values
-                .iter()
-                .map(|v| format!("{v:?}"))
-                .collect::<Vec<_>>()
-                .join(",")
-        };
-        writeln!(
-            out,
-            "{},{},{},{},{},{},{},{},{}",
-            join(&numbers),
-            r.chart,
-            coordinate(0),
-            coordinate(1),
-            coordinate(2),
-            coordinate(3),
-            join(&after),
-            r.phase,
-            format_args!("{:?}", r.shadow_error)
-        )?;
-    }
-    Ok(())
+pub fn write_csv(out: &mut (impl Write + ?Sized), rows: &[TrajectoryRow]) -> io::Result<()> {
+    write_csv_header(out)?;
+    rows.iter().try_for_each(|r| write_csv_row(out, r))
+}
+
+/// The CSV header line.
+pub fn write_csv_header(out: &mut (impl Write + ?Sized)) -> io::Result<()> {
+    writeln!(out, "{CSV_HEADER}")
+}
+
+/// One CSV row, for writing a flight as it is flown.
+pub fn write_csv_row(out: &mut (impl Write + ?Sized), r: &TrajectoryRow) -> io::Result<()> {
+    let c = &r.chart_coordinates;
+    let coordinate = |i: usize| c.get(i).map_or(String::new(), |v| format!("{v:?}"));
+    let numbers = [
+        r.t,
+        r.north_m,
+        r.east_m,
+        r.down_m,
+        r.altitude_m,
+        r.v_north,
+        r.v_east,
+        r.v_down,
+        r.airspeed,
+        r.alpha_deg,
+        r.beta_deg,
+        r.psi_deg,
+        r.theta_deg,
+        r.phi_deg,
+    ];
+    let after = [
+        r.qw,
+        r.qx,
+        r.qy,
+        r.qz,
+        r.p,
+        r.q,
+        r.r,
+        r.elevator_deg,
+        r.aileron_deg,
+        r.rudder_deg,
+        r.throttle,
+    ];
+    // `{:?}` is the shortest text that reads back to the same f64 (1e-18, not 0.000…).
+    let join = |values: &[f64]| {
+        values
+            .iter()
+            .map(|v| format!("{v:?}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    writeln!(
+        out,
+        "{},{},{},{},{},{},{},{},{}",
+        join(&numbers),
+        r.chart,
+        coordinate(0),
+        coordinate(1),
+        coordinate(2),
+        coordinate(3),
+        join(&after),
+        r.phase,
+        format_args!("{:?}", r.shadow_error)
+    )
 }
 
 #[derive(Serialize)]
@@ -159,28 +167,61 @@ struct SwitchJson {
 }
 
 #[derive(Serialize)]
-struct TrajectoryJson<'a> {
-    aircraft: &'a str,
-    scheme: &'a str,
-    dt: f64,
-    switches: Vec<SwitchJson>,
-    samples: &'a [TrajectoryRow],
+struct EndJson {
+    /// duration, figure-done, stop, ground-contact, non-finite
+    reason: &'static str,
+    t: f64,
+    /// The one-line account of a halt (ground contact, non-finite state).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    message: Option<String>,
 }
 
-/// One JSON object: `{"aircraft", "scheme", "dt", "switches": [...], "samples": [...]}`.
-pub fn write_json(
-    out: &mut impl Write,
-    aircraft: &str,
-    scheme: &str,
-    dt: f64,
-    switches: &[ChartSwitch],
-    rows: &[TrajectoryRow],
-) -> io::Result<()> {
-    let doc = TrajectoryJson {
-        aircraft,
-        scheme,
-        dt,
-        switches: switches
+/// A flight written as one JSON object while it is flown:
+/// `{"aircraft", "scheme", "dt", "samples": [...], "switch_count", "switches_omitted",
+/// "switches": [...], "end": {"reason", "t", "message"?}}`. The samples come first because the
+/// switches are known only at the end.
+pub struct JsonTrajectory {
+    rows: u64,
+}
+
+impl JsonTrajectory {
+    /// Writes the head of the object, up to the opening of `samples`.
+    pub fn begin(
+        out: &mut (impl Write + ?Sized),
+        aircraft: &str,
+        scheme: &str,
+        dt: f64,
+    ) -> io::Result<Self> {
+        let text = |s: &str| serde_json::Value::from(s).to_string();
+        write!(
+            out,
+            "{{\"aircraft\":{},\"scheme\":{},\"dt\":{},\"samples\":[",
+            text(aircraft),
+            text(scheme),
+            serde_json::Value::from(dt)
+        )?;
+        Ok(Self { rows: 0 })
+    }
+
+    /// One sample.
+    pub fn row(&mut self, out: &mut (impl Write + ?Sized), row: &TrajectoryRow) -> io::Result<()> {
+        if self.rows > 0 {
+            out.write_all(b",")?;
+        }
+        self.rows += 1;
+        serde_json::to_writer(&mut *out, row).map_err(io::Error::other)
+    }
+
+    /// Closes `samples` and writes the switches and how the flight ended.
+    pub fn finish(
+        self,
+        out: &mut (impl Write + ?Sized),
+        switches: &SwitchLog,
+        ended: &FlightEnd,
+        end: f64,
+    ) -> io::Result<()> {
+        let list: Vec<SwitchJson> = switches
+            .kept()
             .iter()
             .map(|s| SwitchJson {
                 t: s.t,
@@ -188,9 +229,33 @@ pub fn write_json(
                 to: s.to.name(),
                 theta_deg: s.theta.to_degrees(),
             })
-            .collect(),
-        samples: rows,
-    };
-    serde_json::to_writer(&mut *out, &doc).map_err(io::Error::other)?;
-    writeln!(out)
+            .collect();
+        let (reason, message) = match ended {
+            FlightEnd::Duration => ("duration", None),
+            FlightEnd::FigureDone => ("figure-done", None),
+            FlightEnd::Stop => ("stop", None),
+            FlightEnd::Halted(h @ Halt::GroundContact { .. }) => {
+                ("ground-contact", Some(h.to_string()))
+            }
+            FlightEnd::Halted(h @ Halt::NonFinite { .. }) => ("non-finite", Some(h.to_string())),
+        };
+        write!(
+            out,
+            "],\"switch_count\":{},\"switches_omitted\":{},\"switches\":",
+            switches.total(),
+            switches.omitted()
+        )?;
+        serde_json::to_writer(&mut *out, &list).map_err(io::Error::other)?;
+        out.write_all(b",\"end\":")?;
+        serde_json::to_writer(
+            &mut *out,
+            &EndJson {
+                reason,
+                t: end,
+                message,
+            },
+        )
+        .map_err(io::Error::other)?;
+        writeln!(out, "}}")
+    }
 }

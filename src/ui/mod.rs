@@ -181,6 +181,7 @@ impl Workbench {
                 });
             }
         }
+        self.halt_overlay(ui.ctx(), model);
         self.notices_overlay(ui.ctx());
         if self.help_open {
             self.help_window(ui.ctx());

@@ -4,7 +4,8 @@
 use eframe::egui::{self, Color32, RichText};
 
 use super::{Workbench, keys, readouts, time};
-use crate::app_model::AppModel;
+use crate::app_model::{AppModel, Command};
+use crate::sim::Halt;
 
 impl Workbench {
     pub(super) fn minimal_overlay(&mut self, ui: &mut egui::Ui, model: &AppModel) {
@@ -33,6 +34,45 @@ impl Workbench {
             });
     }
 
+    /// Why the flight stopped on its own (ground contact, a non-finite state), with the way on:
+    /// reset, or rewind with the scrub bar.
+    pub(super) fn halt_overlay(&mut self, ctx: &egui::Context, model: &AppModel) {
+        let Some(halt) = model.sim().halt() else {
+            return;
+        };
+        let title = match halt {
+            Halt::GroundContact { .. } => "Ground contact",
+            Halt::NonFinite { .. } => "The state left the finite numbers",
+        };
+        let mut reset = false;
+        let shown = egui::Area::new(egui::Id::unique("halt"))
+            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 90.0))
+            .order(egui::Order::Foreground)
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style())
+                    .fill(Color32::from_rgb(110, 30, 30))
+                    .show(ui, |ui| {
+                        ui.set_max_width(520.0);
+                        ui.label(RichText::new(title).strong().color(Color32::WHITE));
+                        ui.label(
+                            RichText::new(format!("{halt}."))
+                                .color(Color32::from_rgb(255, 220, 220)),
+                        );
+                        ui.horizontal(|ui| {
+                            reset = ui.button("Reset (R)").clicked();
+                            ui.label(
+                                RichText::new("or drag the time bar back to fly on from earlier")
+                                    .color(Color32::from_rgb(255, 220, 220)),
+                            );
+                        });
+                    });
+            });
+        self.record_rect("halt", shown.response.rect);
+        if reset {
+            self.send(Command::Reset);
+        }
+    }
+
     pub(super) fn notices_overlay(&mut self, ctx: &egui::Context) {
         if self.notices.is_empty() {
             return;
@@ -46,12 +86,17 @@ impl Workbench {
                     .fill(Color32::from_rgb(90, 50, 20))
                     .show(ui, |ui| {
                         ui.set_max_width(520.0);
-                        for n in &self.notices {
-                            ui.label(
-                                RichText::new(format!("{}: {}", n.key, n.message))
-                                    .color(Color32::from_rgb(255, 225, 190)),
-                            );
-                        }
+                        // However many there are, the OK button stays on the screen.
+                        egui::ScrollArea::vertical()
+                            .max_height(0.5 * ctx.content_rect().height())
+                            .show(ui, |ui| {
+                                for n in &self.notices {
+                                    ui.label(
+                                        RichText::new(format!("{}: {}", n.key, n.message))
+                                            .color(Color32::from_rgb(255, 225, 190)),
+                                    );
+                                }
+                            });
                         dismiss = ui.button("OK").clicked();
                     });
             });

@@ -1,0 +1,52 @@
+//! How a number reads in a message: as typed for ordinary magnitudes (`20`, `0.004166`), in
+//! exponent form for huge and tiny ones (`1e300`, `1e-7`), never as Rust's `{}` prints 1e300
+//! (301 digits) nor as `{:?}` prints 20 (`20.0`). Every digit is kept: the text reads back as
+//! the same f64.
+
+use std::fmt;
+
+/// A number shown in a message.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shown(pub f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Shown;
+
+    #[test]
+    fn reads_as_typed_and_round_trips() {
+        for (x, text) in [
+            (20.0, "20"),
+            (0.5, "0.5"),
+            (1e300, "1e300"),
+            (-1e-7, "-1e-7"),
+            (1.5e-300, "1.5e-300"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+            (0.0, "0"),
+        ] {
+            assert_eq!(Shown(x).to_string(), text);
+        }
+        for x in [
+            0.1 + 0.2,
+            123_456.789,
+            1e15,
+            9.999e14,
+            2e-4,
+            f64::MIN_POSITIVE,
+        ] {
+            assert_eq!(Shown(x).to_string().parse::<f64>().unwrap(), x);
+        }
+    }
+}
