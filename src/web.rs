@@ -115,7 +115,14 @@ impl WebHandle {
 
     /// The shown attitude in every chart, the phase and the clock (JSON of `model::Readout`).
     pub fn state(&self) -> String {
-        serde_json::to_string(&self.shared.borrow().model.readout()).unwrap_or_default()
+        let shared = self.shared.borrow();
+        let mut state = serde_json::to_value(shared.model.readout()).unwrap_or_default();
+        // Why the flight stopped on its own (ground contact, a non-finite state), or null.
+        let halt = shared.model.sim().halt().map(|h| h.to_string());
+        if let Some(map) = state.as_object_mut() {
+            map.insert("halt".into(), serde_json::Value::from(halt));
+        }
+        state.to_string()
     }
 
     /// The switch log: `[{"t", "from", "to", "theta_deg"}]`.

@@ -61,6 +61,10 @@ fn paint(hand: bool) -> (image::RgbaImage, Vec<(String, egui::Rect)>) {
 #[test]
 fn every_view_of_a_painted_frame_shows_its_picture() {
     let (painted, views) = paint(true);
+    // To look at it: STEREOFLIGHT_PAINT_PNG=/tmp/frame.png cargo test --test app_paint
+    if let Ok(path) = std::env::var("STEREOFLIGHT_PAINT_PNG") {
+        painted.save(&path).expect("the PNG is written");
+    }
     let (undrawn, undrawn_views) = paint(false);
     assert_eq!(views, undrawn_views, "the two runs laid out the same views");
     assert!(views.len() >= 4, "views laid out: {views:?}");

@@ -440,3 +440,31 @@ fn a_bogus_wgpu_backend_is_named() {
     assert!(!stderr.contains("lavapipe"), "{stderr}");
     assert!(!std::path::Path::new("/tmp/stereoflight-never.png").exists());
 }
+
+/// Every chart value comes with the digits that chart has lost there, and `null` only where the
+/// chart is singular.
+#[test]
+fn convert_says_how_many_digits_each_chart_has_lost() {
+    let level = printed(&["convert", "--from", "euler", "--deg", "10", "0", "20"]);
+    assert_eq!(level["digits_lost"]["euler"].as_f64(), Some(0.0));
+    assert_eq!(level["digits_lost"]["nadir"].as_f64(), Some(0.0));
+    let near = printed(&[
+        "convert",
+        "--from",
+        "euler",
+        "--deg",
+        "10",
+        "89.999999",
+        "20",
+    ]);
+    let lost = &near["digits_lost"];
+    assert!(lost["euler"].as_f64().unwrap() > 15.0, "{lost}");
+    assert!(lost["nadir"].as_f64().unwrap() > 15.0, "{lost}");
+    assert_eq!(lost["zenith"].as_f64(), Some(0.0));
+    let down = printed(&["convert", "--from", "euler", "--deg", "10", "-90", "20"]);
+    assert!(
+        down["zenith"].is_null() && down["digits_lost"]["zenith"].is_null(),
+        "{down}"
+    );
+    assert!(down["digits_lost"]["nadir"].as_f64() == Some(0.0));
+}

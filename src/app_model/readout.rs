@@ -7,7 +7,9 @@ use serde::Serialize;
 
 use super::history_memo;
 use super::{AppModel, MAX_POINTS, PLOT_POINTS, TRAIL_POINTS, TRAIL_SECONDS};
-use crate::attitude::{Attitude, Chart, ChartSwitch, EulerConditioning, Representations, exact};
+use crate::attitude::{
+    Attitude, Chart, ChartDigitsLost, ChartSwitch, EulerConditioning, Representations, exact,
+};
 use crate::autopilot::Figure;
 use crate::sim::{Sample, Simulation};
 use crate::sphere::{Plane, Symbol};
@@ -34,7 +36,12 @@ pub struct Readout {
     pub shadow_error: f64,
     /// sec²θ and tan θ sec θ: how much the Euler chart amplifies errors here (Eqs. (3), (5)).
     pub amplification: f64,
+    /// Decimal digits the Euler chart has lost here (log₁₀ of `amplification`).
     pub digits_lost: f64,
+    /// Decimal digits the nadir chart has lost here ([`ChartDigitsLost`]); `None` nose-up.
+    pub nadir_digits_lost: Option<f64>,
+    /// Decimal digits the zenith chart has lost here; `None` nose-down.
+    pub zenith_digits_lost: Option<f64>,
     pub airspeed: f64,
     pub altitude: f64,
 }
@@ -74,6 +81,7 @@ pub(super) fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
     let r: Representations = sample.state.attitude.representations();
     let q = r.quaternion.canonical_sign();
     let conditioning = EulerConditioning::at(sample.state.attitude.theta());
+    let lost = ChartDigitsLost::of(&r);
     Readout {
         t: sample.t,
         chart: sample.chart,
@@ -87,6 +95,8 @@ pub(super) fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
         shadow_error: sample.shadow_error,
         amplification: conditioning.amplification(),
         digits_lost: conditioning.digits_lost,
+        nadir_digits_lost: lost.nadir,
+        zenith_digits_lost: lost.zenith,
         airspeed: sample.state.velocity_body.norm(),
         altitude: sample.state.altitude(),
     }

@@ -24,7 +24,7 @@ pub mod switching;
 pub mod zenith;
 
 pub use chart::{Attitude, Chart, ChartCoordinates, ChartSingular, Representations};
-pub use conditioning::EulerConditioning;
+pub use conditioning::{ChartDigitsLost, EulerConditioning};
 pub use euler::Euler;
 pub use integrator::AttitudeIntegrator;
 pub use nadir::Nadir;

@@ -5,7 +5,7 @@ use nalgebra::Matrix3;
 use serde::Serialize;
 
 use crate::attitude::angle::wrap_degrees;
-use crate::attitude::{Attitude, Euler, Nadir, Representations, Zenith};
+use crate::attitude::{Attitude, ChartDigitsLost, Euler, Nadir, Representations, Zenith};
 use crate::scenario::{check_rotation, unit_quaternion};
 
 use super::json::{rows, to_json};
@@ -45,6 +45,15 @@ struct ConvertOutput {
     quaternion: [f64; 4],
     matrix: [[f64; 3]; 3],
     theta_deg: f64,
+    /// Decimal digits each chart has lost at this attitude (`null` where it is singular).
+    digits_lost: DigitsLostOutput,
+}
+
+#[derive(Debug, Serialize)]
+struct DigitsLostOutput {
+    euler: f64,
+    nadir: Option<f64>,
+    zenith: Option<f64>,
 }
 
 impl From<&Representations> for ConvertOutput {
@@ -59,6 +68,14 @@ impl From<&Representations> for ConvertOutput {
             quaternion: [q.w, q.x, q.y, q.z],
             matrix: rows(&r.matrix),
             theta_deg: e.theta.to_degrees(),
+            digits_lost: {
+                let lost = ChartDigitsLost::of(r);
+                DigitsLostOutput {
+                    euler: lost.euler,
+                    nadir: lost.nadir,
+                    zenith: lost.zenith,
+                }
+            },
         }
     }
 }

@@ -39,9 +39,34 @@ pub fn chart_indicator(ui: &mut egui::Ui, active: Chart) {
     }
 }
 
-/// One row of the grid: the chart's name and its three values in one monospace label (one
-/// text layout a frame instead of three: each changed text is shaped anew).
-fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<String>) {
+/// The digits a chart has lost, as its column shows them: plain below one digit, amber from one,
+/// red from four (a coordinate with twelve good digits left is still fine for a plot, one with
+/// two is not).
+fn digits_label(ui: &mut egui::Ui, lost: Option<f64>) {
+    let Some(lost) = lost else {
+        ui.label(RichText::new("—").weak());
+        return;
+    };
+    let text = RichText::new(format!("{lost:5.2}")).monospace();
+    ui.label(if lost >= 4.0 {
+        text.color(Color32::from_rgb(255, 110, 90)).strong()
+    } else if lost >= 1.0 {
+        text.color(Color32::from_rgb(240, 190, 80))
+    } else {
+        text.weak()
+    });
+}
+
+/// One row of the grid: the chart's name, its three values in one monospace label (one text
+/// layout a frame instead of three: each changed text is shaped anew), and its digits lost.
+fn row(
+    ui: &mut egui::Ui,
+    on: bool,
+    chart: Chart,
+    name: &str,
+    values: Option<String>,
+    lost: Option<f64>,
+) {
     let lit = |text: RichText| {
         if on {
             text.color(color(chart)).strong()
@@ -54,6 +79,7 @@ fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<Str
         Some(v) => ui.label(lit(RichText::new(v).monospace())),
         None => ui.label(RichText::new("singular").weak()),
     };
+    digits_label(ui, lost);
     ui.end_row();
 }
 
@@ -61,9 +87,18 @@ fn row(ui: &mut egui::Ui, on: bool, chart: Chart, name: &str, values: Option<Str
 pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
     let active = r.chart;
     egui::Grid::new(id)
-        .num_columns(2)
+        .num_columns(3)
         .striped(true)
         .show(ui, |ui| {
+            ui.label("");
+            ui.label("");
+            ui.label(RichText::new("digits lost").small().weak())
+                .on_hover_text(
+                    "Decimal digits of the 15.95 a float64 holds that this chart has lost here: \
+                     log₁₀ of how much its equations amplify an attitude error (sec²θ for Euler \
+                     angles, D/2 for nadir and zenith coordinates). — where the chart is singular.",
+                );
+            ui.end_row();
             let e = r.euler_deg;
             row(
                 ui,
@@ -71,6 +106,7 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 Chart::Euler,
                 "ψ θ φ °",
                 Some(format!("{:+9.4} {:+9.4} {:+9.4}", e[0], e[1], e[2])),
+                Some(r.digits_lost),
             );
             row(
                 ui,
@@ -79,6 +115,7 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 "λn μn σ",
                 r.nadir
                     .map(|n| format!("{:+9.5} {:+9.5} {:+8.3}°", n[0], n[1], n[2])),
+                r.nadir_digits_lost,
             );
             row(
                 ui,
@@ -87,6 +124,7 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 "λz μz δ",
                 r.zenith
                     .map(|z| format!("{:+9.5} {:+9.5} {:+8.3}°", z[0], z[1], z[2])),
+                r.zenith_digits_lost,
             );
             let q = r.quaternion;
             let label = RichText::new("q w x y z").monospace();
@@ -102,6 +140,8 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 ))
                 .monospace(),
             );
+            // A unit quaternion is conditioned alike everywhere.
+            digits_label(ui, Some(0.0));
             ui.end_row();
         });
 }
@@ -121,20 +161,35 @@ pub fn compact(ui: &mut egui::Ui, r: &Readout) {
     line(
         ui,
         Chart::Euler,
-        format!("ψ θ φ  {:+8.3}° {:+8.3}° {:+8.3}°", e[0], e[1], e[2]),
+        format!(
+            "ψ θ φ  {:+8.3}° {:+8.3}° {:+8.3}°  −{:.1}d",
+            e[0], e[1], e[2], r.digits_lost
+        ),
     );
     line(
         ui,
         Chart::Zenith,
         r.zenith.map_or("λz μz δ  singular".into(), |z| {
-            format!("λz μz δ {:+8.4} {:+8.4} {:+8.3}°", z[0], z[1], z[2])
+            format!(
+                "λz μz δ {:+8.4} {:+8.4} {:+8.3}°  −{:.1}d",
+                z[0],
+                z[1],
+                z[2],
+                r.zenith_digits_lost.unwrap_or(0.0)
+            )
         }),
     );
     line(
         ui,
         Chart::Nadir,
         r.nadir.map_or("λn μn σ  singular".into(), |n| {
-            format!("λn μn σ {:+8.4} {:+8.4} {:+8.3}°", n[0], n[1], n[2])
+            format!(
+                "λn μn σ {:+8.4} {:+8.4} {:+8.3}°  −{:.1}d",
+                n[0],
+                n[1],
+                n[2],
+                r.nadir_digits_lost.unwrap_or(0.0)
+            )
         }),
     );
 }
