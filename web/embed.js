@@ -1,6 +1,9 @@
 // embed.html?maneuver=…&view=…: one stereoflight instance filling an <iframe>, for pages that
 // cannot load modules. Options are the app's URL keys. `origin=https://your.site` restricts the
-// postMessage interface to that parent origin (otherwise any parent may drive it).
+// postMessage interface to that parent origin (otherwise any parent may drive it); it is parsed
+// once, as a URL, and normalised (a trailing slash or a path is dropped). A value that is no
+// http(s) origin (empty, `file://…`, a typo) turns the interface off, with a notice in the frame:
+// no message is accepted or sent.
 //
 // Messages to the frame (anything else is ignored):
 //   { stereoflight: 1, id?, call: 'play' | 'pause' }
@@ -13,13 +16,31 @@
 //   { stereoflight: 1, event: 'state', state }   (at most 10 a second while running)
 //   { stereoflight: 1, event: 'switch', switch: { t, from, to, theta_deg } }
 //   { stereoflight: 1, event: 'ready' }
-import { load, Instance } from './stereoflight.js';
+import { load, Instance, quoted } from './stereoflight.js';
 
 const params = new URLSearchParams(window.location.search);
-const allowedOrigin = params.get('origin');
+const { allowedOrigin, originProblem } = parseOrigin(params.get('origin'));
 params.delete('origin');
 const options = Object.fromEntries(params.entries());
 const target = allowedOrigin ?? '*';
+
+/// The `origin=` value as an origin, or what is wrong with it. null (no `origin=`): any parent.
+export function parseOrigin(value) {
+  if (value === null) return { allowedOrigin: null, originProblem: null };
+  try {
+    const url = new URL(value);
+    if (url.protocol === 'http:' || url.protocol === 'https:') {
+      return { allowedOrigin: url.origin, originProblem: null };
+    }
+  } catch {
+    // Not a URL at all: said below.
+  }
+  return {
+    allowedOrigin: null,
+    originProblem: `'${quoted(value)}' is not an http(s) origin (e.g. origin=https://your.site); `
+      + 'the postMessage interface is off',
+  };
+}
 
 const CALLS = {
   play: { args: [], run: (v) => v.play() },
@@ -34,6 +55,7 @@ const CALLS = {
 };
 
 function post(message) {
+  if (originProblem) return;
   if (window.parent !== window) window.parent.postMessage({ stereoflight: 1, ...message }, target);
 }
 
@@ -53,6 +75,7 @@ await load();
 const host = document.getElementById('instance');
 const instance = new Instance(host, options);
 instance.setVisible(true);
+if (originProblem) instance.showNotices([...(instance.notices ?? []), { key: 'origin', message: originProblem }]);
 let lastState = 0;
 instance.on('state', (state) => {
   const now = performance.now();
@@ -63,7 +86,7 @@ instance.on('state', (state) => {
 instance.on('switch', (s) => post({ event: 'switch', switch: s }));
 
 window.addEventListener('message', (event) => {
-  if (event.source !== window.parent) return;
+  if (originProblem || event.source !== window.parent) return;
   if (allowedOrigin && event.origin !== allowedOrigin) return;
   const call = parseMessage(event.data);
   if (!call) return;
@@ -72,7 +95,7 @@ window.addEventListener('message', (event) => {
     const result = call.run(instance, event.data);
     post({ id, ok: true, result });
   } catch (e) {
-    post({ id, ok: false, error: String(e) });
+    post({ id, ok: false, error: e instanceof Error ? e.message : String(e) });
   }
 });
 post({ event: 'ready' });

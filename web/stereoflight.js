@@ -45,6 +45,7 @@ const STYLE = `
   .parked { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center;
           font: 14px system-ui, sans-serif; color: #9fb0c4; }
   .notice { position: absolute; left: 6px; right: 6px; top: 6px; padding: 6px 8px; border-radius: 4px;
+          max-height: calc(100% - 24px); overflow: auto;
           font: 12px/1.4 system-ui, sans-serif; color: #ffe3d0; background: rgba(90,50,20,0.92); }
   .notice button { float: right; font: inherit; color: inherit; background: none; border: 1px solid
           currentColor; border-radius: 3px; cursor: pointer; }
@@ -71,6 +72,28 @@ function queryOf(options) {
     params.set(key, key === 'attitude' && typeof value === 'object' ? attitudeString(value) : String(value));
   }
   return params.toString();
+}
+
+/// At most this many characters of a value are quoted in a message (a 100 kB value once filled
+/// the instance).
+const QUOTED = 40;
+
+/// `value` as a message quotes it.
+export function quoted(value) {
+  const text = String(value);
+  return text.length <= QUOTED ? text : `${text.slice(0, QUOTED - 8)}… (${text.length} characters)`;
+}
+
+/// `value` as a finite number, from a number or a numeric string; otherwise an Error naming
+/// `name`, the value and what is valid (`Number('abc')` would have gone on as NaN and been
+/// reported as "Θ = NaN°").
+function finiteNumber(name, value, valid) {
+  const number = typeof value === 'number' ? value
+    : typeof value === 'string' && value.trim() !== '' ? Number(value) : NaN;
+  if (!Number.isFinite(number)) {
+    throw new Error(`${name} '${quoted(value)}' is not a finite number (valid: ${valid})`);
+  }
+  return number;
 }
 
 function attitudeString(a) {
@@ -108,37 +131,63 @@ export class Instance {
     this.frameRequest = requestAnimationFrame(this.tick);
   }
 
+  /// Runs `body` for the API method `what`: after `destroy()` it throws "this instance was
+  /// destroyed" (the handle's memory is gone), and whatever it throws is an `Error` whose
+  /// `message` names the bad value (the wasm side throws plain strings).
+  call(what, body) {
+    if (this.destroyed) throw new Error(`stereoflight: this instance was destroyed; ${what}() cannot be called`);
+    try {
+      return body();
+    } catch (e) {
+      throw e instanceof Error ? e : new Error(String(e));
+    }
+  }
+
   /// Starts the simulation (and remembers that the reader wants it running).
   play() {
-    this.userPaused = false;
-    this.handle.play();
+    this.call('play', () => {
+      this.userPaused = false;
+      this.handle.play();
+    });
   }
 
   pause() {
-    this.userPaused = true;
-    this.handle.pause();
+    this.call('pause', () => {
+      this.userPaused = true;
+      this.handle.pause();
+    });
   }
 
-  /// `{psi_deg, theta_deg, phi_deg}`; throws with a message naming the bad value.
+  /// `{psi_deg, theta_deg, phi_deg}` (numbers, or numeric strings); throws an Error naming the
+  /// bad value.
   setAttitude(attitude) {
-    const { psi_deg, theta_deg, phi_deg } = attitude ?? {};
-    this.handle.setAttitude(Number(psi_deg), Number(theta_deg), Number(phi_deg));
+    this.call('setAttitude', () => {
+      if (typeof attitude !== 'object' || attitude === null) {
+        throw new Error(`setAttitude needs {psi_deg, theta_deg, phi_deg}, got ${quoted(attitude)}`);
+      }
+      const angle = (key) => finiteNumber(key, attitude[key], 'an angle in degrees');
+      this.handle.setAttitude(angle('psi_deg'), angle('theta_deg'), angle('phi_deg'));
+    });
   }
 
   /// A figure by name (loop, hammerhead, vertical-roll, immelmann, split-s, cuban-eight).
   runManeuver(name) {
-    this.handle.runManeuver(String(name));
-    this.userPaused = false;
+    this.call('runManeuver', () => {
+      this.handle.runManeuver(quoted(name));
+      this.userPaused = false;
+    });
   }
 
   /// Θ in degrees, 30–75.
   setThreshold(deg) {
-    this.handle.setThreshold(Number(deg));
+    this.call('setThreshold', () => {
+      this.handle.setThreshold(finiteNumber('threshold', deg, '30 to 75 degrees'));
+    });
   }
 
   /// The attitude in every chart, the active chart, the phase and t, now.
   state() {
-    return JSON.parse(this.handle.state());
+    return this.call('state', () => JSON.parse(this.handle.state()));
   }
 
   /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
@@ -316,14 +365,20 @@ export class Instance {
     });
   }
 
+  /// Shows `notices` in the instance's one notice box, which replaces what it showed before (a
+  /// run of live attribute changes once stacked a box on a box).
   showNotices(notices) {
     if (!notices.length) return;
+    this.noticeBox?.remove();
     const box = document.createElement('div');
     box.className = 'notice';
     box.setAttribute('role', 'status');
     const close = document.createElement('button');
     close.textContent = 'OK';
-    close.addEventListener('click', () => box.remove());
+    close.addEventListener('click', () => {
+      box.remove();
+      if (this.noticeBox === box) this.noticeBox = null;
+    });
     box.append(close);
     for (const n of notices) {
       const line = document.createElement('div');
@@ -331,6 +386,7 @@ export class Instance {
       box.append(line);
     }
     this.root.append(box);
+    this.noticeBox = box;
     this.notices = notices;
   }
 }
@@ -367,12 +423,16 @@ export class StereoFlightElement extends HTMLElement {
       if (name === 'maneuver' && value) return i.runManeuver(value);
       if (name === 'threshold' && value) return i.setThreshold(value);
       if (name === 'attitude' && value) {
-        const [psi_deg, theta_deg, phi_deg] = value.split(',').map(Number);
+        const parts = value.split(',');
+        if (parts.length !== 3) {
+          throw new Error(`'${quoted(value)}' is not ψ,θ,φ in degrees (e.g. 15,0,35)`);
+        }
+        const [psi_deg, theta_deg, phi_deg] = parts;
         return i.setAttitude({ psi_deg, theta_deg, phi_deg });
       }
     } catch (e) {
       // A bad value for a live change: show it like a bad starting value.
-      return i.showNotices([{ key: name, message: String(e) }]);
+      return i.showNotices([{ key: name, message: e instanceof Error ? e.message : String(e) }]);
     }
     this.remount();
   }

@@ -78,7 +78,7 @@ impl Workbench {
             return;
         }
         let mut dismiss = false;
-        egui::Area::new(egui::Id::unique("notices"))
+        let shown = egui::Area::new(egui::Id::unique("notices"))
             .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 40.0))
             .order(egui::Order::Foreground)
             .show(ctx, |ui| {
@@ -100,6 +100,7 @@ impl Workbench {
                         dismiss = ui.button("OK").clicked();
                     });
             });
+        self.record_rect("notices", shown.response.rect);
         if dismiss {
             self.notices.clear();
         }

@@ -165,6 +165,23 @@ try {
     await bad.context().close();
   });
 
+  await check('a huge value and thousands of unknown keys give short, folded notices with OK on screen', async () => {
+    const unknown = Array.from({ length: 3000 }, (_, i) => `k${i}=1`).join('&');
+    const huge = await openPage(browser, `${base}/index.html?view=${'x'.repeat(20000)}&${unknown}`);
+    await waitForApp(huge);
+    await huge.waitForTimeout(800);
+    const notices = await huge.evaluate(() => JSON.parse(window.stereoflight.notices()));
+    assert(notices.length === 2, `${notices.length} notices`);
+    for (const n of notices) assert(n.message.length < 300, `a notice of ${n.message.length} characters`);
+    assert(notices.some((n) => n.message.includes('3000 in all')), JSON.stringify(notices));
+    const rect = await huge.evaluate(() => window.stereoflight.widgetRect('notices'));
+    const height = await huge.evaluate(() => document.querySelector('canvas').clientHeight);
+    assert(rect && rect[3] > 0 && rect[1] + rect[3] < height, `the notices at [${rect}] leave the ${height}-px canvas`);
+    await shot(huge, '6b-folded-notices');
+    assert(huge.errors.length === 0, `console errors: ${huge.errors.join(' | ')}`);
+    await huge.context().close();
+  });
+
   await check('a 5-s gap between frames (a hidden tab) piles up no steps', async () => {
     const p = await openPage(browser, `${base}/index.html?view=sphere&ui=none&maneuver=loop`);
     await waitForApp(p);

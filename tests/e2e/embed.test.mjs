@@ -118,6 +118,47 @@ try {
     assert(paused, 'pause()');
   });
 
+  await check('the JS API throws Error objects naming the bad value, and says when it was destroyed', async () => {
+    const got = await page.evaluate(async () => {
+      const v = document.getElementById('fig1').instance;
+      const thrown = (f) => {
+        try { f(); return null; } catch (e) { return { isError: e instanceof Error, message: e.message }; }
+      };
+      const out = {
+        threshold: thrown(() => v.setThreshold(99)),
+        thresholdText: thrown(() => v.setThreshold('abc')),
+        attitude: thrown(() => v.setAttitude({ psi_deg: 0, theta_deg: 'x'.repeat(100000), phi_deg: 0 })),
+        attitudeMissing: thrown(() => v.setAttitude(null)),
+        maneuver: thrown(() => v.runManeuver('barrel-roll')),
+      };
+      const { mount } = await import('../stereoflight.js');
+      const spare = document.createElement('div');
+      spare.style.height = '120px';
+      document.querySelector('main').append(spare);
+      const w = await mount(spare, { view: 'sphere' });
+      w.destroy();
+      out.destroyed = ['state', 'play', 'pause'].map((m) => thrown(() => w[m]()));
+      out.destroyedSet = thrown(() => w.setThreshold(60));
+      spare.remove();
+      return out;
+    });
+    for (const [name, e] of Object.entries(got)) {
+      for (const one of Array.isArray(e) ? e : [e]) {
+        assert(one && one.isError && typeof one.message === 'string' && one.message.length > 0,
+          `${name}: ${JSON.stringify(one)}`);
+      }
+    }
+    assert(got.threshold.message.includes('99') && got.threshold.message.includes('30'), JSON.stringify(got.threshold));
+    assert(got.thresholdText.message.includes("'abc'") && !got.thresholdText.message.includes('NaN'),
+      JSON.stringify(got.thresholdText));
+    assert(got.attitude.message.includes('theta_deg') && got.attitude.message.length < 200, JSON.stringify(got.attitude).slice(0, 300));
+    assert(got.maneuver.message.includes('barrel-roll') && got.maneuver.message.includes('hammerhead'), JSON.stringify(got.maneuver));
+    for (const e of [...got.destroyed, got.destroyedSet]) {
+      assert(e.message.includes('this instance was destroyed') && !e.message.includes('null pointer'), JSON.stringify(e));
+    }
+    assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+  });
+
   await check('the iframe answers validated messages and ignores others', async () => {
     await bringIntoView(page, '#iframe-demo');
     const got = await page.evaluate(() => new Promise((resolve) => {
@@ -151,6 +192,62 @@ try {
     assert(state.result.maneuver === 'hammerhead', `state reply ${JSON.stringify(state)}`);
     assert(got.states > 3, `state events from the frame: ${got.states}`);
     await elementStats(page, '#iframe-demo', 'docs-iframe');
+    // One instance in the frame, not the page's element's and embed.js's own on one host.
+    const inFrame = await page.evaluate(() => {
+      const doc = document.getElementById('iframe-demo').contentDocument;
+      const host = doc.getElementById('instance');
+      return { elements: doc.querySelectorAll('stereo-flight').length,
+        canvases: host.shadowRoot.querySelectorAll('canvas').length };
+    });
+    assert(inFrame.elements === 0 && inFrame.canvases === 1, `the frame holds ${JSON.stringify(inFrame)}`);
+  });
+
+  await check('the iframe\'s origin= is parsed once: a bad value turns the interface off with a notice', async () => {
+    const p = await openPage(browser, `${base}/docs/index.html`);
+    const origin = new URL(base).origin;
+    const cases = { empty: '', junk: 'not a url', file: 'file:///etc', slash: `${origin}/`, path: `${origin}/some/page` };
+    await p.evaluate((cases) => {
+      const main = document.querySelector('main');
+      for (const [id, value] of Object.entries(cases)) {
+        main.insertAdjacentHTML('afterbegin',
+          `<iframe id="o-${id}" style="width: 300px; height: 200px" src="../embed.html?view=sphere&origin=${encodeURIComponent(value)}"></iframe>`);
+      }
+    }, cases);
+    // Each frame listens once its instance exists (its module may take seconds to load).
+    await until(p, (ids) => ids.every((id) => document.getElementById(`o-${id}`).contentDocument
+      ?.getElementById('instance')?.shadowRoot?.querySelector('.frame')), Object.keys(cases),
+      'the five frames to start');
+    const got = await p.evaluate((ids) => new Promise((resolve) => {
+      const replies = Object.fromEntries(ids.map((id) => [id, 0]));
+      window.addEventListener('message', (e) => {
+        for (const id of ids) {
+          if (e.source === document.getElementById(`o-${id}`).contentWindow && e.data?.stereoflight === 1
+            && e.data.id !== undefined) replies[id] += 1;
+        }
+      });
+      for (const id of ids) {
+        const w = document.getElementById(`o-${id}`).contentWindow;
+        for (let i = 0; i < 5; i++) w.postMessage({ stereoflight: 1, id: `q${i}`, call: 'state' }, '*');
+      }
+      setTimeout(() => {
+        const notices = Object.fromEntries(ids.map((id) => {
+          const host = document.getElementById(`o-${id}`).contentDocument.getElementById('instance');
+          return [id, host?.shadowRoot?.querySelector('.notice')?.textContent ?? ''];
+        }));
+        resolve({ replies, notices });
+      }, 2500);
+    }), Object.keys(cases));
+    for (const id of ['empty', 'junk', 'file']) {
+      assert(got.replies[id] === 0, `origin ${id}: ${got.replies[id]} replies came back`);
+      assert(got.notices[id].includes('origin') && got.notices[id].includes('off'), `origin ${id}: notice '${got.notices[id]}'`);
+    }
+    for (const id of ['slash', 'path']) {
+      assert(got.replies[id] === 5, `origin ${id} (normalised to ${origin}): ${got.replies[id]} replies came back`);
+      assert(got.notices[id] === '', `origin ${id}: notice '${got.notices[id]}'`);
+    }
+    // Uncaught errors in the frames (the old code threw a SyntaxError on every post) land here.
+    assert(p.errors.length === 0, `errors: ${p.errors.join(' | ')}`);
+    await p.context().close();
   });
 
   await check('the page\'s CSP holds and nothing logged an error', async () => {
@@ -184,7 +281,8 @@ try {
       await p.goto(`${base}/site/page.html`);
       const frame = i === 2 ? await (await p.waitForSelector('iframe')).contentFrame() : p;
       await frame.waitForFunction(() => {
-        const el = document.querySelector('stereo-flight') ?? document.getElementById('here');
+        const el = document.querySelector('stereo-flight') ?? document.getElementById('here')
+          ?? document.getElementById('instance');
         const canvas = (el?.shadowRoot ?? document).querySelector('canvas');
         return canvas && canvas.width > 0 && canvas.height > 0;
       }, null, { timeout: 60_000, polling: 200 });
@@ -222,6 +320,19 @@ try {
       return el.shadowRoot.querySelector('.notice')?.textContent ?? '';
     });
     assert(after.includes('12'), `live bad threshold: ${after}`);
+    // More live changes replace the notice instead of stacking boxes, and name what was typed.
+    const stacked = await p.evaluate(() => {
+      const el = document.getElementById('good');
+      el.setAttribute('threshold', 'abc');
+      el.setAttribute('attitude', '1,2');
+      el.setAttribute('threshold', 'x'.repeat(100000));
+      el.setAttribute('threshold', 'abc');
+      const boxes = el.shadowRoot.querySelectorAll('.notice');
+      return { boxes: boxes.length, text: boxes[0]?.textContent ?? '' };
+    });
+    assert(stacked.boxes === 1, `${stacked.boxes} notice boxes`);
+    assert(stacked.text.includes("'abc'") && !stacked.text.includes('NaN'), `notice: ${stacked.text}`);
+    assert(stacked.text.length < 300, `notice of ${stacked.text.length} characters`);
     assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
     await p.context().close();
   });
