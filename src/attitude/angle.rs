@@ -66,19 +66,41 @@ pub fn wrap_degrees(angle: f64) -> f64 {
 pub const POLE_TOLERANCE: f64 = 8.0 * f64::EPSILON;
 
 /// sin and cos of `angle` from those of a nearby `base`, by angle addition with short series
-/// for the difference d = angle − base: sin d and cos d to d⁷ and d⁸, whose first neglected
-/// terms are below 1e-17 for |d| ≤ 0.05 rad. Within a few ulps of `angle.sin_cos()`, at a
+/// for the difference d = angle − base: sin d and cos d to d⁷ and d⁸ (to d⁵ and d⁶ within
+/// 0.01 rad), whose first neglected terms are below 1e-17 for |d| ≤ 0.05 rad. Within a few ulps of `angle.sin_cos()`, at a
 /// fraction of its cost; farther from `base` it is `angle.sin_cos()`. The RK4 stages of one
 /// step differ from the step's start by h·rate, which is how the charts use it.
-#[inline]
+#[inline(always)]
 pub fn sin_cos_near(angle: f64, base: f64, (sin_base, cos_base): (f64, f64)) -> (f64, f64) {
     let d = angle - base;
     if d.abs() > 0.05 {
         return angle.sin_cos();
     }
+    // Taylor coefficients as constants, multiplied, never divided (a division by 6 is a
+    // division, 15–20 cycles), and grouped by powers d² and d⁴ (Estrin's scheme) rather than
+    // nested (Horner's): this function sits in the dependency chain of every RK4 stage, and the
+    // grouping halves its length.
+    const S3: f64 = -1.0 / 6.0;
+    const S5: f64 = 1.0 / 120.0;
+    const S7: f64 = -1.0 / 5040.0;
+    const C4: f64 = 1.0 / 24.0;
+    const C6: f64 = -1.0 / 720.0;
+    const C8: f64 = 1.0 / 40320.0;
     let d2 = d * d;
-    let sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
-    let cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+    let d4 = d2 * d2;
+    let (sin_d, cos_d) = if d.abs() <= 0.01 {
+        // Up to 0.01 rad (the middle stages of most steps) the terms in d⁷ and d⁸ are below
+        // 2e-18 and 3e-21: left out, the chain is shorter still.
+        (
+            d + d * (d2 * S3 + d4 * S5),
+            1.0 + (-0.5 * d2 + d4 * (C4 + d2 * C6)),
+        )
+    } else {
+        (
+            d + d * (d2 * S3 + d4 * (S5 + d2 * S7)),
+            1.0 + (-0.5 * d2 + d4 * ((C4 + d2 * C6) + d4 * C8)),
+        )
+    };
     (
         sin_base * cos_d + cos_base * sin_d,
         cos_base * cos_d - sin_base * sin_d,

@@ -78,6 +78,21 @@ pub trait ChartCoordinates: OdeState {
     /// at `base`), from `base`'s by angle addition ([`sin_cos_near`](super::angle::sin_cos_near)).
     fn trig_near(&self, base: &Self, base_trig: &Self::Trig) -> Self::Trig;
 
+    /// The sines and cosines the kinematic rate alone needs: fewer than [`ChartCoordinates::Trig`]
+    /// for the Euler chart (θ and φ, not ψ).
+    type RateTrig: Copy;
+
+    /// The state's [`ChartCoordinates::RateTrig`].
+    fn rate_trig(&self) -> Self::RateTrig;
+
+    /// [`ChartCoordinates::rate_trig`] of a stage near `base`, by angle addition.
+    fn rate_trig_near(&self, base: &Self, base_trig: &Self::RateTrig) -> Self::RateTrig;
+
+    /// The kinematic rate from the given trigonometry: [`ChartCoordinates::rate`] without the
+    /// sines and cosines, which the attitude-only RK4 step computes once a step and carries
+    /// to its stages by angle addition.
+    fn rate_with_trig(&self, omega_body: &Vector3<f64>, trig: &Self::RateTrig) -> Self;
+
     /// The kinematic rate and R together, from the chart's trigonometry: what one stage of the
     /// 6-DOF step asks of the chart.
     fn rate_and_earth_from_body_with(

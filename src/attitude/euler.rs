@@ -212,7 +212,7 @@ fn earth_from_body_with(
 }
 
 /// Eqs. (3)–(5) with the sines and cosines of θ and φ already computed.
-#[inline]
+#[inline(always)]
 fn euler_rate(
     omega_body: &Vector3<f64>,
     (s_theta, c_theta): (f64, f64),
@@ -259,7 +259,7 @@ fn nadir_sigma_well_conditioned(m: &Matrix3<f64>) -> f64 {
 }
 
 impl OdeState for Euler {
-    #[inline]
+    #[inline(always)]
     fn add_scaled(&self, rate: &Self, h: f64) -> Self {
         Self::new(
             self.psi + h * rate.psi,
@@ -274,9 +274,30 @@ impl ChartCoordinates for Euler {
 
     /// Eqs. (3)–(5): ψ̇ = (q sin φ + r cos φ) sec θ, θ̇ = q cos φ − r sin φ,
     /// φ̇ = p + (q sin φ + r cos φ) tan θ. Singular at cos θ = 0.
-    #[inline]
+    #[inline(always)]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
         euler_rate(omega_body, self.theta.sin_cos(), self.phi.sin_cos())
+    }
+
+    /// (sin, cos) of θ and φ.
+    type RateTrig = [(f64, f64); 2];
+
+    #[inline(always)]
+    fn rate_trig(&self) -> Self::RateTrig {
+        [self.theta.sin_cos(), self.phi.sin_cos()]
+    }
+
+    #[inline(always)]
+    fn rate_trig_near(&self, base: &Self, [theta, phi]: &Self::RateTrig) -> Self::RateTrig {
+        [
+            sin_cos_near(self.theta, base.theta, *theta),
+            sin_cos_near(self.phi, base.phi, *phi),
+        ]
+    }
+
+    #[inline(always)]
+    fn rate_with_trig(&self, omega_body: &Vector3<f64>, [theta, phi]: &Self::RateTrig) -> Self {
+        euler_rate(omega_body, *theta, *phi)
     }
 
     /// (sin, cos) of ψ, θ, φ.

@@ -71,7 +71,7 @@ impl Nadir {
     }
 
     /// Eqs. (12)–(13) with (sin σ, cos σ) already computed.
-    #[inline]
+    #[inline(always)]
     fn rate_with(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
         let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
         let half_d = 0.5 * self.d();
@@ -138,7 +138,7 @@ impl Nadir {
 }
 
 impl OdeState for Nadir {
-    #[inline]
+    #[inline(always)]
     fn add_scaled(&self, rate: &Self, h: f64) -> Self {
         Self::new(
             self.lambda + h * rate.lambda,
@@ -154,9 +154,27 @@ impl ChartCoordinates for Nadir {
     /// Eqs. (12)–(13): λ̇_n = D_n (q cos σ − r sin σ)/2, μ̇_n = D_n (q sin σ + r cos σ)/2,
     /// σ̇ = p + q(λ_n sin σ − μ_n cos σ) + r(λ_n cos σ + μ_n sin σ). Regular everywhere the chart
     /// is defined, including the nadir itself.
-    #[inline]
+    #[inline(always)]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
         self.rate_with(omega_body, self.sigma.sin_cos())
+    }
+
+    /// (sin, cos) of σ, as for [`ChartCoordinates::Trig`].
+    type RateTrig = (f64, f64);
+
+    #[inline(always)]
+    fn rate_trig(&self) -> Self::RateTrig {
+        self.sigma.sin_cos()
+    }
+
+    #[inline(always)]
+    fn rate_trig_near(&self, base: &Self, base_trig: &Self::RateTrig) -> Self::RateTrig {
+        sin_cos_near(self.sigma, base.sigma, *base_trig)
+    }
+
+    #[inline(always)]
+    fn rate_with_trig(&self, omega_body: &Vector3<f64>, trig: &Self::RateTrig) -> Self {
+        self.rate_with(omega_body, *trig)
     }
 
     /// (sin, cos) of σ.

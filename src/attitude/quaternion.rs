@@ -205,7 +205,7 @@ impl Quaternion {
 }
 
 impl OdeState for Quaternion {
-    #[inline]
+    #[inline(always)]
     fn add_scaled(&self, rate: &Self, h: f64) -> Self {
         Self::new(
             self.w + h * rate.w,
@@ -220,7 +220,7 @@ impl ChartCoordinates for Quaternion {
     const CHART: Chart = Chart::Quaternion;
 
     /// `q̇ = ½ q ⊗ (0, p, q, r)`: polynomial, no trigonometry and no singularity.
-    #[inline]
+    #[inline(always)]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
         let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
         let Self { w, x, y, z } = *self;
@@ -234,6 +234,20 @@ impl ChartCoordinates for Quaternion {
 
     fn earth_from_body(&self) -> Matrix3<f64> {
         Quaternion::earth_from_body(self)
+    }
+
+    /// The quaternion needs no trigonometry.
+    type RateTrig = ();
+
+    #[inline(always)]
+    fn rate_trig(&self) -> Self::RateTrig {}
+
+    #[inline(always)]
+    fn rate_trig_near(&self, _base: &Self, _base_trig: &Self::RateTrig) -> Self::RateTrig {}
+
+    #[inline(always)]
+    fn rate_with_trig(&self, omega_body: &Vector3<f64>, _trig: &Self::RateTrig) -> Self {
+        self.rate(omega_body)
     }
 
     /// The quaternion needs no trigonometry.

@@ -16,7 +16,7 @@ use crate::named_enum::named_enum;
 use super::chart::{Attitude, Chart, ChartCoordinates};
 use super::euler::Euler;
 use super::nadir::Nadir;
-use super::ode::rk4_step;
+
 use super::switch_log::SwitchLog;
 use super::zenith::Zenith;
 
@@ -210,7 +210,7 @@ impl ChartSwitching {
 
     /// After a step: wraps the angles, makes the one regime comparison, and converts and logs
     /// when the regime changed (docs/spec/formulas.md §5, steps 3–5).
-    #[inline]
+    #[inline(always)]
     pub fn settle(&mut self, next: Attitude, t: f64) -> Attitude {
         let (wrapped, leaves) = match next {
             Attitude::Euler(e) => {
@@ -284,7 +284,45 @@ fn convert_away_from_pole(attitude: &Attitude, chart: Chart) -> Attitude {
 }
 
 /// Advances any chart by one RK4 step at constant body rates.
-#[inline]
+///
+/// The chart's sines and cosines are computed once, at the step's start; the three later stages
+/// differ from it by h·rate and get theirs by angle addition
+/// ([`sin_cos_near`](super::angle::sin_cos_near), within a few ulps of `sin_cos`), as the 6-DOF
+/// step does. Eight `sin_cos` calls of an Euler step become two, which brings the three-regime
+/// step near the quaternion's (`cargo bench --bench attitude`).
+///
+/// Written out rather than through [`rk4_step`]'s closure, which the compiler kept out of line
+/// (a third of the step's time was the call).
+#[inline(always)]
 pub fn rk4_chart_step<C: ChartCoordinates>(state: &C, omega_body: &Vector3<f64>, dt: f64) -> C {
-    rk4_step(state, dt, |s| s.rate(omega_body))
+    rk4_chart_step_from(state, omega_body, dt, &state.rate_trig()).0
+}
+
+/// [`rk4_chart_step`] from the sines and cosines `trig` of the start (computed, or carried from
+/// the step before), returning the end state with its own, by angle addition, for the next step
+/// to start from ([`AttitudeIntegrator`](super::AttitudeIntegrator) carries them).
+#[inline(always)]
+pub fn rk4_chart_step_from<C: ChartCoordinates>(
+    state: &C,
+    omega_body: &Vector3<f64>,
+    dt: f64,
+    trig: &C::RateTrig,
+) -> (C, C::RateTrig) {
+    let trig = *trig;
+    let half = 0.5 * dt;
+    let k1 = state.rate_with_trig(omega_body, &trig);
+    let s2 = state.add_scaled(&k1, half);
+    let k2 = s2.rate_with_trig(omega_body, &s2.rate_trig_near(state, &trig));
+    let s3 = state.add_scaled(&k2, half);
+    let k3 = s3.rate_with_trig(omega_body, &s3.rate_trig_near(state, &trig));
+    let s4 = state.add_scaled(&k3, dt);
+    let k4 = s4.rate_with_trig(omega_body, &s4.rate_trig_near(state, &trig));
+    // As in `rk4_step`: the increment is summed before it is added, one rounding on the state.
+    let sum = k1
+        .add_scaled(&k2, 2.0)
+        .add_scaled(&k3, 2.0)
+        .add_scaled(&k4, 1.0);
+    let end = state.add_scaled(&sum, dt / 6.0);
+    let end_trig = end.rate_trig_near(state, &trig);
+    (end, end_trig)
 }

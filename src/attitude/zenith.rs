@@ -70,7 +70,7 @@ impl Zenith {
     }
 
     /// Eqs. (18)–(19) with (sin δ, cos δ) already computed.
-    #[inline]
+    #[inline(always)]
     fn rate_with(&self, omega_body: &Vector3<f64>, (s, c): (f64, f64)) -> Self {
         let (p, q, r) = (omega_body.x, omega_body.y, omega_body.z);
         let half_d = 0.5 * self.d();
@@ -135,7 +135,7 @@ impl Zenith {
 }
 
 impl OdeState for Zenith {
-    #[inline]
+    #[inline(always)]
     fn add_scaled(&self, rate: &Self, h: f64) -> Self {
         Self::new(
             self.lambda + h * rate.lambda,
@@ -152,9 +152,27 @@ impl ChartCoordinates for Zenith {
     /// λ̇_z = −D_z (q cos δ + r sin δ)/2, μ̇_z = −D_z (q sin δ − r cos δ)/2,
     /// δ̇ = −p + q(−λ_z sin δ + μ_z cos δ) + r(λ_z cos δ + μ_z sin δ).
     /// In a vertical roll (q = r = 0) only δ̇ = −p is left, which RK4 integrates exactly.
-    #[inline]
+    #[inline(always)]
     fn rate(&self, omega_body: &Vector3<f64>) -> Self {
         self.rate_with(omega_body, self.delta.sin_cos())
+    }
+
+    /// (sin, cos) of δ, as for [`ChartCoordinates::Trig`].
+    type RateTrig = (f64, f64);
+
+    #[inline(always)]
+    fn rate_trig(&self) -> Self::RateTrig {
+        self.delta.sin_cos()
+    }
+
+    #[inline(always)]
+    fn rate_trig_near(&self, base: &Self, base_trig: &Self::RateTrig) -> Self::RateTrig {
+        sin_cos_near(self.delta, base.delta, *base_trig)
+    }
+
+    #[inline(always)]
+    fn rate_with_trig(&self, omega_body: &Vector3<f64>, trig: &Self::RateTrig) -> Self {
+        self.rate_with(omega_body, *trig)
     }
 
     /// (sin, cos) of δ.
