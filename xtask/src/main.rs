@@ -241,9 +241,10 @@ pub(crate) fn linted_cargo() -> Result<Command, String> {
 }
 
 /// The whole suite. Every build lints (see [`linted_cargo`]), and the native builds share one
-/// configuration (release, with the same flags): the tests, the benches (run once each, as
-/// tests), the examples, the doctests, the API docs and the core without the renderer reuse
-/// each other's dependencies.
+/// configuration (the `ci` profile of Cargo.toml: release at opt-level 1, without debug info,
+/// which builds a fresh clone in 8.5 min instead of 10.5, with the same flags): the tests, the
+/// benches (run once each, as tests), the examples, the doctests, the API docs and the core
+/// without the renderer reuse each other's dependencies.
 fn test() -> Result<(), String> {
     let start = std::time::Instant::now();
     ensure_components()?;
@@ -263,7 +264,8 @@ fn test() -> Result<(), String> {
         "--workspace",
         "--exclude",
         "xtask",
-        "--release",
+        "--profile",
+        "ci",
         "--all-targets",
     ]);
     let (mut passed, mut failed) = run_counting_tests(tests)?;
@@ -273,7 +275,8 @@ fn test() -> Result<(), String> {
         "--workspace",
         "--exclude",
         "xtask",
-        "--release",
+        "--profile",
+        "ci",
         "--doc",
     ]);
     let (p, f) = run_counting_tests(doctests)?;
@@ -281,14 +284,15 @@ fn test() -> Result<(), String> {
     failed += f;
     // The library's documentation builds without a warning (broken links, missing docs).
     let mut doc = linted_cargo()?;
-    doc.args(["doc", "--release", "--no-deps", "--lib"])
+    doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
         .env("RUSTDOCFLAGS", "-D warnings");
     run(doc)?;
     // The simulation core must build and pass on its own, without the renderer.
     let mut core = linted_cargo()?;
     core.args([
         "test",
-        "--release",
+        "--profile",
+        "ci",
         "--no-default-features",
         "--lib",
         "--test",
