@@ -142,7 +142,7 @@ fn one_of<T: Copy>(
 impl AppOptions {
     /// From `key=value` pairs (already percent-decoded), later keys winning; returns the options
     /// and a notice per value that could not be used. Unknown keys make one notice together, and
-    /// beyond [`MAX_NOTICES`] the rest are counted in the last (5 000 unknown keys once made
+    /// beyond 12 (`MAX_NOTICES`) the rest are counted in the last (5 000 unknown keys once made
     /// 5 000 notices and a frame 3.5× slower).
     pub fn from_pairs<'a>(
         pairs: impl IntoIterator<Item = (&'a str, &'a str)>,

@@ -52,7 +52,7 @@ impl AttitudeIntegrator {
 
     /// One RK4 step of `dt` seconds at constant body rates `omega_body` (rad/s), then the regime
     /// check. Allocation-free except when a switch is logged. The chart's sines and cosines are
-    /// carried from step to step (see [`CARRY_STEPS`]).
+    /// carried from step to step, and computed afresh every 16th step (`CARRY_STEPS`).
     #[inline]
     pub fn step(&mut self, omega_body: &Vector3<f64>, dt: f64) {
         let fresh = self.carried_for >= CARRY_STEPS;

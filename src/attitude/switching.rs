@@ -291,7 +291,7 @@ fn convert_away_from_pole(attitude: &Attitude, chart: Chart) -> Attitude {
 /// step does. Eight `sin_cos` calls of an Euler step become two, which brings the three-regime
 /// step near the quaternion's (`cargo bench --bench attitude`).
 ///
-/// Written out rather than through [`rk4_step`]'s closure, which the compiler kept out of line
+/// Written out rather than through [`rk4_step`](super::ode::rk4_step)'s closure, which the compiler kept out of line
 /// (a third of the step's time was the call).
 #[inline(always)]
 pub fn rk4_chart_step<C: ChartCoordinates>(state: &C, omega_body: &Vector3<f64>, dt: f64) -> C {
