@@ -8,6 +8,7 @@ use std::path::Path;
 use super::CliError;
 
 /// Writes `bytes` to `path` atomically (a rename on the same file system).
+#[cfg(feature = "app")]
 pub(super) fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     write_streamed(path, |w| {
         w.write_all(bytes)
