@@ -583,11 +583,10 @@ fn render_writes_the_papers_figure_1_and_rejects_bad_input() {
 #[test]
 fn render_without_an_adapter_says_how_to_get_one() {
     // Asking for a backend this platform does not have leaves no adapter at all.
-    let out = Command::new(env!("CARGO_BIN_EXE_stereoflight"))
-        .args(["render", "--out", "/tmp/never-written.png"])
-        .env("WGPU_BACKEND", "dx12")
-        .output()
-        .unwrap();
+    let out = run_cli_with_env(
+        &["render", "--out", "/tmp/never-written.png"],
+        &[("WGPU_BACKEND", "dx12")],
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(

@@ -19,14 +19,20 @@ fn refused(args: &[&str]) -> String {
     stderr
 }
 
-fn printed(args: &[&str]) -> Value {
+/// The run of `args`, which must succeed.
+fn succeeded(args: &[&str]) -> std::process::Output {
     let out = run_cli(args);
     assert!(
         out.status.success(),
         "{args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+    out
+}
+
+/// The JSON a successful run of `args` printed.
+fn printed(args: &[&str]) -> Value {
+    serde_json::from_slice(&succeeded(args).stdout).expect("stdout is JSON")
 }
 
 /// How the CLI prints a number: serde_json's shortest round-trip form.
@@ -339,9 +345,8 @@ fn a_flight_ends_at_the_ground() {
     }
     let f = file(&dir, "random.toml", &text);
     let out = dir.join("random.json").to_string_lossy().into_owned();
-    let run = run_cli(&["simulate", &f, "--out", &out]);
+    let run = succeeded(&["simulate", &f, "--out", &out]);
     let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(run.status.success(), "{stderr}");
     assert!(stderr.contains("ground contact at t = "), "{stderr}");
     let doc: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!(doc["end"]["reason"], "ground-contact", "{}", doc["end"]);
@@ -361,8 +366,7 @@ fn a_flight_ends_at_the_ground() {
         ),
     );
     let out = dir.join("on.json").to_string_lossy().into_owned();
-    let run = run_cli(&["simulate", &on, "--out", &out]);
-    assert!(run.status.success());
+    succeeded(&["simulate", &on, "--out", &out]);
     let doc: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!(doc["end"]["reason"], "duration");
 }
@@ -378,12 +382,7 @@ fn integrate_keeps_a_bounded_switch_log() {
         r#"{"initial": {"euler_deg": [0, 0, 0]}, "dt": 0.001,
             "segments": [{"duration": 2000, "body_rates": [0, 60, 0]}]}"#,
     );
-    let out = run_cli(&["integrate", &f]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = succeeded(&["integrate", &f]);
     let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
     let kept = doc["switches"].as_array().unwrap().len() as u64;
     let total = doc["switch_count"].as_u64().unwrap();
@@ -404,33 +403,23 @@ fn a_byte_order_mark_is_ignored() {
         "bom.toml",
         "\u{feff}aircraft = \"extra300\"\nmaneuver = \"loop\"\noutput_interval = 1\n",
     );
-    let out = run_cli(&["simulate", &f]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeeded(&["simulate", &f]);
     let f = file(
         &dir,
         "bom.json",
         "\u{feff}{\"initial\": {\"euler_deg\": [0, 0, 0]}, \"dt\": 0.01, \"segments\": [{\"duration\": 1, \"body_rates\": [0, 0.5, 0]}]}",
     );
-    let out = run_cli(&["integrate", &f]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeeded(&["integrate", &f]);
 }
 
 /// A misspelt `WGPU_BACKEND` is named as such, not answered with "install lavapipe".
+#[cfg(feature = "app")]
 #[test]
 fn a_bogus_wgpu_backend_is_named() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stereoflight"))
-        .args(["render", "--out", "/tmp/stereoflight-never.png"])
-        .env("WGPU_BACKEND", "bogus")
-        .output()
-        .unwrap();
+    let out = run_cli_with_env(
+        &["render", "--out", "/tmp/stereoflight-never.png"],
+        &[("WGPU_BACKEND", "bogus")],
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(

@@ -122,9 +122,15 @@ impl Drop for TempDir {
 /// Runs the binary; a run that has not ended after a minute is killed and fails the test (a
 /// hang is a defect, not a slow test).
 pub fn run_cli(args: &[&str]) -> Output {
+    run_cli_with_env(args, &[])
+}
+
+/// [`run_cli`] with environment variables set for the child.
+pub fn run_cli_with_env(args: &[&str], env: &[(&str, &str)]) -> Output {
     use std::io::Read;
     let mut child = Command::new(env!("CARGO_BIN_EXE_stereoflight"))
         .args(args)
+        .envs(env.iter().copied())
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
