@@ -258,27 +258,20 @@ fn test() -> Result<(), String> {
     let mut xtask = linted_cargo()?;
     xtask.args(["build", "--package", "xtask"]);
     run(xtask)?;
-    let mut tests = linted_cargo()?;
-    tests.args([
+    // The workspace's tests in the suite's one native configuration (xtask has none).
+    const WORKSPACE_TESTS: [&str; 6] = [
         "test",
         "--workspace",
         "--exclude",
         "xtask",
         "--profile",
         "ci",
-        "--all-targets",
-    ]);
+    ];
+    let mut tests = linted_cargo()?;
+    tests.args(WORKSPACE_TESTS).arg("--all-targets");
     let (mut passed, mut failed) = run_counting_tests(tests)?;
     let mut doctests = linted_cargo()?;
-    doctests.args([
-        "test",
-        "--workspace",
-        "--exclude",
-        "xtask",
-        "--profile",
-        "ci",
-        "--doc",
-    ]);
+    doctests.args(WORKSPACE_TESTS).arg("--doc");
     let (p, f) = run_counting_tests(doctests)?;
     passed += p;
     failed += f;
