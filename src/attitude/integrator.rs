@@ -15,6 +15,23 @@ use super::switching::{ChartSwitch, ChartSwitching, Scheme, SwitchingConfig, rk4
 /// the charts made at every step (a fifth of the three-regime step's time) are cut eightfold.
 const CARRY_STEPS: u8 = 16;
 
+/// One chart's RK4 step from its carried trigonometry, or from `sin_cos` (restarting the count
+/// `carried_for`) when none may be used.
+#[inline(always)]
+fn chart_step<C: ChartCoordinates>(
+    state: &C,
+    carried: Option<C::RateTrig>,
+    omega_body: &Vector3<f64>,
+    dt: f64,
+    carried_for: &mut u8,
+) -> (C, C::RateTrig) {
+    let trig = carried.unwrap_or_else(|| {
+        *carried_for = 0;
+        state.rate_trig()
+    });
+    rk4_chart_step_from(state, omega_body, dt, &trig)
+}
+
 /// The sines and cosines of the state's angles, as the chart's rate needs them.
 #[derive(Debug, Clone, Copy)]
 enum CarriedTrig {
@@ -55,36 +72,38 @@ impl AttitudeIntegrator {
     /// carried from step to step, and computed afresh every 16th step (`CARRY_STEPS`).
     #[inline]
     pub fn step(&mut self, omega_body: &Vector3<f64>, dt: f64) {
-        let fresh = self.carried_for >= CARRY_STEPS;
-        let (next, carried) = match (&self.attitude, self.carried) {
-            (Attitude::Euler(e), CarriedTrig::Euler(trig)) if !fresh => {
-                let (next, trig) = rk4_chart_step_from(e, omega_body, dt, &trig);
+        let usable = if self.carried_for >= CARRY_STEPS {
+            CarriedTrig::None
+        } else {
+            self.carried
+        };
+        let carried_for = &mut self.carried_for;
+        let (next, carried) = match &self.attitude {
+            Attitude::Euler(e) => {
+                let trig = match usable {
+                    CarriedTrig::Euler(trig) => Some(trig),
+                    _ => None,
+                };
+                let (next, trig) = chart_step(e, trig, omega_body, dt, carried_for);
                 (Attitude::Euler(next), CarriedTrig::Euler(trig))
             }
-            (Attitude::Euler(e), _) => {
-                let (next, trig) = rk4_chart_step_from(e, omega_body, dt, &e.rate_trig());
-                self.carried_for = 0;
-                (Attitude::Euler(next), CarriedTrig::Euler(trig))
-            }
-            (Attitude::Nadir(n), CarriedTrig::Nadir(trig)) if !fresh => {
-                let (next, trig) = rk4_chart_step_from(n, omega_body, dt, &trig);
+            Attitude::Nadir(n) => {
+                let trig = match usable {
+                    CarriedTrig::Nadir(trig) => Some(trig),
+                    _ => None,
+                };
+                let (next, trig) = chart_step(n, trig, omega_body, dt, carried_for);
                 (Attitude::Nadir(next), CarriedTrig::Nadir(trig))
             }
-            (Attitude::Nadir(n), _) => {
-                let (next, trig) = rk4_chart_step_from(n, omega_body, dt, &n.rate_trig());
-                self.carried_for = 0;
-                (Attitude::Nadir(next), CarriedTrig::Nadir(trig))
-            }
-            (Attitude::Zenith(z), CarriedTrig::Zenith(trig)) if !fresh => {
-                let (next, trig) = rk4_chart_step_from(z, omega_body, dt, &trig);
+            Attitude::Zenith(z) => {
+                let trig = match usable {
+                    CarriedTrig::Zenith(trig) => Some(trig),
+                    _ => None,
+                };
+                let (next, trig) = chart_step(z, trig, omega_body, dt, carried_for);
                 (Attitude::Zenith(next), CarriedTrig::Zenith(trig))
             }
-            (Attitude::Zenith(z), _) => {
-                let (next, trig) = rk4_chart_step_from(z, omega_body, dt, &z.rate_trig());
-                self.carried_for = 0;
-                (Attitude::Zenith(next), CarriedTrig::Zenith(trig))
-            }
-            (Attitude::Quaternion(q), _) => {
+            Attitude::Quaternion(q) => {
                 let (next, ()) = rk4_chart_step_from(q, omega_body, dt, &());
                 (Attitude::Quaternion(next), CarriedTrig::None)
             }
