@@ -116,6 +116,7 @@ pub mod autopilot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
+pub mod log;
 mod named_enum;
 pub mod number_text;
 pub mod options;

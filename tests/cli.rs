@@ -13,13 +13,7 @@ fn stereoflight(args: &[&str]) -> Output {
 }
 
 fn json(args: &[&str]) -> Value {
-    let out = stereoflight(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+    serde_json::from_slice(&succeeded(args).stdout).expect("stdout is JSON")
 }
 
 /// Bad input: exit status 2, nothing on stdout, one line on stderr that contains `needles`.
@@ -331,17 +325,12 @@ fn integrate_rejects_bad_input_in_one_line() {
 fn simulate_the_hammerhead_writes_a_trajectory_with_the_chart_switching() {
     let dir = TempDir::new("sim");
     let csv = dir.join("hammerhead.csv");
-    let out = stereoflight(&[
+    succeeded(&[
         "simulate",
         "assets/scenarios/hammerhead.toml",
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();

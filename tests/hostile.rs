@@ -19,17 +19,6 @@ fn refused(args: &[&str]) -> String {
     stderr
 }
 
-/// The run of `args`, which must succeed.
-fn succeeded(args: &[&str]) -> std::process::Output {
-    let out = run_cli(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
-
 /// The JSON a successful run of `args` printed.
 fn printed(args: &[&str]) -> Value {
     serde_json::from_slice(&succeeded(args).stdout).expect("stdout is JSON")
@@ -113,7 +102,20 @@ fn convert_output_goes_back_in() {
     let mut line = vec!["convert", "--from", "matrix"];
     line.extend(matrix.iter().map(String::as_str));
     let second = printed(&line);
-    assert_eq!(first["quaternion"], second["quaternion"]);
+    // Euler → quaternion and matrix → quaternion are two roundings of one value.
+    let components = |v: &Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    for (a, b) in components(&first["quaternion"])
+        .iter()
+        .zip(components(&second["quaternion"]))
+    {
+        assert!((a - b).abs() <= 2.0 * f64::EPSILON, "{a} vs {b}");
+    }
     let q: Vec<String> = first["quaternion"]
         .as_array()
         .unwrap()

@@ -48,6 +48,63 @@ impl Quaternion {
         Self::new(self.w * inv, self.x * inv, self.y * inv, self.z * inv)
     }
 
+    /// The Hamilton product `self ⊗ other`: `other`'s rotation in `self`'s body axes.
+    pub fn mul(&self, o: &Self) -> Self {
+        Self::new(
+            self.w * o.w - self.x * o.x - self.y * o.y - self.z * o.z,
+            self.w * o.x + self.x * o.w + self.y * o.z - self.z * o.y,
+            self.w * o.y - self.x * o.z + self.y * o.w + self.z * o.x,
+            self.w * o.z + self.x * o.y - self.y * o.x + self.z * o.w,
+        )
+    }
+
+    /// The rotation of `t` seconds at constant body rates ω, exp(½ t (0, ω)): exact, so that
+    /// `q ⊗ body_rotation(ω, t)` is the attitude after it (docs/spec/formulas.md §2).
+    pub fn body_rotation(omega: &Vector3<f64>, t: f64) -> Self {
+        let half_angle = 0.5 * omega.norm() * t;
+        if half_angle == 0.0 {
+            return Self::IDENTITY;
+        }
+        let (sin, cos) = half_angle.sin_cos();
+        let axis = omega / omega.norm();
+        Self::new(cos, axis.x * sin, axis.y * sin, axis.z * sin)
+    }
+
+    /// The rotation angle between two unit quaternions' attitudes, radians in [0, π]: the
+    /// geodesic distance on SO(3), as 2·atan2(|v|, |w|) of `self⁻¹ ⊗ other`, which stays
+    /// accurate at 1e-16 rad where 2·acos|q·q′| would not.
+    pub fn distance(&self, other: &Self) -> f64 {
+        let conj = Self::new(self.w, -self.x, -self.y, -self.z);
+        let d = conj.mul(other);
+        let v = (d.x * d.x + d.y * d.y + d.z * d.z).sqrt();
+        2.0 * v.atan2(d.w.abs())
+    }
+
+    /// The attitude a fraction `u` of the way from `self` to `other` along the shorter great
+    /// circle (spherical linear interpolation), for showing a log between its samples.
+    pub fn slerp(&self, other: &Self, u: f64) -> Self {
+        let dot = self.w * other.w + self.x * other.x + self.y * other.y + self.z * other.z;
+        let (b, dot) = if dot < 0.0 {
+            (Self::new(-other.w, -other.x, -other.y, -other.z), -dot)
+        } else {
+            (*other, dot)
+        };
+        let angle = (1.0 - dot * dot).max(0.0).sqrt().atan2(dot);
+        let (wa, wb) = if angle < 1e-8 {
+            (1.0 - u, u)
+        } else {
+            let s = angle.sin();
+            (((1.0 - u) * angle).sin() / s, (u * angle).sin() / s)
+        };
+        Self::new(
+            wa * self.w + wb * b.w,
+            wa * self.x + wb * b.x,
+            wa * self.y + wb * b.y,
+            wa * self.z + wb * b.z,
+        )
+        .normalized()
+    }
+
     /// The representative with a positive first non-zero component, for output and comparison.
     pub fn canonical_sign(&self) -> Self {
         let first = [self.w, self.x, self.y, self.z]
@@ -292,5 +349,46 @@ impl ChartCoordinates for Quaternion {
     #[inline]
     fn wrapped(&self) -> Self {
         self.normalized()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::attitude::exact;
+
+    #[test]
+    fn body_rotation_is_the_exact_motion_and_distance_measures_it() {
+        let q0 = Quaternion::from_euler(&Euler::from_degrees(20.0, 70.0, -30.0));
+        let omega = Vector3::new(0.3, -1.1, 0.7);
+        let after = q0.mul(&Quaternion::body_rotation(&omega, 2.5));
+        let exact = q0.earth_from_body() * exact::body_rotation(&omega, 2.5);
+        assert!(exact::geodesic_distance(&after.earth_from_body(), &exact) < 1e-15);
+        // The distance is the rotation angle, accurate far below acos's 1e-8, and composing
+        // with q0 costs only the product's rounding.
+        let tiny = Quaternion::body_rotation(&omega, 1e-14);
+        let expected = omega.norm() * 1e-14;
+        let measured = Quaternion::IDENTITY.distance(&tiny);
+        assert!((measured - expected).abs() < 1e-28, "{measured}");
+        assert!((q0.distance(&q0.mul(&tiny)) - expected).abs() < 3e-16);
+        assert!(
+            (q0.distance(&after) - (omega.norm() * 2.5 - 2.0 * std::f64::consts::PI).abs()).abs()
+                < 1e-14
+        );
+        // q and −q are one attitude.
+        let minus = Quaternion::new(-after.w, -after.x, -after.y, -after.z);
+        assert!(after.distance(&minus) < 1e-15);
+    }
+
+    #[test]
+    fn slerp_runs_along_the_shorter_great_circle() {
+        let a = Quaternion::IDENTITY;
+        let b = Quaternion::body_rotation(&Vector3::new(0.0, 1.0, 0.0), 1.2);
+        let mid = a.slerp(&b, 0.5);
+        let half = Quaternion::body_rotation(&Vector3::new(0.0, 1.0, 0.0), 0.6);
+        assert!(mid.distance(&half) < 1e-15);
+        let minus_b = Quaternion::new(-b.w, -b.x, -b.y, -b.z);
+        assert!(a.slerp(&minus_b, 0.5).distance(&half) < 1e-15);
+        assert!(a.slerp(&a, 0.3).distance(&a) == 0.0);
     }
 }

@@ -202,6 +202,42 @@ impl ChartSwitching {
         }
     }
 
+    /// The chart the scheme holds an attitude of pitch θ in at time `t`, given the chart it
+    /// held the one before in: the same rule as [`settle`](Self::settle), stated in θ for
+    /// attitudes that were logged rather than integrated (a flight log has no chart state). A
+    /// change is logged as a switch.
+    pub fn follow(&mut self, held: Chart, theta: f64, t: f64) -> Chart {
+        let threshold = self.config.threshold();
+        let back = threshold - self.config.hysteresis();
+        let leaves = match (self.scheme, held) {
+            (Scheme::ThreeRegime, Chart::Euler) => theta.abs() > threshold,
+            (Scheme::ThreeRegime, Chart::Zenith) => theta < back,
+            (Scheme::ThreeRegime, Chart::Nadir) => theta > -back,
+            (Scheme::TwoRegime, Chart::Zenith) => theta < -threshold,
+            (Scheme::TwoRegime, Chart::Nadir) => theta > threshold,
+            (Scheme::EulerOnly, Chart::Euler) | (Scheme::Quaternion, Chart::Quaternion) => false,
+            // A chart the scheme never holds: start afresh.
+            _ => true,
+        };
+        if !leaves {
+            return held;
+        }
+        let to = match (self.scheme, held) {
+            (Scheme::TwoRegime, Chart::Zenith) => Chart::Nadir,
+            (Scheme::TwoRegime, Chart::Nadir) => Chart::Zenith,
+            _ => self.regime_chart(theta),
+        };
+        if to != held {
+            self.log.push(ChartSwitch {
+                t,
+                from: held,
+                to,
+                theta,
+            });
+        }
+        to
+    }
+
     /// The attitude in the chart this scheme starts from.
     pub fn initial(&self, attitude: &Attitude) -> Attitude {
         let chart = self.regime_chart(attitude.theta());

@@ -6,10 +6,10 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use crate::attitude::{ChartSwitch, Scheme, SwitchingConfig};
+use crate::attitude::{Scheme, SwitchingConfig};
 use crate::scenario::{KinematicScenario, MAX_STEPS};
 
-use super::json::{rows, to_json};
+use super::json::{SwitchOutput, rows, to_json};
 use super::{CliError, parse_finite, parse_scheme};
 
 #[derive(Debug, Args)]
@@ -49,25 +49,6 @@ struct FinalAttitude {
     quaternion: [f64; 4],
     chart: &'static str,
     state: Vec<f64>,
-}
-
-#[derive(Debug, Serialize)]
-struct SwitchOutput {
-    t: f64,
-    from: &'static str,
-    to: &'static str,
-    theta_deg: f64,
-}
-
-impl From<&ChartSwitch> for SwitchOutput {
-    fn from(s: &ChartSwitch) -> Self {
-        Self {
-            t: s.t,
-            from: s.from.name(),
-            to: s.to.name(),
-            theta_deg: s.theta.to_degrees(),
-        }
-    }
 }
 
 pub(super) fn run(args: &IntegrateArgs) -> Result<String, CliError> {

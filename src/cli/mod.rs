@@ -5,6 +5,7 @@
 mod convert;
 mod integrate;
 mod json;
+mod log;
 mod output_file;
 #[cfg(feature = "app")]
 mod render;
@@ -20,6 +21,7 @@ use crate::attitude::Scheme;
 
 pub use convert::{ConvertArgs, InputChart};
 pub use integrate::IntegrateArgs;
+pub use log::LogArgs;
 #[cfg(feature = "app")]
 pub use render::RenderArgs;
 pub use simulate::SimulateArgs;
@@ -51,6 +53,11 @@ pub enum Command {
     ///
     /// Example: stereoflight simulate assets/scenarios/hammerhead.toml --out hammerhead.csv
     Simulate(SimulateArgs),
+    /// Read a flight log (PX4 ULog, JSBSim CSV, stereoflight CSV, or any CSV with the column
+    /// flags), print its summary and switch log (JSON), and write the per-sample analysis.
+    ///
+    /// Example: stereoflight log flight.ulg --out flight-analysis.csv
+    Log(Box<LogArgs>),
     /// Render a view of an attitude (or of a flight scenario at time t) to a PNG, offscreen.
     ///
     /// Example (the paper's Fig. 1): stereoflight render --view sphere --deg 15 0 35 --out fig1.png
@@ -160,6 +167,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Command::Convert(args) => convert::run(&args),
         Command::Integrate(args) => integrate::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Log(args) => log::run(&args),
         #[cfg(feature = "app")]
         Command::Render(args) => render::run(&args),
     };

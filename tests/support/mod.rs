@@ -125,6 +125,17 @@ pub fn run_cli(args: &[&str]) -> Output {
     run_cli_with_env(args, &[])
 }
 
+/// The run of `args`, which must succeed (its stderr is the failure's message).
+pub fn succeeded(args: &[&str]) -> Output {
+    let out = run_cli(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 /// [`run_cli`] with environment variables set for the child.
 pub fn run_cli_with_env(args: &[&str], env: &[(&str, &str)]) -> Output {
     use std::io::Read;

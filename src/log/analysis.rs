@@ -1,0 +1,504 @@
+//! What a log says about the method, the same for the CLI, the app and embeds:
+//!
+//! - which chart the three-regime scheme, with the user's Θ and hysteresis, would hold each
+//!   sample in, and the switch log that makes ([`ChartSwitching::follow`]);
+//! - the digits plain Euler angles lose at each sample (log₁₀ max(sec²θ, |tan θ sec θ|), the
+//!   amplification of Eqs. (3)–(5)), and the intervals where they lose more than k;
+//! - where body rates are logged, the logged rates integrated from the first attitude by each
+//!   scheme (exactly, three-regime, two-regime, Euler, quaternion) and each one's drift from the
+//!   logged attitude: the paper's question asked of real data. Between samples the rate is the
+//!   mean of the two logged ones, held constant (exact for a constant rate);
+//! - a summary: duration, sample rate and gaps, time beyond ±Θ, vertical excursions and
+//!   passages, the worst conditioning, the switch count.
+
+use serde::Serialize;
+
+use crate::attitude::{
+    Attitude, AttitudeIntegrator, Chart, ChartDigitsLost, ChartSwitching, EulerConditioning,
+    Quaternion, Representations, Scheme, SwitchLog, SwitchingConfig,
+};
+use crate::named_enum::named_enum;
+
+use super::FlightLog;
+
+/// The analysis's parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AnalysisConfig {
+    /// Θ and the hysteresis of the three-regime scheme.
+    pub switching: SwitchingConfig,
+    /// k: an interval where Euler angles lose more than this many digits is reported.
+    pub lossy_digits: f64,
+}
+
+impl AnalysisConfig {
+    /// k unless set: two digits, |θ| beyond 84.3°.
+    pub const LOSSY_DIGITS_DEFAULT: f64 = 2.0;
+}
+
+impl Default for AnalysisConfig {
+    fn default() -> Self {
+        Self {
+            switching: SwitchingConfig::default(),
+            lossy_digits: Self::LOSSY_DIGITS_DEFAULT,
+        }
+    }
+}
+
+/// How the logged rates are integrated for the drift study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DriftScheme {
+    /// The exact rotation of each interval at its mean rate: zero drift for a constant rate.
+    Exact,
+    /// RK4 with three-regime switching.
+    ThreeRegime,
+    /// RK4 with two-regime switching.
+    TwoRegime,
+    /// RK4 in plain Euler angles.
+    EulerOnly,
+    /// RK4 on the renormalised quaternion.
+    Quaternion,
+}
+
+named_enum!(DriftScheme, "drift scheme", {
+    Exact => "exact",
+    ThreeRegime => "three-regime",
+    TwoRegime => "two-regime",
+    EulerOnly => "euler",
+    Quaternion => "quaternion",
+});
+
+impl DriftScheme {
+    /// The RK4 scheme, or `None` for the exact rotation.
+    pub fn scheme(self) -> Option<Scheme> {
+        match self {
+            DriftScheme::Exact => None,
+            DriftScheme::ThreeRegime => Some(Scheme::ThreeRegime),
+            DriftScheme::TwoRegime => Some(Scheme::TwoRegime),
+            DriftScheme::EulerOnly => Some(Scheme::EulerOnly),
+            DriftScheme::Quaternion => Some(Scheme::Quaternion),
+        }
+    }
+}
+
+/// One scheme's drift from the logged attitude.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SchemeDrift {
+    /// The scheme.
+    pub scheme: DriftScheme,
+    /// The angle between its attitude and the logged one at each sample, rad; NaN after it
+    /// diverged.
+    pub values: Vec<f64>,
+    /// When its state stopped being finite, s.
+    pub diverged_at: Option<f64>,
+}
+
+impl SchemeDrift {
+    /// The largest drift before any divergence, rad.
+    pub fn max(&self) -> f64 {
+        self.values
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max)
+    }
+
+    /// The drift at the last sample, rad (NaN if it diverged).
+    pub fn last(&self) -> f64 {
+        self.values.last().copied().unwrap_or(0.0)
+    }
+}
+
+/// An interval in which Euler angles lose more than k digits.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LossyInterval {
+    /// Its first sample's time, s.
+    pub start: f64,
+    /// Its last sample's time, s.
+    pub end: f64,
+    /// The most digits lost in it.
+    pub max_digits_lost: f64,
+    /// When, s.
+    pub max_at: f64,
+}
+
+/// The gaps of a log's timing.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Gaps {
+    /// Intervals longer than twice the median one.
+    pub count: usize,
+    /// The longest interval, s.
+    pub longest_s: f64,
+    /// When it starts, s.
+    pub longest_at_s: f64,
+}
+
+/// The worst conditioning of the Euler chart in the log.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WorstConditioning {
+    /// Digits lost.
+    pub digits_lost: f64,
+    /// When, s.
+    pub t: f64,
+    /// θ there, degrees.
+    pub theta_deg: f64,
+}
+
+/// One scheme's drift, summed up.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DriftSummary {
+    /// The scheme's name.
+    pub scheme: DriftScheme,
+    /// Drift at the last sample, rad (null if it diverged).
+    pub final_rad: Option<f64>,
+    /// The largest drift before any divergence, rad.
+    pub max_rad: f64,
+    /// When it diverged, s.
+    pub diverged_at_s: Option<f64>,
+}
+
+/// The log in numbers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Attitude samples.
+    pub samples: usize,
+    /// From the first to the last, s.
+    pub duration_s: f64,
+    /// 1 / the median interval, Hz (null for one sample).
+    pub sample_rate_hz: Option<f64>,
+    /// Gaps in the timing.
+    pub gaps: Gaps,
+    /// Samples skipped as bad.
+    pub skipped: usize,
+    /// Θ, degrees.
+    pub threshold_deg: f64,
+    /// The hysteresis, degrees.
+    pub hysteresis_deg: f64,
+    /// Time with |θ| > Θ, s.
+    pub time_beyond_threshold_s: f64,
+    /// Excursions beyond ±Θ.
+    pub vertical_excursions: usize,
+    /// Excursions that leave on a heading more than 90° from the one they entered on: the nose
+    /// went over or around the vertical (a loop, a hammerhead).
+    pub vertical_passages: usize,
+    /// Where Euler angles lose the most.
+    pub worst_euler: WorstConditioning,
+    /// Chart switches of the three-regime scheme.
+    pub switches: u64,
+    /// k.
+    pub lossy_digits: f64,
+    /// Intervals where Euler angles lose more than k digits.
+    pub lossy_intervals: usize,
+    /// Their total time, s.
+    pub lossy_time_s: f64,
+    /// Each scheme's drift, where rates are logged.
+    pub drift: Vec<DriftSummary>,
+}
+
+/// The analysis of one log.
+#[derive(Debug, Clone)]
+pub struct LogAnalysis {
+    /// Its parameters.
+    pub config: AnalysisConfig,
+    charts: Vec<Chart>,
+    euler_digits_lost: Vec<f64>,
+    switches: SwitchLog,
+    /// Where Euler angles lose more than k digits.
+    pub lossy: Vec<LossyInterval>,
+    /// Each scheme's drift (empty without logged rates).
+    pub drift: Vec<SchemeDrift>,
+    /// The numbers.
+    pub summary: Summary,
+}
+
+/// One sample in every chart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampleView {
+    /// Time, s.
+    pub t: f64,
+    /// Every representation.
+    pub representations: Representations,
+    /// The chart the three-regime scheme holds it in.
+    pub chart: Chart,
+    /// Digits lost in each chart.
+    pub digits_lost: ChartDigitsLost,
+}
+
+impl LogAnalysis {
+    /// Analyses `log` (all of it: about 1 µs a sample with rates, `cargo bench --bench log`).
+    pub fn of(log: &FlightLog, config: AnalysisConfig) -> Self {
+        let t = log.times();
+        let q = log.attitudes();
+        let n = log.len();
+        let mut switching = ChartSwitching::new(Scheme::ThreeRegime, config.switching);
+        let threshold = config.switching.threshold();
+        let mut charts = Vec::with_capacity(n);
+        let mut euler_digits_lost = Vec::with_capacity(n);
+        let mut held = Chart::Quaternion;
+        let mut lossy: Vec<LossyInterval> = Vec::new();
+        let mut in_lossy = false;
+        let mut worst = WorstConditioning {
+            digits_lost: -1.0,
+            t: 0.0,
+            theta_deg: 0.0,
+        };
+        let mut time_beyond = 0.0;
+        let mut excursion_heading: Option<f64> = None;
+        let (mut excursions, mut passages) = (0, 0);
+        for i in 0..n {
+            let euler = Attitude::Quaternion(q[i]).to_euler();
+            held = if i == 0 {
+                switching.regime_chart(euler.theta)
+            } else {
+                switching.follow(held, euler.theta, t[i])
+            };
+            charts.push(held);
+            let digits = EulerConditioning::at(euler.theta).digits_lost;
+            euler_digits_lost.push(digits);
+            if digits > worst.digits_lost {
+                worst = WorstConditioning {
+                    digits_lost: digits,
+                    t: t[i],
+                    theta_deg: euler.theta.to_degrees(),
+                };
+            }
+            if digits > config.lossy_digits {
+                match lossy.last_mut() {
+                    Some(last) if in_lossy => {
+                        last.end = t[i];
+                        if digits > last.max_digits_lost {
+                            last.max_digits_lost = digits;
+                            last.max_at = t[i];
+                        }
+                    }
+                    _ => lossy.push(LossyInterval {
+                        start: t[i],
+                        end: t[i],
+                        max_digits_lost: digits,
+                        max_at: t[i],
+                    }),
+                }
+                in_lossy = true;
+            } else {
+                in_lossy = false;
+            }
+            let beyond = euler.theta.abs() > threshold;
+            if let (true, Some(&next)) = (beyond, t.get(i + 1)) {
+                time_beyond += next - t[i];
+            }
+            // The nose's heading is ψ whenever θ is not ±90°, as it is not at ±Θ.
+            match (beyond, excursion_heading) {
+                (true, None) => {
+                    excursions += 1;
+                    excursion_heading = Some(euler.psi);
+                }
+                (false, Some(entry)) => {
+                    if crate::attitude::angle::wrap_pi(euler.psi - entry).abs()
+                        > std::f64::consts::FRAC_PI_2
+                    {
+                        passages += 1;
+                    }
+                    excursion_heading = None;
+                }
+                _ => {}
+            }
+        }
+        let drift = log
+            .rates()
+            .map(|rates| drift_of_every_scheme(t, q, rates, config.switching))
+            .unwrap_or_default();
+        let summary = Summary {
+            samples: n,
+            duration_s: log.duration(),
+            sample_rate_hz: median_interval(t).map(|dt| 1.0 / dt),
+            gaps: gaps(t),
+            skipped: log.source.skipped.iter().map(|s| s.count).sum(),
+            threshold_deg: as_given_degrees(threshold),
+            hysteresis_deg: as_given_degrees(config.switching.hysteresis()),
+            time_beyond_threshold_s: time_beyond,
+            vertical_excursions: excursions,
+            vertical_passages: passages,
+            worst_euler: worst,
+            switches: switching.switch_log().total(),
+            lossy_digits: config.lossy_digits,
+            lossy_intervals: lossy.len(),
+            lossy_time_s: lossy.iter().fold(0.0, |sum, l| sum + (l.end - l.start)),
+            drift: drift
+                .iter()
+                .map(|d| DriftSummary {
+                    scheme: d.scheme,
+                    final_rad: Some(d.last()).filter(|v| v.is_finite()),
+                    max_rad: d.max(),
+                    diverged_at_s: d.diverged_at,
+                })
+                .collect(),
+        };
+        Self {
+            config,
+            charts,
+            euler_digits_lost,
+            switches: switching.switch_log().clone(),
+            lossy,
+            drift,
+            summary,
+        }
+    }
+
+    /// The chart the three-regime scheme holds each sample in.
+    pub fn charts(&self) -> &[Chart] {
+        &self.charts
+    }
+
+    /// The Euler chart's digits lost at each sample.
+    pub fn euler_digits_lost(&self) -> &[f64] {
+        &self.euler_digits_lost
+    }
+
+    /// The switches the three-regime scheme makes over the log.
+    pub fn switch_log(&self) -> &SwitchLog {
+        &self.switches
+    }
+
+    /// Sample `i` of `log` in every chart.
+    pub fn sample(&self, log: &FlightLog, i: usize) -> SampleView {
+        let representations = Attitude::Quaternion(log.attitudes()[i]).representations();
+        SampleView {
+            t: log.times()[i],
+            representations,
+            chart: self.charts[i],
+            digits_lost: ChartDigitsLost::of(&representations),
+        }
+    }
+}
+
+/// Each scheme's drift, the schemes on their own threads where there are several cores.
+fn drift_of_every_scheme(
+    t: &[f64],
+    q: &[Quaternion],
+    rates: &[nalgebra::Vector3<f64>],
+    config: SwitchingConfig,
+) -> Vec<SchemeDrift> {
+    let run = |scheme: DriftScheme| drift_of(scheme, t, q, rates, config);
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        std::thread::scope(|s| {
+            let handles: Vec<_> = DriftScheme::ALL
+                .map(|scheme| s.spawn(move || run(scheme)))
+                .into_iter()
+                .collect();
+            handles
+                .into_iter()
+                .zip(DriftScheme::ALL)
+                .map(|(h, scheme)| h.join().unwrap_or_else(|_| diverged(scheme, t.len())))
+                .collect()
+        })
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        DriftScheme::ALL.into_iter().map(run).collect()
+    }
+}
+
+fn diverged(scheme: DriftScheme, n: usize) -> SchemeDrift {
+    SchemeDrift {
+        scheme,
+        values: vec![f64::NAN; n],
+        diverged_at: Some(0.0),
+    }
+}
+
+/// One scheme's integration of the logged rates from the first logged attitude.
+pub fn drift_of(
+    scheme: DriftScheme,
+    t: &[f64],
+    q: &[Quaternion],
+    rates: &[nalgebra::Vector3<f64>],
+    config: SwitchingConfig,
+) -> SchemeDrift {
+    let n = t.len();
+    let mut values = Vec::with_capacity(n);
+    values.push(0.0);
+    let mut diverged_at = None;
+    let mut exact = q[0];
+    let mut integrator = scheme
+        .scheme()
+        .map(|s| AttitudeIntegrator::new(&Attitude::Quaternion(q[0]), s, config));
+    for i in 1..n {
+        if diverged_at.is_some() {
+            values.push(f64::NAN);
+            continue;
+        }
+        let dt = t[i] - t[i - 1];
+        let omega = (rates[i - 1] + rates[i]) * 0.5;
+        let attitude = match &mut integrator {
+            None => {
+                exact = exact
+                    .mul(&Quaternion::body_rotation(&omega, dt))
+                    .normalized();
+                exact
+            }
+            Some(run) => {
+                run.step(&omega, dt);
+                run.attitude().to_quaternion()
+            }
+        };
+        let d = attitude.distance(&q[i]);
+        if d.is_finite() {
+            values.push(d);
+        } else {
+            diverged_at = Some(t[i]);
+            values.push(f64::NAN);
+        }
+    }
+    SchemeDrift {
+        scheme,
+        values,
+        diverged_at,
+    }
+}
+
+/// The degrees a user gave (60, not the 59.99999999999999 that 60° → rad → ° gives), where
+/// a number of nine decimals converts to exactly these radians.
+fn as_given_degrees(radians: f64) -> f64 {
+    let degrees = radians.to_degrees();
+    let given = (degrees * 1e9).round() / 1e9;
+    if given.to_radians() == radians {
+        given
+    } else {
+        degrees
+    }
+}
+
+fn intervals(t: &[f64]) -> Vec<f64> {
+    t.windows(2).map(|w| w[1] - w[0]).collect()
+}
+
+/// The median interval between samples.
+fn median_interval(t: &[f64]) -> Option<f64> {
+    let mut dt = intervals(t);
+    if dt.is_empty() {
+        return None;
+    }
+    let middle = dt.len() / 2;
+    let (_, median, _) = dt.select_nth_unstable_by(middle, f64::total_cmp);
+    Some(*median)
+}
+
+fn gaps(t: &[f64]) -> Gaps {
+    let median = median_interval(t).unwrap_or(0.0);
+    let mut g = Gaps {
+        count: 0,
+        longest_s: 0.0,
+        longest_at_s: 0.0,
+    };
+    for w in t.windows(2) {
+        let dt = w[1] - w[0];
+        if dt > 2.0 * median {
+            g.count += 1;
+        }
+        if dt > g.longest_s {
+            g.longest_s = dt;
+            g.longest_at_s = w[0];
+        }
+    }
+    g
+}

@@ -1,0 +1,407 @@
+//! Real flight logs: the attitude of a flight that was flown elsewhere — a PX4 ULog, a JSBSim
+//! CSV, a `stereoflight simulate` CSV or any CSV with a column mapping — as one time series, so
+//! that the same analysis (which chart each sample sits in, the switch log, the digits plain
+//! Euler angles lose, the drift of each integration scheme on the logged body rates) runs on
+//! data from the real tools.
+//!
+//! Conventions are ours throughout (docs/spec/formulas.md §2): the attitude is the unit
+//! quaternion of `R = earth_from_body`, Earth NED, body FRD, Hamilton, scalar first. PX4's
+//! `vehicle_attitude.q` is exactly that ("rotation from the FRD body frame to the NED earth
+//! frame"), and so is JSBSim's `Q(1)…Q(4)_{LOCAL}` (checked against its own ψ θ φ columns in
+//! the tests). Times are seconds from the first attitude sample.
+//!
+//! Files are read as a stream: a ULog through `px4-ulog`'s incremental parser, a CSV record by
+//! record, so only the samples are held, never the file (docs/log-replay.md).
+
+pub mod analysis;
+pub mod column_mapping;
+pub mod csv_file;
+pub mod export;
+pub mod series;
+pub mod ulog;
+
+use std::io::Read;
+
+use nalgebra::Vector3;
+
+use crate::attitude::Quaternion;
+use crate::named_enum::named_enum;
+
+pub use analysis::{AnalysisConfig, LogAnalysis, LossyInterval, SchemeDrift, Summary};
+pub use column_mapping::{AngleUnit, AttitudeColumns, ColumnMapping, ColumnRef, TimeUnit};
+pub use series::{SkipReason, Skipped};
+
+/// The largest log file read (a 1 GB file is refused before a byte is parsed): a one-hour PX4
+/// log with its usual topics is 50–200 MB.
+pub const MAX_LOG_BYTES: u64 = 768 << 20;
+
+/// The most attitude samples a log may hold: 5.5 hours at 250 Hz, about 0.5 GB with rates and
+/// position.
+pub const MAX_LOG_SAMPLES: usize = 5_000_000;
+
+/// The kind of file a log was read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum LogFormat {
+    /// PX4 ULog (`.ulg`).
+    Ulog,
+    /// JSBSim's CSV output (`<output type="CSV">`).
+    JsbsimCsv,
+    /// This program's own `simulate` CSV.
+    StereoflightCsv,
+    /// Any other CSV, through a column mapping.
+    MappedCsv,
+}
+
+named_enum!(LogFormat, "log format", {
+    Ulog => "ulog",
+    JsbsimCsv => "jsbsim-csv",
+    StereoflightCsv => "stereoflight-csv",
+    MappedCsv => "csv",
+});
+
+/// Where a log came from and what was made of it: which topic or columns gave each channel,
+/// what was skipped and why, and anything else a user should know (dropouts, instances, a
+/// truncated file).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LogSource {
+    /// The file's name as the user gave it.
+    pub name: String,
+    /// Its format.
+    pub format: LogFormat,
+    /// Where the attitude came from (a topic and its fields, or columns).
+    pub attitude_from: String,
+    /// Where the body rates came from, if logged.
+    pub rates_from: Option<String>,
+    /// The first attitude sample's time on the file's own clock, seconds (a ULog's boot
+    /// time; a CSV's first time value).
+    pub start_time_s: f64,
+    /// Samples left out, by reason.
+    pub skipped: Vec<Skipped>,
+    /// Things worth knowing about the file, one sentence each.
+    pub notes: Vec<String>,
+}
+
+/// A named channel logged beside the attitude, resampled to the attitude's times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Channel {
+    /// Its name in the file.
+    pub name: String,
+    /// One value per attitude sample.
+    pub values: Vec<f64>,
+}
+
+/// A flight log: attitude samples at strictly increasing times, and what was logged beside
+/// them, every channel one value per attitude sample.
+#[derive(Clone, PartialEq)]
+pub struct FlightLog {
+    /// Where it came from.
+    pub source: LogSource,
+    t: Vec<f64>,
+    attitude: Vec<Quaternion>,
+    rates: Option<Vec<Vector3<f64>>>,
+    position: Option<Vec<Vector3<f64>>>,
+    altitude: Option<Vec<f64>>,
+    airspeed: Option<Vec<f64>>,
+    channels: Vec<Channel>,
+}
+
+/// The optional channels of a log, each one value per attitude sample.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SideChannels {
+    /// Body rates p q r, rad/s.
+    pub rates: Option<Vec<Vector3<f64>>>,
+    /// Position north, east, down from the log's origin, m.
+    pub position: Option<Vec<Vector3<f64>>>,
+    /// Altitude, m.
+    pub altitude: Option<Vec<f64>>,
+    /// Airspeed, m/s.
+    pub airspeed: Option<Vec<f64>>,
+    /// Anything else.
+    pub channels: Vec<Channel>,
+}
+
+/// Why a log could not be read at all. Each message names the file's problem (and the row,
+/// column or topic); what could be read is never silently dropped: a log with some bad samples
+/// is read, and says what it skipped in [`LogSource::skipped`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LogError {
+    /// The file could not be opened or read.
+    #[error("cannot read '{name}': {message}")]
+    Io {
+        /// The file.
+        name: String,
+        /// What the system said.
+        message: String,
+    },
+    /// Nothing in it.
+    #[error("'{0}' is empty")]
+    Empty(String),
+    /// Too large to read.
+    #[error("'{name}' is {size} bytes; the largest log read is {max} bytes ({max_mib} MiB)", max = MAX_LOG_BYTES, max_mib = MAX_LOG_BYTES >> 20)]
+    TooLarge {
+        /// The file.
+        name: String,
+        /// Its size.
+        size: u64,
+    },
+    /// More samples than [`MAX_LOG_SAMPLES`].
+    #[error("'{0}' has more than {MAX_LOG_SAMPLES} attitude samples; cut it shorter")]
+    TooManySamples(String),
+    /// Neither a ULog nor text.
+    #[error("'{0}' is neither a PX4 ULog (it does not start with \"ULog\") nor a CSV text file")]
+    UnknownFormat(String),
+    /// A ULog the parser refused before its data.
+    #[error("'{name}' is not a readable ULog: {message}")]
+    Ulog {
+        /// The file.
+        name: String,
+        /// The parser's complaint.
+        message: String,
+    },
+    /// A ULog without the attitude topic.
+    #[error("'{name}' has no vehicle_attitude messages (topics logged: {topics}){ending}")]
+    NoAttitudeTopic {
+        /// The file.
+        name: String,
+        /// The topics it has.
+        topics: String,
+        /// How the data ended, if not cleanly ("; a corrupt record at byte …").
+        ending: String,
+    },
+    /// A CSV whose header does not say where the attitude is.
+    #[error("'{name}': {message}")]
+    Csv {
+        /// The file.
+        name: String,
+        /// What is wrong, with the row or column.
+        message: String,
+    },
+    /// Every sample was bad.
+    #[error("'{name}' has no usable attitude samples ({skipped})")]
+    NoSamples {
+        /// The file.
+        name: String,
+        /// Why each was skipped.
+        skipped: String,
+    },
+}
+
+/// How to read a log: a column mapping for a CSV that is not of a known format (or to override
+/// the detected one).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ReadOptions {
+    /// Columns to use instead of the detected ones.
+    pub mapping: Option<ColumnMapping>,
+}
+
+impl FlightLog {
+    /// A log of `t` (strictly increasing seconds from 0) and unit quaternions, with optional
+    /// channels of the same length.
+    ///
+    /// # Panics
+    /// If a channel's length differs from the attitude's: a reader's bug, not bad input.
+    pub fn new(
+        source: LogSource,
+        t: Vec<f64>,
+        attitude: Vec<Quaternion>,
+        side: SideChannels,
+    ) -> Self {
+        let n = t.len();
+        assert_eq!(attitude.len(), n, "one attitude per time");
+        let same = |len: Option<usize>| len.is_none_or(|l| l == n);
+        assert!(same(side.rates.as_ref().map(Vec::len)));
+        assert!(same(side.position.as_ref().map(Vec::len)));
+        assert!(same(side.altitude.as_ref().map(Vec::len)));
+        assert!(same(side.airspeed.as_ref().map(Vec::len)));
+        assert!(side.channels.iter().all(|c| c.values.len() == n));
+        Self {
+            source,
+            t,
+            attitude,
+            rates: side.rates,
+            position: side.position,
+            altitude: side.altitude,
+            airspeed: side.airspeed,
+            channels: side.channels,
+        }
+    }
+
+    /// Reads a ULog or CSV file, telling `progress` the bytes read so far and the file's size.
+    pub fn read_file(
+        path: &std::path::Path,
+        options: &ReadOptions,
+        progress: &mut dyn FnMut(u64, u64),
+    ) -> Result<Self, LogError> {
+        let name = path.display().to_string();
+        let io = |e: std::io::Error| LogError::Io {
+            name: name.clone(),
+            message: e.to_string(),
+        };
+        let file = std::fs::File::open(path).map_err(io)?;
+        let size = file.metadata().map_err(io)?.len();
+        let reader = ProgressReader {
+            inner: std::io::BufReader::with_capacity(1 << 16, file),
+            read: 0,
+            reported: 0,
+            size,
+            progress,
+        };
+        Self::read(&name, size, reader, options)
+    }
+
+    /// Reads a log held in memory (a file dropped on the page).
+    pub fn read_bytes(name: &str, bytes: &[u8], options: &ReadOptions) -> Result<Self, LogError> {
+        Self::read(name, bytes.len() as u64, bytes, options)
+    }
+
+    /// Reads from any byte stream of `size` bytes, choosing the reader by the first bytes: a
+    /// ULog starts with "ULog", anything else must be CSV text.
+    pub fn read(
+        name: &str,
+        size: u64,
+        mut reader: impl Read,
+        options: &ReadOptions,
+    ) -> Result<Self, LogError> {
+        if size > MAX_LOG_BYTES {
+            return Err(LogError::TooLarge {
+                name: name.to_string(),
+                size,
+            });
+        }
+        let mut head = [0u8; 4];
+        let mut filled = 0;
+        while filled < head.len() {
+            match reader.read(&mut head[filled..]) {
+                Ok(0) => break,
+                Ok(n) => filled += n,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) => {
+                    return Err(LogError::Io {
+                        name: name.to_string(),
+                        message: e.to_string(),
+                    });
+                }
+            }
+        }
+        let head = &head[..filled];
+        if head.is_empty() {
+            return Err(LogError::Empty(name.to_string()));
+        }
+        let whole = head.chain(reader);
+        if head == b"ULog" {
+            ulog::read(name, whole)
+        } else if head.contains(&0) {
+            Err(LogError::UnknownFormat(name.to_string()))
+        } else {
+            csv_file::read(name, whole, options.mapping.as_ref())
+        }
+    }
+
+    /// The number of attitude samples (at least one).
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// Always false: a log has at least one sample.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// Seconds from the first sample, strictly increasing.
+    pub fn times(&self) -> &[f64] {
+        &self.t
+    }
+
+    /// The attitudes, unit quaternions of earth_from_body.
+    pub fn attitudes(&self) -> &[Quaternion] {
+        &self.attitude
+    }
+
+    /// Body rates p q r in rad/s at each sample, if logged.
+    pub fn rates(&self) -> Option<&[Vector3<f64>]> {
+        self.rates.as_deref()
+    }
+
+    /// Position north, east, down in m, if logged.
+    pub fn positions(&self) -> Option<&[Vector3<f64>]> {
+        self.position.as_deref()
+    }
+
+    /// Altitude in m, if logged.
+    pub fn altitudes(&self) -> Option<&[f64]> {
+        self.altitude.as_deref()
+    }
+
+    /// Airspeed in m/s, if logged.
+    pub fn airspeeds(&self) -> Option<&[f64]> {
+        self.airspeed.as_deref()
+    }
+
+    /// The extra named channels.
+    pub fn channels(&self) -> &[Channel] {
+        &self.channels
+    }
+
+    /// The duration from the first to the last sample, s.
+    pub fn duration(&self) -> f64 {
+        self.t.last().copied().unwrap_or(0.0)
+    }
+
+    /// The index of the last sample at or before `t` (the first for `t` before the start).
+    pub fn index_at(&self, t: f64) -> usize {
+        self.t.partition_point(|&s| s <= t).saturating_sub(1)
+    }
+
+    /// The attitude at time `t`, interpolated along the great circle between the samples
+    /// around it (held at the ends).
+    pub fn attitude_at(&self, t: f64) -> Quaternion {
+        let i = self.index_at(t);
+        let a = self.attitude[i];
+        let Some(&b) = self.attitude.get(i + 1) else {
+            return a;
+        };
+        let span = self.t[i + 1] - self.t[i];
+        let u = ((t - self.t[i]) / span).clamp(0.0, 1.0);
+        a.slerp(&b, u)
+    }
+}
+
+/// The source and the sizes: a log's samples would fill a screen.
+impl std::fmt::Debug for FlightLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FlightLog")
+            .field("source", &self.source)
+            .field("samples", &self.len())
+            .field("duration", &self.duration())
+            .field("rates", &self.rates.is_some())
+            .field("position", &self.position.is_some())
+            .field("altitude", &self.altitude.is_some())
+            .field("airspeed", &self.airspeed.is_some())
+            .field(
+                "channels",
+                &self.channels.iter().map(|c| &c.name).collect::<Vec<_>>(),
+            )
+            .finish()
+    }
+}
+
+/// A reader that reports how far it got, at most every 1 MiB.
+struct ProgressReader<'p, R> {
+    inner: R,
+    read: u64,
+    reported: u64,
+    size: u64,
+    progress: &'p mut dyn FnMut(u64, u64),
+}
+
+impl<R: Read> Read for ProgressReader<'_, R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.read += n as u64;
+        if self.read - self.reported >= 1 << 20 || (n == 0 && self.read != self.reported) {
+            self.reported = self.read;
+            (self.progress)(self.read, self.size);
+        }
+        Ok(n)
+    }
+}
