@@ -124,18 +124,23 @@ fn main() {
     }
     let full = args.iter().any(|a| a == "--bench");
     let (seconds, runs) = if full { (3600, 5) } else { (60, 1) };
-    let path: PathBuf = std::env::temp_dir().join(format!("stereoflight-bench-{seconds}s-250hz.ulg"));
+    let path: PathBuf =
+        std::env::temp_dir().join(format!("stereoflight-bench-{seconds}s-250hz.ulg"));
     if !path.exists() {
         let start = Instant::now();
         write_log(&path, seconds).expect("the bench log is written");
         eprintln!(
             "wrote {} ({:.0} MB) in {:.1} s",
             path.display(),
-            std::fs::metadata(&path).map(|m| m.len() as f64 / 1e6).unwrap_or(0.0),
+            std::fs::metadata(&path)
+                .map(|m| m.len() as f64 / 1e6)
+                .unwrap_or(0.0),
             start.elapsed().as_secs_f64()
         );
     }
-    let size_mb = std::fs::metadata(&path).map(|m| m.len() as f64 / 1e6).unwrap_or(0.0);
+    let size_mb = std::fs::metadata(&path)
+        .map(|m| m.len() as f64 / 1e6)
+        .unwrap_or(0.0);
     let bytes = median_seconds(runs, || {
         std::hint::black_box(std::fs::read(&path).expect("readable"));
     });
@@ -175,7 +180,10 @@ fn main() {
     println!("  plain read, px4-ulog parse, nothing decoded {parse:>7.3} s ({messages} messages)");
     println!("  FlightLog::read_file                        {read:>7.3} s");
     println!("  LogAnalysis::of (with the drift of 5 schemes) {analyse:>5.3} s");
-    println!("  read + analysis                             {:>7.3} s", read + analyse);
+    println!(
+        "  read + analysis                             {:>7.3} s",
+        read + analyse
+    );
     match peak {
         Some(mb) => println!("  peak memory of read + analysis (VmHWM)      {mb:>7.0} MB"),
         None => println!("  peak memory: not measured (no /proc/self/status)"),

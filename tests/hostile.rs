@@ -459,3 +459,98 @@ fn convert_says_how_many_digits_each_chart_has_lost() {
     );
     assert!(down["digits_lost"]["nadir"].as_f64() == Some(0.0));
 }
+
+/// Every bad log and bad flag of `stereoflight log` and `render --log` is one line, exit 2,
+/// naming the file, the row, column or topic, or the flag and its valid values; no output file is
+/// left behind.
+#[test]
+fn bad_logs_and_log_flags_are_refused_in_one_line() {
+    let dir = TempDir::new("hostile-logs");
+    let empty = file(&dir, "empty.csv", "");
+    assert!(refused(&["log", &empty]).contains("is empty"));
+    let unknown = file(&dir, "unknown.csv", "when,a,b,c\n0,1,2,3\n");
+    let e = refused(&["log", &unknown]);
+    assert!(
+        e.contains("'when', 'a', 'b', 'c'") && e.contains("--quaternion W,X,Y,Z"),
+        "{e}"
+    );
+    let e = refused(&["log", &unknown, "--euler-deg", "a,b"]);
+    assert!(
+        e.contains("--euler-deg 'a,b' names 2 column(s); it takes 3"),
+        "{e}"
+    );
+    let e = refused(&[
+        "log",
+        &unknown,
+        "--euler-deg",
+        "a,b,c",
+        "--time",
+        "when",
+        "--time-unit",
+        "h",
+    ]);
+    assert!(
+        e.contains("unknown time unit 'h' (valid: s, ms, us)"),
+        "{e}"
+    );
+    let e = refused(&["log", &unknown, "--euler-deg", "a,b,zz", "--time", "when"]);
+    assert!(e.contains("no column 'zz' (for φ)"), "{e}");
+    let zeros = file(&dir, "zeros.csv", "t,qw,qx,qy,qz\n0,0,0,0,0\n1,0,0,0,0\n");
+    let e = refused(&["log", &zeros]);
+    assert!(e.contains("no usable attitude samples (2 skipped for a quaternion of zero length (first at row 2))"), "{e}");
+    let binary = dir.join("noise.ulg");
+    std::fs::write(
+        &binary,
+        [
+            0x55, 0x4c, 0x6f, 0x67, 0x01, 0x12, 0x35, 0x01, 0xff, 0xff, 0xff,
+        ],
+    )
+    .unwrap();
+    let e = refused(&["log", binary.to_str().unwrap()]);
+    assert!(e.contains("noise.ulg"), "{e}");
+    let huge = dir.join("huge.ulg");
+    std::fs::File::create(&huge)
+        .unwrap()
+        .set_len(1 << 30)
+        .unwrap();
+    assert!(refused(&["log", huge.to_str().unwrap()]).contains("the largest log read is"));
+    let missing = dir.join("missing.ulg");
+    assert!(refused(&["log", missing.to_str().unwrap()]).contains("cannot read"));
+    let good = "tests/logs/ulog/loop-250hz.ulg";
+    let e = refused(&["log", good, "--threshold-deg", "89"]);
+    assert!(
+        e.contains("threshold Θ = 89° is out of range (allowed 30°–75°"),
+        "{e}"
+    );
+    assert!(refused(&["log", good, "--digits", "16"]).contains("--digits 16 is out of range"));
+    let e = refused(&[
+        "log",
+        good,
+        "--out",
+        &dir.join("a.txt").display().to_string(),
+    ]);
+    assert!(e.contains("valid: .csv, .json"), "{e}");
+    let e = refused(&[
+        "render",
+        "--log",
+        good,
+        "--t",
+        "-1",
+        "--out",
+        &dir.join("a.png").display().to_string(),
+    ]);
+    assert!(
+        e.contains("--t -1 is outside log") && e.contains("0 to 21.06 s"),
+        "{e}"
+    );
+    nothing_left_but(
+        &dir,
+        &[
+            "empty.csv",
+            "unknown.csv",
+            "zeros.csv",
+            "noise.ulg",
+            "huge.ulg",
+        ],
+    );
+}

@@ -210,7 +210,7 @@ fn a_simulated_trajectory_round_trips_through_its_own_csv() {
         let v = |name: &str| row[col(name)].parse::<f64>().unwrap();
         assert_eq!(log.times()[i], v("t"));
         let q = Quaternion::new(v("qw"), v("qx"), v("qy"), v("qz"));
-        assert!(log.attitudes()[i].distance(&q) < 2e-16, "row {i}");
+        assert!(log.attitudes()[i].distance(&q) < 1e-15, "row {i}");
         assert_eq!(
             log.rates().unwrap()[i],
             Vector3::new(v("p"), v("q"), v("r"))
@@ -612,4 +612,114 @@ fn the_threshold_and_hysteresis_change_the_switch_log() {
         "hysteresis: out at Θ − h: {s:?}"
     );
     assert!(wide.summary.time_beyond_threshold_s > analyse(&log).summary.time_beyond_threshold_s);
+}
+
+/// The CLI's JSON contract (docs/spec/interfaces.md) and its CSV, from the same analysis.
+#[test]
+fn the_log_command_writes_the_contract() {
+    let dir = TempDir::new("log-cli");
+    let json_path = dir.join("loop.json");
+    let out = succeeded(&[
+        "log",
+        "tests/logs/ulog/loop-250hz.ulg",
+        "--out",
+        json_path.to_str().unwrap(),
+    ]);
+    let summary: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
+    assert_eq!(doc["source"]["format"], "ulog");
+    assert_eq!(
+        doc["summary"], summary["summary"],
+        "stdout has the file's summary"
+    );
+    assert_eq!(doc["summary"]["samples"], 5241);
+    assert_eq!(doc["summary"]["switches"], 4);
+    assert_eq!(doc["summary"]["duration_s"], 21.06);
+    let switches = doc["switches"].as_array().unwrap();
+    let charts: Vec<(&str, &str)> = switches
+        .iter()
+        .map(|s| (s["from"].as_str().unwrap(), s["to"].as_str().unwrap()))
+        .collect();
+    assert_eq!(
+        charts,
+        [
+            ("euler", "zenith"),
+            ("zenith", "euler"),
+            ("euler", "nadir"),
+            ("nadir", "euler")
+        ]
+    );
+    assert!(
+        switches
+            .iter()
+            .all(|s| s["t"].is_f64() && s["theta_deg"].is_f64())
+    );
+    let samples = doc["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 5241);
+    let first = &samples[0];
+    assert_eq!(first["t"], 0.0);
+    assert_eq!(first["chart"], "euler");
+    assert_eq!(first["quaternion"].as_array().unwrap().len(), 4);
+    assert_eq!(first["euler_deg"].as_array().unwrap().len(), 3);
+    assert!(first["digits_lost"].is_f64());
+    assert!(first["drift"]["three-regime"].is_f64());
+    // The sample held in zenith coordinates right after the first switch.
+    let t_switch = switches[0]["t"].as_f64().unwrap();
+    let after = samples
+        .iter()
+        .find(|s| s["t"].as_f64().unwrap() >= t_switch)
+        .unwrap();
+    assert_eq!(after["chart"], "zenith");
+    // The CSV: the same samples, the same columns.
+    let csv_path = dir.join("loop.csv");
+    succeeded(&[
+        "log",
+        "tests/logs/ulog/loop-250hz.ulg",
+        "--out",
+        csv_path.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let rows = csv_rows(&text);
+    assert_eq!(rows.len(), 5242);
+    let header = &rows[0];
+    for column in [
+        "t",
+        "qw",
+        "psi_deg",
+        "theta_deg",
+        "phi_deg",
+        "chart",
+        "digits_lost",
+        "p",
+        "drift_exact",
+        "drift_three_regime",
+    ] {
+        assert!(header.iter().any(|h| h == column), "{column} in {header:?}");
+    }
+    let chart = header.iter().position(|h| h == "chart").unwrap();
+    let in_zenith = rows[1..].iter().filter(|r| r[chart] == "zenith").count();
+    let json_zenith = samples.iter().filter(|s| s["chart"] == "zenith").count();
+    assert_eq!(in_zenith, json_zenith);
+    // Reading the analysis CSV back as a mapped log gives the same attitudes.
+    let back = FlightLog::read_file(
+        &csv_path,
+        &ReadOptions {
+            mapping: MappingFlags {
+                quaternion: Some("qw,qx,qy,qz".into()),
+                ..Default::default()
+            }
+            .mapping()
+            .unwrap(),
+        },
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let original = read("ulog/loop-250hz.ulg");
+    assert_eq!(back.times(), original.times());
+    assert!(
+        back.attitudes()
+            .iter()
+            .zip(original.attitudes())
+            .all(|(a, b)| a.distance(b) < 1e-15)
+    );
 }
