@@ -13,6 +13,8 @@
 //! Files are read as a stream: a ULog through `px4-ulog`'s incremental parser, a CSV record by
 //! record, so only the samples are held, never the file (docs/log-replay.md).
 
+#![warn(missing_docs)]
+
 pub mod analysis;
 pub mod column_mapping;
 pub mod csv_file;
