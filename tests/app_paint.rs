@@ -9,6 +9,7 @@ use stereoflight::autopilot::Figure;
 use stereoflight::render::offscreen;
 use stereoflight::ui::atlas::GpuViews;
 use stereoflight::ui::headless::{self, HeadlessApp, ViewWork};
+use stereoflight::ui::log_panel::LogRequest;
 
 const SIZE: [u32; 2] = [1280, 720];
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -17,13 +18,23 @@ const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// where the views were laid out. With `hand` the views' commands go to egui as the app hands
 /// them; without, they are made and dropped (what the screen shows if they never reach the GPU).
 fn paint(hand: bool) -> (image::RgbaImage, Vec<(String, egui::Rect)>) {
+    paint_after(hand, |app| {
+        app.model.start_figure(Figure::Hammerhead);
+        for _ in 0..(6 * 60) {
+            app.model.advance(1.0 / 60.0);
+        }
+    })
+}
+
+/// [`paint`] of the app as `setup` leaves it.
+fn paint_after(
+    hand: bool,
+    setup: impl Fn(&mut HeadlessApp),
+) -> (image::RgbaImage, Vec<(String, egui::Rect)>) {
     let state = headless::render_state(FORMAT)
         .expect("no GPU adapter (install mesa-vulkan-drivers for lavapipe)");
     let (mut app, _) = HeadlessApp::new("", egui::vec2(SIZE[0] as f32, SIZE[1] as f32));
-    app.model.start_figure(Figure::Hammerhead);
-    for _ in 0..(6 * 60) {
-        app.model.advance(1.0 / 60.0);
-    }
+    setup(&mut app);
     let mut views = GpuViews::new(&state);
     let gpu = offscreen::Gpu {
         device: state.device.clone(),
@@ -66,9 +77,37 @@ fn every_view_of_a_painted_frame_shows_its_picture() {
         painted.save(&path).expect("the PNG is written");
     }
     let (undrawn, undrawn_views) = paint(false);
+    every_view_shows_a_picture(&painted, &undrawn, &views, &undrawn_views);
+}
+
+/// JSBSim's F-16 over the top, replayed: every view draws the log.
+#[test]
+fn a_replayed_log_paints_every_view() {
+    let open = |app: &mut HeadlessApp| {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/logs/jsbsim/f16-loop.csv");
+        let log = LogRequest::Path(path).read().expect("the JSBSim log reads");
+        app.model.open_log(log);
+        app.model.seek_log(10.4);
+    };
+    let (painted, views) = paint_after(true, open);
+    // STEREOFLIGHT_PAINT_LOG_PNG=/tmp/log.png cargo test --test app_paint
+    if let Ok(path) = std::env::var("STEREOFLIGHT_PAINT_LOG_PNG") {
+        painted.save(&path).expect("the PNG is written");
+    }
+    let (undrawn, undrawn_views) = paint_after(false, open);
+    every_view_shows_a_picture(&painted, &undrawn, &views, &undrawn_views);
+}
+
+fn every_view_shows_a_picture(
+    painted: &image::RgbaImage,
+    undrawn: &image::RgbaImage,
+    views: &[(String, egui::Rect)],
+    undrawn_views: &[(String, egui::Rect)],
+) {
     assert_eq!(views, undrawn_views, "the two runs laid out the same views");
     assert!(views.len() >= 4, "views laid out: {views:?}");
-    for (name, rect) in &views {
+    for (name, rect) in views {
         let (x0, y0) = (rect.min.x.max(0.0) as u32, rect.min.y.max(0.0) as u32);
         let (x1, y1) = (
             (rect.max.x as u32).min(SIZE[0]),

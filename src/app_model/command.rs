@@ -30,6 +30,12 @@ pub enum Command {
     SetTimeScale(f64),
     /// Look back at a history sample (pauses); `None` returns to the present.
     ScrubTo(Option<usize>),
+    /// Replay a flight log instead of the live flight.
+    OpenLog(Box<crate::log::FlightLog>),
+    /// Back to the live flight.
+    CloseLog,
+    /// Put the log's playhead at this time, s (pauses).
+    SeekLog(f64),
 }
 
 impl AppModel {
@@ -54,6 +60,9 @@ impl AppModel {
             Command::Apply(settings) => self.apply(settings)?,
             Command::SetTimeScale(scale) => self.set_time_scale(scale)?,
             Command::ScrubTo(index) => self.scrub_to(index),
+            Command::OpenLog(log) => self.open_log(*log),
+            Command::CloseLog => self.close_log(),
+            Command::SeekLog(t) => self.seek_log(t),
         }
         Ok(())
     }

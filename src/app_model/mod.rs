@@ -11,6 +11,7 @@
 mod command;
 pub mod history_memo;
 pub mod readout;
+pub mod replay;
 mod settings;
 
 use nalgebra::Vector2;
@@ -24,6 +25,7 @@ use history_memo::Memo;
 
 pub use command::Command;
 pub use readout::{PlotPoint, Readout};
+pub use replay::{Pose, Replay};
 pub use settings::{AppSettings, COMPARE_STEPS, SettingsError};
 
 /// Seconds of trail shown on the nadir and zenith planes.
@@ -58,6 +60,8 @@ pub struct AppModel {
     trail_memo: Memo<TrailPoint>,
     plot_memo: Memo<PlotPoint>,
     twin_plot_memo: Memo<PlotPoint>,
+    /// A flight log shown instead of the live flight (which waits, paused).
+    replay: Option<Replay>,
 }
 
 fn notice(key: &str, message: String) -> Notice {
@@ -125,6 +129,7 @@ impl AppModel {
             trail_memo: Memo::new(),
             plot_memo: Memo::new(),
             twin_plot_memo: Memo::new(),
+            replay: None,
         };
         if let Some(euler) = options.attitude {
             model.set_attitude(euler);
@@ -226,6 +231,9 @@ impl AppModel {
                 twin.reconfigure(Scheme::EulerOnly, switching);
             }
         }
+        if let Some(replay) = &mut self.replay {
+            replay.reanalyse(switching);
+        }
         Ok(())
     }
 
@@ -245,6 +253,10 @@ impl AppModel {
     /// Advances by `real_dt` s of wall time (nothing while paused or scrubbing). Returns the
     /// steps taken by the main run.
     pub fn advance(&mut self, real_dt: f64) -> u32 {
+        if let Some(replay) = &mut self.replay {
+            replay.advance(real_dt);
+            return 0;
+        }
         if self.scrub.is_some() {
             return 0;
         }
@@ -256,26 +268,52 @@ impl AppModel {
 
     /// One step of both runs (the single-step button), from wherever the scrub stands.
     pub fn single_step(&mut self) {
+        if let Some(replay) = &mut self.replay {
+            return replay.step_sample();
+        }
         self.resume_here();
         self.pause();
         self.each_sim(Simulation::step);
     }
 
     pub fn pause(&mut self) {
+        if let Some(replay) = &mut self.replay {
+            return replay.pause();
+        }
         self.each_sim(Simulation::pause);
     }
 
     /// Resumes (from the scrubbed moment, if looking back).
     pub fn play(&mut self) {
+        if let Some(replay) = &mut self.replay {
+            return replay.play();
+        }
         self.resume_here();
         self.each_sim(Simulation::resume);
     }
 
     pub fn paused(&self) -> bool {
-        self.sim.paused()
+        self.replay
+            .as_ref()
+            .map_or_else(|| self.sim.paused(), Replay::paused)
     }
 
+    /// Simulated (or, replaying, logged) seconds per second of wall time.
+    pub fn time_scale(&self) -> f64 {
+        self.replay
+            .as_ref()
+            .map_or_else(|| self.sim.time_scale(), Replay::time_scale)
+    }
+
+    /// Sets the time scale: ×0.1–×4 for the live flight, ×0.1–×64 for a log.
     pub fn set_time_scale(&mut self, scale: f64) -> Result<(), SettingsError> {
+        if let Some(replay) = &mut self.replay {
+            if !(replay::MIN_REPLAY_SCALE..=replay::MAX_REPLAY_SCALE).contains(&scale) {
+                return Err(SettingsError::ReplayScale(scale));
+            }
+            replay.set_time_scale(scale);
+            return Ok(());
+        }
         self.sim.set_time_scale(scale)?;
         if let Some(twin) = &mut self.twin {
             twin.set_time_scale(scale)?;
@@ -283,8 +321,11 @@ impl AppModel {
         Ok(())
     }
 
-    /// Back to the trimmed start.
+    /// Back to the trimmed start (replaying: to the log's start).
     pub fn reset(&mut self) {
+        if let Some(replay) = &mut self.replay {
+            return replay.seek(0.0);
+        }
         self.each_sim(Simulation::reset);
         self.after_restart();
     }
@@ -292,6 +333,7 @@ impl AppModel {
     /// Starts a figure from trimmed level flight at its entry speed, where the aircraft is and
     /// on its heading (a figure entered from an arbitrary attitude would not be that figure).
     pub fn start_figure(&mut self, figure: Figure) {
+        self.close_log();
         self.resume_here();
         let restart = |sim: &mut Simulation| {
             let aircraft = sim.aircraft().clone();
@@ -337,6 +379,7 @@ impl AppModel {
 
     /// Teach mode: puts the aircraft at `euler` (converted into the chart its θ calls for).
     pub fn set_attitude(&mut self, euler: Euler) {
+        self.close_log();
         self.resume_here();
         self.each_sim(|sim| {
             let attitude = Attitude::Euler(euler);
@@ -357,6 +400,31 @@ impl AppModel {
 
     pub fn scrub(&self) -> Option<usize> {
         self.scrub
+    }
+
+    /// Shows `log` instead of the live flight, from its start, playing; the live flight pauses
+    /// and waits as it is. Another log open before is closed.
+    pub fn open_log(&mut self, log: crate::log::FlightLog) {
+        self.replay = None;
+        self.pause();
+        self.replay = Some(Replay::new(log, self.sim.config().switching));
+    }
+
+    /// Back to the live flight, paused where it was.
+    pub fn close_log(&mut self) {
+        self.replay = None;
+    }
+
+    /// The log being replayed, if any.
+    pub fn replay(&self) -> Option<&Replay> {
+        self.replay.as_ref()
+    }
+
+    /// Puts a replay's playhead at `t` s (paused).
+    pub fn seek_log(&mut self, t: f64) {
+        if let Some(replay) = &mut self.replay {
+            replay.seek(t);
+        }
     }
 
     /// If looking back, flies on from the moment looked at (the later history is dropped).

@@ -6,7 +6,7 @@ use nalgebra::{Vector2, Vector3};
 use serde::Serialize;
 
 use super::history_memo;
-use super::{AppModel, MAX_POINTS, PLOT_POINTS, TRAIL_POINTS, TRAIL_SECONDS};
+use super::{AppModel, MAX_POINTS, PLOT_POINTS, Pose, TRAIL_POINTS, TRAIL_SECONDS};
 use crate::attitude::{
     Attitude, Chart, ChartDigitsLost, ChartSwitch, EulerConditioning, Representations, exact,
 };
@@ -76,6 +76,15 @@ pub(super) fn plot_point(s: &Sample) -> PlotPoint {
     }
 }
 
+/// What the views draw of one sample.
+fn pose_of(sample: &Sample) -> Pose {
+    Pose {
+        earth_from_body: sample.state.attitude.earth_from_body(),
+        chart: sample.chart,
+        position_ned: sample.state.position_ned,
+    }
+}
+
 /// One sample of `sim` in every chart.
 pub(super) fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
     let r: Representations = sample.state.attitude.representations();
@@ -113,8 +122,11 @@ impl AppModel {
         &history[index]
     }
 
-    /// The twin's sample at the shown moment.
+    /// The twin's sample at the shown moment (none while a log is replayed).
     pub fn twin_shown(&self) -> Option<&Sample> {
+        if self.replay.is_some() {
+            return None;
+        }
         let twin = self.twin.as_ref()?;
         let t = self.shown().t;
         let history = twin.history();
@@ -127,15 +139,34 @@ impl AppModel {
             .unwrap_or(self.sim.history().len().saturating_sub(1))
     }
 
-    /// Switches up to the shown moment.
+    /// Switches up to the shown moment (of the log, when replaying one).
     pub fn switches(&self) -> impl Iterator<Item = &ChartSwitch> {
-        let t = self.shown().t;
-        self.sim.switches().iter().filter(move |s| s.t <= t + 1e-12)
+        let (all, t) = match &self.replay {
+            Some(replay) => (replay.analysis().switch_log().kept(), replay.t()),
+            None => (self.sim.switches(), self.shown().t),
+        };
+        all.iter().filter(move |s| s.t <= t + 1e-12)
     }
 
     /// The shown attitude in every chart.
     pub fn readout(&self) -> Readout {
-        readout_of(self.shown(), &self.sim)
+        match &self.replay {
+            Some(replay) => replay.readout(),
+            None => readout_of(self.shown(), &self.sim),
+        }
+    }
+
+    /// What the views draw at the shown moment.
+    pub fn pose(&self) -> Pose {
+        match &self.replay {
+            Some(replay) => replay.pose(),
+            None => pose_of(self.shown()),
+        }
+    }
+
+    /// The twin's pose at the shown moment.
+    pub fn twin_pose(&self) -> Option<Pose> {
+        self.twin_shown().map(pose_of)
     }
 
     /// Readout of the twin at the shown moment.
@@ -156,6 +187,9 @@ impl AppModel {
     /// first (points where it is finite, within 50 of the centre): one attitude matrix per
     /// sample serves both planes, and a sample's points are kept for the next frame.
     pub fn trails(&self) -> (Vec<Vector2<f64>>, Vec<Vector2<f64>>) {
+        if let Some(replay) = &self.replay {
+            return replay.trails();
+        }
         let project = |s: &Sample| {
             let a = Symbol::from_matrix(&s.state.attitude.earth_from_body()).a;
             let on = |plane: Plane| plane.project(&a).filter(|p| p.norm() < 50.0);
@@ -172,6 +206,9 @@ impl AppModel {
 
     /// The path flown so far (NED, m), oldest first.
     pub fn flight_path(&self) -> Vec<Vector3<f64>> {
+        if let Some(replay) = &self.replay {
+            return replay.flight_path();
+        }
         self.recent(f64::INFINITY, MAX_POINTS)
             .map(|(_, s)| s.state.position_ned)
             .collect()
@@ -179,13 +216,16 @@ impl AppModel {
 
     /// The history as plot points, up to the shown moment.
     pub fn plot_points(&self) -> Vec<PlotPoint> {
+        if let Some(replay) = &self.replay {
+            return replay.plot_points();
+        }
         self.plot_memo
             .values(self.recent(f64::INFINITY, PLOT_POINTS), plot_point)
     }
 
     /// The twin's history as plot points.
     pub fn twin_plot_points(&self) -> Vec<PlotPoint> {
-        let Some(twin) = &self.twin else {
+        let (Some(twin), None) = (&self.twin, &self.replay) else {
             return Vec::new();
         };
         let t_end = self.shown().t;

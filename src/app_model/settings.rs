@@ -56,4 +56,7 @@ pub enum SettingsError {
     CompareStep(f64),
     #[error(transparent)]
     TimeScale(#[from] BadTimeScale),
+    /// A log's replay speed out of range.
+    #[error("replay speed {} is out of range (allowed {min}–{max})", crate::number_text::Shown(*.0), min = super::replay::MIN_REPLAY_SCALE, max = super::replay::MAX_REPLAY_SCALE)]
+    ReplayScale(f64),
 }

@@ -39,6 +39,8 @@ pub struct HeadlessApp {
     pub ctx: egui::Context,
     pub size: egui::Vec2,
     frame: u64,
+    /// Files dropped on the window in the next frame.
+    drops: Vec<egui::DroppedFileHandle>,
 }
 
 impl HeadlessApp {
@@ -54,6 +56,7 @@ impl HeadlessApp {
             ctx: egui::Context::default(),
             size,
             frame: 0,
+            drops: Vec::new(),
         };
         (app, notices)
     }
@@ -64,6 +67,11 @@ impl HeadlessApp {
         let mut output = self.frame_with(events, None, ViewWork::Return).0;
         output.textures_delta.clear();
         output
+    }
+
+    /// Drops `file` on the window in the next frame, as a user dragging it there would.
+    pub fn drop_file(&mut self, file: egui::DroppedFileHandle) {
+        self.drops.push(file);
     }
 
     /// `frames` frames without input.
@@ -82,7 +90,8 @@ impl HeadlessApp {
         views: ViewWork,
     ) -> (egui::FullOutput, Option<wgpu::CommandBuffer>) {
         self.frame += 1;
-        let input = frame_input(self.frame, self.size, events);
+        let mut input = frame_input(self.frame, self.size, events);
+        input.dropped_files = std::mem::take(&mut self.drops);
         let (model, bench) = (&mut self.model, &mut self.bench);
         let mut commands = None;
         let output = self.ctx.run_ui(input, |ui| {

@@ -7,12 +7,11 @@ use nalgebra::{Matrix3, Vector2, Vector3};
 use super::atlas::GpuViews;
 use super::plots::{self, PlotKind};
 use super::{EXPLANATION_ROOM, Workbench, charts, flight, readouts, teach, view_widget};
-use crate::app_model::{AppModel, Command};
+use crate::app_model::{AppModel, Command, Pose};
 use crate::attitude::{Chart, Euler};
 use crate::autopilot::Figure;
 use crate::options::{AppView, UiMode};
 use crate::scene::{self, SceneInput, View, ViewSettings};
-use crate::sim::Sample;
 
 /// The places a view can take in the layouts. Each keeps its own camera, so a view dragged in
 /// one layout is where it was left when the layout comes back.
@@ -80,23 +79,23 @@ impl FrameData {
             trail_nadir,
             trail_zenith,
             flight_path: model.flight_path(),
-            ..Self::moment(model.shown(), model)
+            ..Self::moment(model.pose(), model)
         }
     }
 
     /// The compare twin's moment (no trails: its view is the sphere alone).
     fn of_twin(model: &AppModel) -> Option<Self> {
-        Some(Self::moment(model.twin_shown()?, model))
+        Some(Self::moment(model.twin_pose()?, model))
     }
 
-    fn moment(sample: &Sample, model: &AppModel) -> Self {
+    fn moment(pose: Pose, model: &AppModel) -> Self {
         Self {
-            earth_from_body: sample.state.attitude.earth_from_body(),
-            chart: sample.chart,
+            earth_from_body: pose.earth_from_body,
+            chart: pose.chart,
             threshold: model.sim().config().switching.threshold(),
             trail_nadir: vec![],
             trail_zenith: vec![],
-            position_ned: sample.state.position_ned,
+            position_ned: pose.position_ned,
             flight_path: vec![],
         }
     }

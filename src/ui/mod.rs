@@ -15,6 +15,7 @@ pub mod flight;
 pub mod headless;
 pub mod keys;
 mod layout;
+pub mod log_panel;
 mod overlays;
 pub mod plots;
 pub mod readouts;
@@ -58,6 +59,8 @@ pub struct Workbench {
     commands: Vec<Command>,
     /// Where named widgets were drawn last frame (the browser tests click them).
     pub rects: HashMap<String, egui::Rect>,
+    /// Logs the file picker or the page delivered, opened at the next frame.
+    pub log_inbox: log_panel::LogInbox,
 }
 
 impl Workbench {
@@ -79,6 +82,7 @@ impl Workbench {
             stick: keys::Stick::default(),
             commands: Vec::new(),
             rects: HashMap::new(),
+            log_inbox: log_panel::LogInbox::default(),
         }
     }
 
@@ -118,6 +122,7 @@ impl Workbench {
         dt: f64,
     ) {
         self.rects.clear();
+        self.take_logs(ui.ctx());
         self.read_keys(ui.ctx(), model, dt);
         model.advance(dt);
         self.layout(ui, model, gpu);
@@ -182,6 +187,7 @@ impl Workbench {
             }
         }
         self.halt_overlay(ui.ctx(), model);
+        self.drop_hint(ui.ctx());
         self.notices_overlay(ui.ctx());
         if self.help_open {
             self.help_window(ui.ctx());
@@ -246,10 +252,30 @@ impl Workbench {
             if ui.button("?").on_hover_text("Keys (H)").clicked() {
                 self.help_open = !self.help_open;
             }
+            ui.separator();
+            match model.replay() {
+                Some(replay) => {
+                    ui.label(
+                        RichText::new(format!("log: {}", short_name(&replay.log().source.name)))
+                            .color(Color32::from_rgb(140, 200, 255)),
+                    );
+                    let back = ui.button("Back to live flight");
+                    self.record_rect("close-log-top", back.rect);
+                    if back.clicked() {
+                        self.send(Command::CloseLog);
+                    }
+                }
+                None => self.open_log_button(ui),
+            }
         });
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui, model: &AppModel) {
+        if model.replay().is_some() {
+            egui::CollapsingHeader::new("Log")
+                .default_open(true)
+                .show(ui, |ui| log_panel::log_panel(ui, model, self));
+        }
         egui::CollapsingHeader::new("Figures")
             .default_open(true)
             .show(ui, |ui| flight::figures_panel(ui, model, self));
@@ -276,4 +302,11 @@ impl Workbench {
             ui.colored_label(Color32::from_rgb(255, 140, 110), e);
         }
     }
+}
+
+/// A file's name without its folders.
+fn short_name(path: &str) -> String {
+    std::path::Path::new(path)
+        .file_name()
+        .map_or(path.to_string(), |n| n.to_string_lossy().into_owned())
 }

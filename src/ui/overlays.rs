@@ -37,7 +37,7 @@ impl Workbench {
     /// Why the flight stopped on its own (ground contact, a non-finite state), with the way on:
     /// reset, or rewind with the scrub bar.
     pub(super) fn halt_overlay(&mut self, ctx: &egui::Context, model: &AppModel) {
-        let Some(halt) = model.sim().halt() else {
+        let Some(halt) = model.sim().halt().filter(|_| model.replay().is_none()) else {
             return;
         };
         let title = match halt {

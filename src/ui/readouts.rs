@@ -215,8 +215,16 @@ pub fn attitude_panel(ui: &mut egui::Ui, model: &AppModel) {
         ui.label("(Eqs. (3), (5))");
     });
     ui.horizontal(|ui| {
-        ui.label("distance from the quaternion reference:");
-        ui.label(RichText::new(format!("{:.2e} rad", r.shadow_error)).monospace());
+        ui.label(match model.replay() {
+            Some(replay) if replay.log().rates().is_some() => {
+                "the logged rates integrated (three-regime), off the log by:"
+            }
+            Some(_) => "no body rates logged: nothing to integrate",
+            None => "distance from the quaternion reference:",
+        });
+        if model.replay().is_none_or(|r| r.log().rates().is_some()) {
+            ui.label(RichText::new(format!("{:.2e} rad", r.shadow_error)).monospace());
+        }
     });
 }
 

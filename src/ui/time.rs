@@ -30,6 +30,9 @@ fn room_for(ui: &mut egui::Ui, width: f32) {
 }
 
 pub fn time_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    if model.replay().is_some() {
+        return replay_bar(ui, model, bench);
+    }
     play_pause(ui, model, bench);
     let paused = model.paused();
     if ui
@@ -74,5 +77,49 @@ pub fn time_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         if model.scrub().is_some() && ui.button("Now").clicked() {
             bench.send(Command::ScrubTo(None));
         }
+    }
+}
+
+/// The clock of a replayed log: play/pause, one sample on, the replay speed (up to ×64: an hour
+/// in a minute), and the scrubber over the whole log.
+fn replay_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    use crate::app_model::replay::{MAX_REPLAY_SCALE, MIN_REPLAY_SCALE};
+    let Some(replay) = model.replay() else {
+        return;
+    };
+    play_pause(ui, model, bench);
+    if ui
+        .add_enabled(model.paused(), egui::Button::new("Step"))
+        .on_hover_text("One logged sample on (N)")
+        .clicked()
+    {
+        bench.send(Command::SingleStep);
+    }
+    let mut scale = replay.time_scale();
+    room_for(ui, 200.0);
+    if ui
+        .add(
+            egui::Slider::new(&mut scale, MIN_REPLAY_SCALE..=MAX_REPLAY_SCALE)
+                .logarithmic(true)
+                .text("× time")
+                .fixed_decimals(1),
+        )
+        .changed()
+    {
+        bench.send(Command::SetTimeScale(scale));
+    }
+    let duration = replay.log().duration();
+    let mut t = replay.t();
+    room_for(ui, 200.0);
+    let r = ui
+        .add(
+            egui::Slider::new(&mut t, 0.0..=duration)
+                .show_value(false)
+                .text(format!("t = {:.2} s of {:.1} s", replay.t(), duration)),
+        )
+        .on_hover_text("Scrub through the whole log");
+    bench.record_rect("scrub", r.rect);
+    if r.changed() {
+        bench.send(Command::SeekLog(t));
     }
 }

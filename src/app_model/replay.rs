@@ -1,0 +1,307 @@
+//! A flight log replayed in place of the live flight: the views, readouts, plots and switch log
+//! follow a playhead over the whole log, with play/pause, a time scale and a scrub position of
+//! their own, while the live simulation waits, paused, to be taken up again as it was.
+//!
+//! The log is analysed once when opened ([`LogAnalysis`]) and again when Θ or the hysteresis
+//! change; a frame only looks up the sample at the playhead and the picks around it.
+
+use nalgebra::{Matrix3, Vector2, Vector3};
+
+use super::{MAX_POINTS, PLOT_POINTS, PlotPoint, Readout, TRAIL_POINTS, TRAIL_SECONDS};
+use crate::attitude::{
+    Attitude, Chart, ChartDigitsLost, ChartSwitch, EulerConditioning, Quaternion, SwitchingConfig,
+};
+use crate::log::analysis::DriftScheme;
+use crate::log::{AnalysisConfig, FlightLog, LogAnalysis};
+use crate::sphere::{Plane, Symbol};
+
+/// The fastest replay, log seconds per second: an hour's log in a minute.
+pub const MAX_REPLAY_SCALE: f64 = 64.0;
+/// The slowest.
+pub const MIN_REPLAY_SCALE: f64 = 0.1;
+
+/// A log being replayed.
+#[derive(Debug, Clone)]
+pub struct Replay {
+    log: FlightLog,
+    analysis: LogAnalysis,
+    /// The playhead, s from the first sample.
+    t: f64,
+    playing: bool,
+    time_scale: f64,
+}
+
+/// Where the aircraft is at the playhead, for the views.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// earth_from_body.
+    pub earth_from_body: Matrix3<f64>,
+    /// The chart the three-regime scheme holds it in.
+    pub chart: Chart,
+    /// NED position, m (the log's, or straight above the origin at its altitude).
+    pub position_ned: Vector3<f64>,
+}
+
+/// Every `stride`-th index of `start..=end` counted from 0, the stride the smallest power of two
+/// that keeps them within `max_points`, and `end` itself: stable picks, so a trail does not
+/// shimmer as the playhead moves.
+fn picks(start: usize, end: usize, max_points: usize) -> impl Iterator<Item = usize> {
+    let stride = (end + 1 - start)
+        .div_ceil(max_points.max(1))
+        .max(1)
+        .next_power_of_two();
+    let first = start.div_ceil(stride) * stride;
+    (first..=end)
+        .step_by(stride)
+        .chain((!end.is_multiple_of(stride) || first > end).then_some(end))
+}
+
+impl Replay {
+    /// Opens `log` at its start, playing, analysed with `switching`.
+    pub fn new(log: FlightLog, switching: SwitchingConfig) -> Self {
+        let analysis = LogAnalysis::of(&log, config(switching));
+        Self {
+            log,
+            analysis,
+            t: 0.0,
+            playing: true,
+            time_scale: 1.0,
+        }
+    }
+
+    /// The log.
+    pub fn log(&self) -> &FlightLog {
+        &self.log
+    }
+
+    /// Its analysis.
+    pub fn analysis(&self) -> &LogAnalysis {
+        &self.analysis
+    }
+
+    /// Analyses again for new switching parameters (Θ, hysteresis).
+    pub fn reanalyse(&mut self, switching: SwitchingConfig) {
+        if self.analysis.config.switching != switching {
+            self.analysis = LogAnalysis::of(&self.log, config(switching));
+        }
+    }
+
+    /// The playhead, s.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// The sample at or before the playhead.
+    pub fn index(&self) -> usize {
+        self.log.index_at(self.t)
+    }
+
+    /// True unless playing.
+    pub fn paused(&self) -> bool {
+        !self.playing
+    }
+
+    /// Plays on (from the start again if at the end).
+    pub fn play(&mut self) {
+        if self.t >= self.log.duration() {
+            self.t = 0.0;
+        }
+        self.playing = true;
+    }
+
+    /// Stops the playhead.
+    pub fn pause(&mut self) {
+        self.playing = false;
+    }
+
+    /// Log seconds per second of wall time.
+    pub fn time_scale(&self) -> f64 {
+        self.time_scale
+    }
+
+    /// Sets the time scale, clamped to [`MIN_REPLAY_SCALE`]…[`MAX_REPLAY_SCALE`] (NaN keeps it).
+    pub fn set_time_scale(&mut self, scale: f64) {
+        if scale.is_finite() {
+            self.time_scale = scale.clamp(MIN_REPLAY_SCALE, MAX_REPLAY_SCALE);
+        }
+    }
+
+    /// Moves the playhead by `real_dt` s of wall time at the time scale, stopping at the end.
+    pub fn advance(&mut self, real_dt: f64) {
+        if self.playing && real_dt.is_finite() {
+            self.t += real_dt * self.time_scale;
+            if self.t >= self.log.duration() {
+                self.t = self.log.duration();
+                self.playing = false;
+            }
+        }
+    }
+
+    /// Puts the playhead at `t` (clamped to the log), paused.
+    pub fn seek(&mut self, t: f64) {
+        if t.is_finite() {
+            self.t = t.clamp(0.0, self.log.duration());
+        }
+        self.playing = false;
+    }
+
+    /// One sample on (the single-step key), paused.
+    pub fn step_sample(&mut self) {
+        let next = (self.index() + 1).min(self.log.len() - 1);
+        self.t = self.log.times()[next];
+        self.playing = false;
+    }
+
+    /// The attitude at the playhead, between the samples around it.
+    fn attitude(&self) -> Quaternion {
+        self.log.attitude_at(self.t)
+    }
+
+    /// The position at sample `i`: the log's, else straight above the origin at its altitude.
+    fn position(&self, i: usize) -> Vector3<f64> {
+        match (self.log.positions(), self.log.altitudes()) {
+            (Some(p), _) => p[i],
+            (None, Some(a)) => Vector3::new(0.0, 0.0, -a[i]),
+            (None, None) => Vector3::new(0.0, 0.0, -crate::sim::START_ALTITUDE),
+        }
+    }
+
+    /// The pose the views draw.
+    pub fn pose(&self) -> Pose {
+        let i = self.index();
+        Pose {
+            earth_from_body: self.attitude().earth_from_body(),
+            chart: self.analysis.charts()[i],
+            position_ned: self.position(i),
+        }
+    }
+
+    /// The three-regime scheme's drift from the log at sample `i`, if rates are logged.
+    fn drift_at(&self, i: usize) -> Option<f64> {
+        self.analysis
+            .drift
+            .iter()
+            .find(|d| d.scheme == DriftScheme::ThreeRegime)
+            .map(|d| d.values[i])
+    }
+
+    /// The playhead's attitude in every chart, as the live flight's readout has it: the phase
+    /// is "log", the shadow error the three-regime integration's drift from the log (0 without
+    /// logged rates), airspeed and altitude the log's (NaN where not logged).
+    pub fn readout(&self) -> Readout {
+        let i = self.index();
+        let attitude = Attitude::Quaternion(self.attitude());
+        let r = attitude.representations();
+        let q = r.quaternion.canonical_sign();
+        let conditioning = EulerConditioning::at(r.euler.theta);
+        let lost = ChartDigitsLost::of(&r);
+        Readout {
+            t: self.t,
+            chart: self.analysis.charts()[i],
+            euler_deg: r.euler.to_degrees(),
+            nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma.to_degrees()]),
+            zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta.to_degrees()]),
+            quaternion: [q.w, q.x, q.y, q.z],
+            phase: "log",
+            maneuver: None,
+            paused: !self.playing,
+            shadow_error: self.drift_at(i).filter(|d| d.is_finite()).unwrap_or(0.0),
+            amplification: conditioning.amplification(),
+            digits_lost: conditioning.digits_lost,
+            nadir_digits_lost: lost.nadir,
+            zenith_digits_lost: lost.zenith,
+            airspeed: self.log.airspeeds().map_or(f64::NAN, |a| a[i]),
+            altitude: match (self.log.altitudes(), self.log.positions()) {
+                (Some(a), _) => a[i],
+                (None, Some(p)) => -p[i].z,
+                (None, None) => f64::NAN,
+            },
+        }
+    }
+
+    /// The switches up to the playhead.
+    pub fn switches(&self) -> impl Iterator<Item = &ChartSwitch> {
+        let t = self.t;
+        self.analysis
+            .switch_log()
+            .kept()
+            .iter()
+            .filter(move |s| s.t <= t + 1e-12)
+    }
+
+    /// A's projections on the nadir and zenith planes over the last [`TRAIL_SECONDS`] up to the
+    /// playhead.
+    pub fn trails(&self) -> (Vec<Vector2<f64>>, Vec<Vector2<f64>>) {
+        let end = self.index();
+        let start = self.log.index_at(self.t - TRAIL_SECONDS);
+        let mut nadir = Vec::new();
+        let mut zenith = Vec::new();
+        let attitudes = picks(start, end, TRAIL_POINTS)
+            .map(|i| self.log.attitudes()[i])
+            .chain(std::iter::once(self.attitude()));
+        for q in attitudes {
+            let a = Symbol::from_matrix(&q.earth_from_body()).a;
+            let near = |p: &Vector2<f64>| p.norm() < 50.0;
+            nadir.extend(Plane::Nadir.project(&a).filter(near));
+            zenith.extend(Plane::Zenith.project(&a).filter(near));
+        }
+        (nadir, zenith)
+    }
+
+    /// The path flown up to the playhead, where the log has positions or altitudes.
+    pub fn flight_path(&self) -> Vec<Vector3<f64>> {
+        if self.log.positions().is_none() && self.log.altitudes().is_none() {
+            return Vec::new();
+        }
+        picks(0, self.index(), MAX_POINTS)
+            .map(|i| self.position(i))
+            .collect()
+    }
+
+    /// The log up to the playhead as plot points; the error plot shows the three-regime
+    /// integration's drift from the log.
+    pub fn plot_points(&self) -> Vec<PlotPoint> {
+        picks(0, self.index(), PLOT_POINTS)
+            .map(|i| {
+                let attitude = Attitude::Quaternion(self.log.attitudes()[i]);
+                let chart = self.analysis.charts()[i];
+                let euler = attitude.to_euler().to_degrees();
+                let chart_coordinates = match attitude.in_chart(chart) {
+                    Ok(Attitude::Nadir(n)) => [n.lambda, n.mu, n.sigma.to_degrees()],
+                    Ok(Attitude::Zenith(z)) => [z.lambda, z.mu, z.delta.to_degrees()],
+                    _ => euler,
+                };
+                PlotPoint {
+                    t: self.log.times()[i],
+                    euler_deg: euler,
+                    chart_coordinates,
+                    chart,
+                    log_error: self.drift_at(i).unwrap_or(0.0).max(1e-17).log10(),
+                }
+            })
+            .collect()
+    }
+}
+
+fn config(switching: SwitchingConfig) -> AnalysisConfig {
+    AnalysisConfig {
+        switching,
+        ..AnalysisConfig::default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn picks_are_stable_bounded_and_end_at_the_playhead() {
+        let a: Vec<usize> = picks(0, 10, 4).collect();
+        assert_eq!(a, [0, 4, 8, 10]);
+        let b: Vec<usize> = picks(3, 11, 4).collect();
+        assert_eq!(b, [4, 8, 11]);
+        let c: Vec<usize> = picks(5, 5, 4).collect();
+        assert_eq!(c, [5]);
+        assert!(picks(0, 1_000_000, 400).count() <= 401);
+    }
+}
