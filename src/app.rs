@@ -212,6 +212,13 @@ pub fn run_native(options: AppOptions, notices: Vec<Notice>) -> Result<(), Strin
         eprintln!("stereoflight: {n}");
     }
     let shared = Rc::new(RefCell::new(Shared::new(&options, notices)));
+    if let Some(path) = &options.log {
+        shared
+            .borrow()
+            .bench
+            .log_inbox
+            .push(crate::ui::log_panel::LogRequest::Path(path.into()));
+    }
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("stereoflight — extended Euler angles")

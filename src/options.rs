@@ -77,6 +77,9 @@ pub struct AppOptions {
     pub ui: UiMode,
     pub autoplay: bool,
     pub aircraft: String,
+    /// A flight log to replay at the start: a path natively, a URL in the browser (which the
+    /// page's script fetches; the log never leaves the user's machine otherwise).
+    pub log: Option<String>,
 }
 
 impl Default for AppOptions {
@@ -89,12 +92,13 @@ impl Default for AppOptions {
             ui: UiMode::Full,
             autoplay: true,
             aircraft: "extra300".into(),
+            log: None,
         }
     }
 }
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 7] = [
+pub const KEYS: [&str; 8] = [
     "maneuver",
     "view",
     "threshold",
@@ -102,6 +106,7 @@ pub const KEYS: [&str; 7] = [
     "ui",
     "autoplay",
     "aircraft",
+    "log",
 ];
 
 /// The most characters of a value a notice quotes; a 100 kB value once filled the window.
@@ -270,6 +275,15 @@ impl AppOptions {
                     )));
                 }
                 self.aircraft = value.into();
+            }
+            "log" => {
+                if value.trim().is_empty() {
+                    return Err(notice(
+                        "needs a file: a path, or a URL in the browser (log=flight.ulg); none opened"
+                            .to_string(),
+                    ));
+                }
+                self.log = Some(value.to_string());
             }
             // Sizes belong to the page, not to the app.
             "width" | "height" => {}

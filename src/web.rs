@@ -16,7 +16,8 @@ use wasm_bindgen::prelude::*;
 use crate::app::{Shared, StereoflightApp};
 use crate::attitude::Euler;
 use crate::autopilot::Figure;
-use crate::options::AppOptions;
+use crate::log::{FlightLog, ReadOptions};
+use crate::options::{AppOptions, Notice};
 
 #[wasm_bindgen]
 pub struct WebHandle {
@@ -119,8 +120,18 @@ impl WebHandle {
         let mut state = serde_json::to_value(shared.model.readout()).unwrap_or_default();
         // Why the flight stopped on its own (ground contact, a non-finite state), or null.
         let halt = shared.model.sim().halt().map(|h| h.to_string());
+        // The log replayed, or null.
+        let log = shared.model.replay().map(|replay| {
+            serde_json::json!({
+                "name": replay.log().source.name,
+                "samples": replay.log().len(),
+                "duration_s": replay.log().duration(),
+                "time_scale": replay.time_scale(),
+            })
+        });
         if let Some(map) = state.as_object_mut() {
             map.insert("halt".into(), serde_json::Value::from(halt));
+            map.insert("log".into(), log.unwrap_or_default());
         }
         state.to_string()
     }
@@ -254,6 +265,46 @@ impl WebHandle {
             .model
             .apply(settings)
             .map_err(|e| JsValue::from_str(&e.to_string()))
+    }
+
+    /// Replays a flight log — a ULog or a CSV, as bytes the page holds — instead of the live
+    /// flight, from its start. Returns `{"source", "summary"}` (JSON, as `stereoflight log`
+    /// prints them), or an error naming what is wrong with the file; then the flight shown is
+    /// unchanged.
+    #[wasm_bindgen(js_name = loadLog)]
+    pub fn load_log(&self, name: &str, bytes: &[u8]) -> Result<String, JsValue> {
+        let log = FlightLog::read_bytes(name, bytes, &ReadOptions::default())
+            .map_err(|e| JsValue::from_str(&e.to_string()))?;
+        let summary = {
+            let mut shared = self.shared.borrow_mut();
+            shared.model.open_log(log);
+            shared.model.replay().map(|replay| {
+                serde_json::json!({
+                    "source": replay.log().source,
+                    "summary": replay.analysis().summary,
+                })
+                .to_string()
+            })
+        };
+        self.repaint();
+        Ok(summary.unwrap_or_default())
+    }
+
+    /// Back to the live flight, as it was.
+    #[wasm_bindgen(js_name = closeLog)]
+    pub fn close_log(&self) {
+        self.shared.borrow_mut().model.close_log();
+        self.repaint();
+    }
+
+    /// Shows a notice in the app (the page's own messages, such as a log it could not fetch).
+    #[wasm_bindgen(js_name = addNotice)]
+    pub fn add_notice(&self, key: &str, message: &str) {
+        self.shared.borrow_mut().bench.notices.push(Notice {
+            key: key.to_string(),
+            message: message.to_string(),
+        });
+        self.repaint();
     }
 
     /// Stops drawing and frees the canvas's resources.

@@ -104,7 +104,9 @@ fn a_bad_file_is_a_notice_and_changes_nothing() {
     let notice = app.bench.notices.last().expect("a notice");
     assert_eq!(notice.key, "log");
     assert!(
-        notice.message.contains("columns.csv") && notice.message.contains("'when', 'a', 'b'"),
+        notice.message.contains("columns.csv")
+            && notice.message.contains("'when', 'a', 'b'")
+            && notice.message.contains("stereoflight log FILE"),
         "{}",
         notice.message
     );

@@ -11,10 +11,14 @@
 //   { stereoflight: 1, id?, call: 'setAttitude', psi_deg, theta_deg, phi_deg }
 //   { stereoflight: 1, id?, call: 'setThreshold', deg: 60 }
 //   { stereoflight: 1, id?, call: 'state' }
+//   { stereoflight: 1, id?, call: 'loadLog', url: 'flight.ulg' }   (or bytes: an ArrayBuffer)
+//   { stereoflight: 1, id?, call: 'closeLog' }
 // Replies and events from the frame, to the parent:
 //   { stereoflight: 1, id, ok: true, result? } | { stereoflight: 1, id, ok: false, error }
 //   { stereoflight: 1, event: 'state', state }   (at most 10 a second while running)
 //   { stereoflight: 1, event: 'switch', switch: { t, from, to, theta_deg } }
+//   { stereoflight: 1, event: 'loaded', log: { source, summary } }
+//   { stereoflight: 1, event: 'error', error }
 //   { stereoflight: 1, event: 'ready' }
 import { load, Instance, quoted } from './stereoflight.js';
 
@@ -52,6 +56,8 @@ const CALLS = {
   },
   setThreshold: { args: [['deg', 'number']], run: (v, m) => v.setThreshold(m.deg) },
   state: { args: [], run: (v) => v.state() },
+  loadLog: { args: [], run: (v, m) => v.loadLog(m.bytes instanceof ArrayBuffer ? m.bytes : m.url) },
+  closeLog: { args: [], run: (v) => v.closeLog() },
 };
 
 function post(message) {
@@ -84,6 +90,8 @@ instance.on('state', (state) => {
   post({ event: 'state', state });
 });
 instance.on('switch', (s) => post({ event: 'switch', switch: s }));
+instance.on('loaded', (log) => post({ event: 'loaded', log }));
+instance.on('error', (error) => post({ event: 'error', error }));
 
 window.addEventListener('message', (event) => {
   if (originProblem || event.source !== window.parent) return;
@@ -91,11 +99,13 @@ window.addEventListener('message', (event) => {
   const call = parseMessage(event.data);
   if (!call) return;
   const id = event.data.id;
+  const failed = (e) => post({ id, ok: false, error: e instanceof Error ? e.message : String(e) });
   try {
     const result = call.run(instance, event.data);
-    post({ id, ok: true, result });
+    if (result instanceof Promise) result.then((value) => post({ id, ok: true, result: value }), failed);
+    else post({ id, ok: true, result });
   } catch (e) {
-    post({ id, ok: false, error: e instanceof Error ? e.message : String(e) });
+    failed(e);
   }
 });
 post({ event: 'ready' });

@@ -1,7 +1,8 @@
 // Starts the app on the page's canvas with the URL's options (maneuver, view, threshold,
-// attitude, ui, autoplay, aircraft). A bad value shows a notice inside the app; a browser
+// attitude, ui, autoplay, aircraft, log). A bad value shows a notice inside the app; a browser
 // with neither WebGPU nor WebGL2 gets a readable message here instead of a blank canvas.
 import init, { WebHandle } from './pkg/stereoflight.js';
+import { logBytes } from './stereoflight.js';
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('stereoflight-canvas');
@@ -41,6 +42,14 @@ async function main() {
   }
   status.className = 'hidden';
   canvas.focus();
+  // ?log=URL: a flight log fetched by this page and replayed (it goes nowhere else); a ULog or
+  // CSV dropped on the page is replayed by the app itself.
+  const log = new URLSearchParams(window.location.search).get('log');
+  if (log) {
+    logBytes(log)
+      .then(({ name, bytes }) => handle.loadLog(name, bytes))
+      .catch((e) => handle.addNotice('log', e instanceof Error ? e.message : String(e)));
+  }
   // A lost GPU device or WebGL context is rebuilt from the simulation's CPU state.
   canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
   canvas.addEventListener('webglcontextrestored', () => handle.restart());

@@ -8,9 +8,14 @@
 //   <stereo-flight maneuver="hammerhead" view="sphere" ui="minimal"></stereo-flight>
 //
 // The WebAssembly module loads once per page; every instance is independent. Options are the
-// app's URL keys — maneuver, view, ui, threshold, attitude, aircraft, autoplay — plus width and
-// height (CSS lengths; otherwise the element's own CSS size). A bad option shows a small notice
-// inside that instance, naming the valid values, and it runs on the default.
+// app's URL keys — maneuver, view, ui, threshold, attitude, aircraft, autoplay, log — plus width
+// and height (CSS lengths; otherwise the element's own CSS size). A bad option shows a small
+// notice inside that instance, naming the valid values, and it runs on the default.
+//
+// A real flight: `log="flight.ulg"` (a URL), `mount(el, { log })`, or `instance.loadLog(url |
+// ArrayBuffer | typed array | File)`, or a ULog or CSV dropped on the instance. The file is read
+// in this page and never sent anywhere; 'loaded' reports its source and summary, 'error' what
+// was wrong with it (and the flight shown stays).
 //
 // Instances start when scrolled into view and pause when they leave it. At most MAX_LIVE hold a
 // GPU context at once (browsers cap live WebGL contexts at about 16); the others are parked —
@@ -22,8 +27,8 @@ import init, { WebHandle } from './pkg/stereoflight.js';
 export const MAX_LIVE = 8;
 
 const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
-  'width', 'height'];
-const EVENTS = ['state', 'switch', 'error'];
+  'log', 'width', 'height'];
+const EVENTS = ['state', 'switch', 'loaded', 'error'];
 const GLOBAL_ATTRIBUTES = new Set(['id', 'class', 'style', 'title', 'lang', 'dir', 'hidden',
   'tabindex', 'slot', 'part', 'role', 'translate', 'inert']);
 
@@ -96,6 +101,31 @@ function finiteNumber(name, value, valid) {
   return number;
 }
 
+/// The name and bytes of a log given as a URL (fetched), an ArrayBuffer, a typed array or a
+/// File/Blob; an Error naming the source otherwise.
+export async function logBytes(source) {
+  if (typeof source === 'string' || source instanceof URL) {
+    const url = new URL(String(source), document.baseURI);
+    let response;
+    try {
+      response = await fetch(url);
+    } catch (e) {
+      throw new Error(`cannot fetch log '${quoted(source)}': ${e instanceof Error ? e.message : e}`);
+    }
+    if (!response.ok) throw new Error(`cannot fetch log '${quoted(source)}': HTTP ${response.status}`);
+    const name = decodeURIComponent(url.pathname.split('/').pop() || 'log');
+    return { name, bytes: new Uint8Array(await response.arrayBuffer()) };
+  }
+  if (source instanceof ArrayBuffer) return { name: 'log', bytes: new Uint8Array(source) };
+  if (ArrayBuffer.isView(source)) {
+    return { name: 'log', bytes: new Uint8Array(source.buffer, source.byteOffset, source.byteLength) };
+  }
+  if (typeof Blob !== 'undefined' && source instanceof Blob) {
+    return { name: source.name || 'log', bytes: new Uint8Array(await source.arrayBuffer()) };
+  }
+  throw new Error(`loadLog needs a URL, an ArrayBuffer, a typed array or a File, got ${quoted(source)}`);
+}
+
 function attitudeString(a) {
   if (Array.isArray(a)) return a.join(',');
   return [a.psi_deg, a.theta_deg, a.phi_deg].join(',');
@@ -121,6 +151,8 @@ export class Instance {
     this.handle = new WebHandle(queryOf(this.options));
     // The notices are shown here, in the page's own small box, not by the app as well.
     this.showNotices(JSON.parse(this.handle.takeNotices()));
+    this.acceptDrops();
+    if (this.options.log) this.loadLog(this.options.log).catch(() => {});
     this.canvas = null;
     all.add(this);
     this.observer = new IntersectionObserver((entries) => {
@@ -185,14 +217,66 @@ export class Instance {
     });
   }
 
+  /// Replays a flight log instead of the live flight: a URL (fetched), an ArrayBuffer, a typed
+  /// array or a File. Resolves to `{source, summary}` and emits 'loaded' with it; a file that
+  /// cannot be read rejects with an Error naming the problem, shows it as a notice and emits
+  /// 'error', and the flight shown stays.
+  async loadLog(source) {
+    if (this.destroyed) throw new Error('stereoflight: this instance was destroyed; loadLog() cannot be called');
+    try {
+      const { name, bytes } = await logBytes(source);
+      const result = this.call('loadLog', () => JSON.parse(this.handle.loadLog(name, bytes)));
+      this.switchesSeen = 0;
+      // The log now shown: its source and summary (null again after closeLog()).
+      this.log = result;
+      if (!this.userPaused && this.isLive) this.handle.play();
+      this.emit('loaded', result);
+      return result;
+    } catch (e) {
+      const error = e instanceof Error ? e : new Error(String(e));
+      if (!this.destroyed) this.showNotices([{ key: 'log', message: error.message }]);
+      this.emit('error', error.message);
+      throw error;
+    }
+  }
+
+  /// Back to the live flight, as it was.
+  closeLog() {
+    this.call('closeLog', () => {
+      this.handle.closeLog();
+      this.switchesSeen = 0;
+      this.log = null;
+    });
+  }
+
+  /// A ULog or CSV dropped anywhere on the instance is replayed (the page's own drop handling
+  /// does not see it).
+  acceptDrops() {
+    const wants = (event) => [...(event.dataTransfer?.types ?? [])].includes('Files');
+    this.frame.addEventListener('dragover', (event) => {
+      if (!wants(event)) return;
+      event.preventDefault();
+      event.stopPropagation();
+      event.dataTransfer.dropEffect = 'copy';
+    }, true);
+    this.frame.addEventListener('drop', (event) => {
+      if (!wants(event)) return;
+      event.preventDefault();
+      event.stopPropagation();
+      const file = event.dataTransfer.files[0];
+      if (file) this.loadLog(file).catch(() => {});
+    }, true);
+  }
+
   /// The attitude in every chart, the active chart, the phase and t, now.
   state() {
     return this.call('state', () => JSON.parse(this.handle.state()));
   }
 
   /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
-  /// 'switch' (each chart switch: t, from, to, theta_deg), 'error' (a GPU or start failure, or
-  /// an internal error that stopped the instance).
+  /// 'switch' (each chart switch: t, from, to, theta_deg), 'loaded' (a log opened: its source
+  /// and summary), 'error' (a log that could not be read, a GPU or start failure, or an internal
+  /// error that stopped the instance).
   /// Returns a function that removes the listener.
   on(event, callback) {
     const set = this.listeners.get(event);
@@ -264,8 +348,11 @@ export class Instance {
       const count = this.handle.switchCount();
       if (count !== this.switchesSeen) {
         const log = JSON.parse(this.handle.switches());
-        // A figure starts a fresh log: then every entry is new.
-        const fresh = count < this.switchesSeen ? log : log.slice(this.switchesSeen);
+        // A figure starts a fresh log: then every entry is new. A replayed log scrubbed back
+        // has fewer switches up to its playhead, none of them new.
+        const back = count < this.switchesSeen;
+        const replaying = back && JSON.parse(this.handle.state()).log !== null;
+        const fresh = replaying ? [] : back ? log : log.slice(this.switchesSeen);
         this.switchesSeen = count;
         for (const s of fresh) this.emit('switch', s);
       }
@@ -421,6 +508,11 @@ export class StereoFlightElement extends HTMLElement {
     const i = this.instance;
     try {
       if (name === 'maneuver' && value) return i.runManeuver(value);
+      if (name === 'log') {
+        if (value) i.loadLog(value).catch(() => {});
+        else i.closeLog();
+        return;
+      }
       if (name === 'threshold' && value) return i.setThreshold(value);
       if (name === 'attitude' && value) {
         const parts = value.split(',');

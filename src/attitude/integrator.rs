@@ -104,6 +104,8 @@ impl AttitudeIntegrator {
                 (Attitude::Zenith(next), CarriedTrig::Zenith(trig))
             }
             Attitude::Quaternion(q) => {
+                // Nothing to carry.
+                *carried_for = 0;
                 let (next, ()) = rk4_chart_step_from(q, omega_body, dt, &());
                 (Attitude::Quaternion(next), CarriedTrig::None)
             }
@@ -115,7 +117,7 @@ impl AttitudeIntegrator {
         // Wrapping an angle by 2π keeps its sine and cosine; a switch of chart does not.
         if self.attitude.chart() == chart {
             self.carried = carried;
-            self.carried_for += 1;
+            self.carried_for = self.carried_for.saturating_add(1);
         } else {
             self.carried = CarriedTrig::None;
         }
@@ -155,6 +157,24 @@ impl AttitudeIntegrator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The count of carried steps stays within its bound in every scheme (it once ran past
+    /// 255 in the quaternion scheme, which carries nothing, and a debug build panicked).
+    #[test]
+    fn the_carried_step_count_stays_bounded() {
+        let start = Attitude::Euler(Euler::from_degrees(10.0, 20.0, 30.0));
+        for scheme in Scheme::ALL {
+            let mut run = AttitudeIntegrator::new(&start, scheme, SwitchingConfig::default());
+            for _ in 0..1000 {
+                run.step(&Vector3::new(0.1, 0.2, 0.3), 0.001);
+                assert!(
+                    run.carried_for <= CARRY_STEPS,
+                    "{scheme}: {}",
+                    run.carried_for
+                );
+            }
+        }
+    }
     use crate::attitude::switching::rk4_chart_step;
     use crate::attitude::{ChartCoordinates, Euler, exact::geodesic_distance};
 

@@ -500,11 +500,8 @@ fn list_columns(header: &[String]) -> String {
 }
 
 fn unknown_columns(name: &str, header: &[String]) -> LogError {
-    LogError::Csv {
+    LogError::UnknownColumns {
         name: name.to_string(),
-        message: format!(
-            "not a JSBSim or stereoflight CSV, and no column mapping given. The columns are {}. Map them with --time COL and one of --euler-deg PSI,THETA,PHI, --euler-rad PSI,THETA,PHI, --quaternion W,X,Y,Z or --matrix R11,R12,…,R33 (names or numbers from 1)",
-            list_columns(header)
-        ),
+        columns: list_columns(header),
     }
 }

@@ -170,7 +170,17 @@ pub enum LogError {
         /// How the data ended, if not cleanly ("; a corrupt record at byte …").
         ending: String,
     },
-    /// A CSV whose header does not say where the attitude is.
+    /// A CSV of no format we know, read without a column mapping.
+    #[error(
+        "'{name}': not a JSBSim or stereoflight CSV, and no column mapping given. The columns are {columns}. Map them with --time COL and one of --euler-deg PSI,THETA,PHI, --euler-rad PSI,THETA,PHI, --quaternion W,X,Y,Z or --matrix R11,R12,…,R33 (names or numbers from 1)"
+    )]
+    UnknownColumns {
+        /// The file.
+        name: String,
+        /// Its columns, quoted and listed.
+        columns: String,
+    },
+    /// A CSV that cannot be read as its mapping says (a missing column, a broken record).
     #[error("'{name}': {message}")]
     Csv {
         /// The file.

@@ -110,9 +110,19 @@ impl Workbench {
                 Ok(())
             }
             Err(e) => {
+                let message = match &e {
+                    // The CLI's flags mean nothing here.
+                    LogError::UnknownColumns { name, columns } => format!(
+                        "'{name}' is no log the app knows (its columns are {columns}): it reads PX4 \
+                         ULogs, JSBSim's CSV and stereoflight's CSV (t, qw, qx, qy, qz, …); map \
+                         any other CSV's columns with `stereoflight log FILE --time COL \
+                         --euler-deg PSI,THETA,PHI`"
+                    ),
+                    _ => e.to_string(),
+                };
                 self.notices.push(Notice {
                     key: "log".into(),
-                    message: format!("{e}; the flight shown is unchanged"),
+                    message: format!("{message}; the flight shown is unchanged"),
                 });
                 Err(e)
             }

@@ -5,7 +5,9 @@
 // canvas is not blank and the sphere view is drawn; keys change the attitude; the hammerhead
 // button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
 // notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
-// resize in a loop; and (WebGL2) a lost context is rebuilt without losing the flight.
+// resize in a loop; (WebGL2) a lost context is rebuilt without losing the flight; and (issue 17)
+// a ULog dropped on the page is replayed, the views following it, and a bad file is a notice.
+import fs from 'node:fs';
 import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
   assert, EXPECTED_BACKEND } from './lib.mjs';
 
@@ -14,6 +16,21 @@ const { base, variant, shots, check, finish } = suite('app.test.mjs', '');
 async function shot(page, name) {
   const buffer = await page.screenshot({ path: `${shots}/${variant}-${name}.png` });
   return buffer;
+}
+
+/// Drops the file at `path` (relative to this script) on the app's canvas, as a user dragging it
+/// from the desktop would: dragenter, dragover and drop with a DataTransfer holding it.
+async function dropFile(page, path, name) {
+  const b64 = fs.readFileSync(new URL(path, import.meta.url)).toString('base64');
+  await page.evaluate(({ b64, name }) => {
+    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const data = new DataTransfer();
+    data.items.add(new File([bytes], name));
+    const canvas = document.getElementById('stereoflight-canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+    }
+  }, { b64, name });
 }
 
 /// Polls the app's state until `predicate(state)` holds; returns that state.
@@ -278,6 +295,46 @@ try {
     await shot(phone, '8-phone-landscape');
     assert(phone.errors.length === 0, `console errors: ${phone.errors.join(' | ')}`);
     await phone.context().close();
+  });
+
+  await check('a ULog dropped on the page is replayed: the views follow the log, and back to live', async () => {
+    const p = await openPage(browser, `${base}/index.html`);
+    await waitForApp(p);
+    await p.waitForTimeout(1000);
+    const live = await state(p);
+    const before = await shot(p, '9-before-drop');
+    const t0 = Date.now();
+    await dropFile(p, '../logs/ulog/loop-250hz.ulg', 'loop-250hz.ulg');
+    const opened = await until(p, (s) => s.log !== null, 'the dropped log to open', 30_000);
+    const openMs = Date.now() - t0;
+    assert(opened.phase === 'log' && opened.log.samples === 5241 && opened.log.name === 'loop-250hz.ulg',
+      `the log shown: ${JSON.stringify(opened)}`);
+    // Up to the vertical: the zenith chart holds it after 3.02 s of the log.
+    const up = await until(p, (s) => s.t > 3.5 && s.chart === 'zenith', 'the log to climb into the zenith chart');
+    const buffer = await shot(p, '10-log-zenith');
+    const sphere = await widget(p, 'view:sphere');
+    const changed = pixelStats(buffer, sphere).variance;
+    assert(changed > 100, `the sphere view looks empty while replaying: ${changed}`);
+    assert(Buffer.compare(before, buffer) !== 0, 'the picture did not change');
+    const switches = await p.evaluate(() => JSON.parse(window.stereoflight.switches()));
+    assert(switches.length >= 1 && switches[0].from === 'euler' && switches[0].to === 'zenith'
+      && Math.abs(switches[0].t - 3.016) < 1e-9, `switches: ${JSON.stringify(switches)}`);
+    console.log(`     (${variant}: dropped log shown after ${openMs} ms, at log t = ${up.t.toFixed(2)} s)`);
+    // Back to the live flight, where it was.
+    await p.evaluate(() => window.stereoflight.closeLog());
+    const back = await until(p, (s) => s.log === null, 'the live flight');
+    assert(back.phase !== 'log' && back.t >= live.t, `back: ${JSON.stringify(back)}`);
+    assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+    // A file that is no log: a notice naming it, and the live flight runs on.
+    await dropFile(p, '../logs/README.md', 'notes.md');
+    await until(p, () => true, 'a frame');
+    await p.waitForTimeout(1000);
+    const notices = await p.evaluate(() => JSON.parse(window.stereoflight.notices()));
+    const log = notices.find((n) => n.key === 'log');
+    assert(log && log.message.includes('notes.md'), `notices: ${JSON.stringify(notices)}`);
+    assert((await state(p)).log === null, 'a bad file opened something');
+    await shot(p, '11-bad-drop');
+    await p.context().close();
   });
 } finally {
   await browser.close();

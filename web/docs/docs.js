@@ -25,3 +25,19 @@ whenMounted(document.getElementById('hammerhead'), (instance) => {
     log.textContent = seen.slice(-4).join('; ');
   });
 });
+
+// The real flight's caption: what the analysis of its log found.
+whenMounted(document.getElementById('real-flight'), (instance) => {
+  const caption = document.getElementById('real-flight-summary');
+  const show = ({ summary }) => {
+    const drift = Object.fromEntries(summary.drift.map((d) => [d.scheme, d.final_rad]));
+    caption.textContent = `${summary.samples} samples over ${summary.duration_s.toFixed(1)} s; `
+      + `${summary.switches} chart switches; Euler angles lose up to `
+      + `${summary.worst_euler.digits_lost.toFixed(1)} digits (θ = ${summary.worst_euler.theta_deg.toFixed(2)}°); `
+      + `drift of the logged rates after the flight: three-regime ${drift['three-regime'].toExponential(1)} rad, `
+      + `plain Euler ${drift.euler.toExponential(1)} rad.`;
+  };
+  if (instance.log) show(instance.log);
+  instance.on('loaded', show);
+  instance.on('error', (message) => { caption.textContent = message; });
+});

@@ -48,14 +48,34 @@ pub fn ensure_wasm_target() -> Result<(), String> {
     })
 }
 
-/// Builds `web/pkg/` (stereoflight.js + stereoflight_bg.wasm).
+/// Builds `web/pkg/` (stereoflight.js + stereoflight_bg.wasm), and puts the sample logs the
+/// docs page replays in `web/logs/`.
 pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
+    copy_sample_logs()?;
     build_wasm("stereoflight", &web_dir().join("pkg"), profile, false)
 }
 
 /// The same, its build linted as the tests' builds are ([`crate::linted_cargo`]).
 pub fn build_web_linted(profile: Profile) -> Result<PathBuf, String> {
+    copy_sample_logs()?;
     build_wasm("stereoflight", &web_dir().join("pkg"), profile, true)
+}
+
+/// The logs the pages replay, copied from `tests/logs/` (kept once in the repository) to
+/// `web/logs/` (build output, not committed): JSBSim's F-16 over the top and the Extra's loop as
+/// a PX4 ULog.
+const SAMPLE_LOGS: [&str; 2] = ["jsbsim/f16-loop.csv", "ulog/loop-250hz.ulg"];
+
+fn copy_sample_logs() -> Result<(), String> {
+    let out = web_dir().join("logs");
+    std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    for log in SAMPLE_LOGS {
+        let from = root().join("tests/logs").join(log);
+        let name = Path::new(log).file_name().unwrap_or_default();
+        std::fs::copy(&from, out.join(name))
+            .map_err(|e| format!("cannot copy {} to {}: {e}", from.display(), out.display()))?;
+    }
+    Ok(())
 }
 
 /// Builds workspace package `package`'s library for the browser into `out` (`<name>.js` and
