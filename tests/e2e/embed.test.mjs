@@ -4,7 +4,9 @@
 // The docs page renders every instance; scrolling starts and pauses them; the JS API calls take
 // effect and events arrive; a page with 20 instances stays responsive and none crashes (at most
 // MAX_LIVE hold a context, the rest are parked); bad attributes show their notices; the iframe
-// path works; and the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds.
+// path works; the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds; and (issue 17) the
+// lesson's real flight replays from its `log` attribute, and loadLog takes URLs, bytes, Files
+// and drops, with 'loaded' and 'error' events.
 import { launch, newContext, openPage, pixelStats, suite, assert, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('embed.test.mjs', 'embed ');
@@ -116,6 +118,75 @@ try {
       return v.handle.paused();
     });
     assert(paused, 'pause()');
+  });
+
+  await check('a real flight replays from its log attribute; loadLog takes a URL, bytes, a File and a drop', async () => {
+    await bringIntoView(page, '#real-flight');
+    await until(page, live, 'real-flight', '#real-flight to draw');
+    const loaded = await until(page, () => {
+      const v = document.getElementById('real-flight').instance;
+      return v.log && { log: v.log, state: v.state(), caption: document.getElementById('real-flight-summary').textContent };
+    }, null, 'the F-16 log to load from the attribute');
+    assert(loaded.log.source.format === 'jsbsim-csv' && loaded.log.summary.samples === 1921
+      && loaded.log.summary.switches === 3, `the attribute's log: ${JSON.stringify(loaded.log.summary)}`);
+    assert(loaded.state.phase === 'log' && loaded.state.log.name === 'f16-loop.csv', JSON.stringify(loaded.state));
+    assert(loaded.caption.includes('1921 samples') && loaded.caption.includes('3 chart switches'), loaded.caption);
+    await page.waitForTimeout(1500);
+    const stats = await elementStats(page, '#real-flight', 'docs-real-flight');
+    assert(stats.variance > 100 && stats.colours > 30, `#real-flight looks blank: ${JSON.stringify(stats)}`);
+    const got = await page.evaluate(async () => {
+      const { mount } = await import('../stereoflight.js');
+      const spare = document.createElement('div');
+      spare.style.height = '200px';
+      document.querySelector('main').append(spare);
+      const v = await mount(spare, { view: 'sphere', ui: 'minimal' });
+      const events = { loaded: [], error: [] };
+      v.on('loaded', (l) => events.loaded.push(l.source.name));
+      v.on('error', (e) => events.error.push(e));
+      const out = { events };
+      const url = '../logs/loop-250hz.ulg';
+      out.url = (await v.loadLog(url)).summary.samples;
+      const bytes = await (await fetch(url)).arrayBuffer();
+      out.buffer = (await v.loadLog(bytes)).summary.switches;
+      out.file = (await v.loadLog(new File([bytes], 'mine.ulg'))).source.name;
+      const rejected = async (source) => {
+        try { await v.loadLog(source); return null; } catch (e) { return { isError: e instanceof Error, message: e.message }; }
+      };
+      out.missing = await rejected('../logs/missing.ulg');
+      out.empty = await rejected(new ArrayBuffer(0));
+      out.wrong = await rejected(42);
+      out.stillShown = v.state().log.name;
+      out.notice = v.root.querySelector('.notice')?.textContent ?? '';
+      // A file dropped on the instance.
+      const data = new DataTransfer();
+      data.items.add(new File([bytes], 'dropped.ulg'));
+      const frame = v.root.querySelector('.frame');
+      const dropped = new Promise((resolve) => v.on('loaded', resolve));
+      for (const type of ['dragenter', 'dragover', 'drop']) {
+        frame.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+      }
+      out.dropped = (await dropped).source.name;
+      v.closeLog();
+      out.closed = v.state().log;
+      v.destroy();
+      spare.remove();
+      return out;
+    });
+    assert(got.url === 5241 && got.buffer === 4 && got.file === 'mine.ulg', `loads: ${JSON.stringify(got)}`);
+    assert(got.missing?.isError && got.missing.message.includes('missing.ulg') && got.missing.message.includes('404'),
+      `a missing URL: ${JSON.stringify(got.missing)}`);
+    assert(got.empty?.message.includes('is empty'), `an empty buffer: ${JSON.stringify(got.empty)}`);
+    assert(got.wrong?.message.includes('loadLog needs a URL'), `a number: ${JSON.stringify(got.wrong)}`);
+    assert(got.stillShown === 'mine.ulg', `a bad file replaced the log shown: ${got.stillShown}`);
+    assert(got.notice.includes('log:'), `no notice for the bad file: ${got.notice}`);
+    assert(got.events.error.length === 3, `error events: ${JSON.stringify(got.events.error)}`);
+    assert(got.dropped === 'dropped.ulg', `the dropped file: ${got.dropped}`);
+    assert(JSON.stringify(got.events.loaded) === JSON.stringify(['loop-250hz.ulg', 'log', 'mine.ulg', 'dropped.ulg']),
+      `loaded events: ${JSON.stringify(got.events.loaded)}`);
+    assert(got.closed === null, 'closeLog() went back to the live flight');
+    // The browser logs the test's own missing URL as a failed load; nothing else may be there.
+    page.errors = page.errors.filter((e) => !e.includes('404'));
+    assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
   });
 
   await check('the JS API throws Error objects naming the bad value, and says when it was destroyed', async () => {
