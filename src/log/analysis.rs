@@ -398,6 +398,8 @@ fn drift_of_every_scheme(
     }
 }
 
+/// What a scheme whose thread failed reports: diverged from the start.
+#[cfg(not(target_arch = "wasm32"))]
 fn diverged(scheme: DriftScheme, n: usize) -> SchemeDrift {
     SchemeDrift {
         scheme,
