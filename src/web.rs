@@ -127,6 +127,7 @@ impl WebHandle {
                 "samples": replay.log().len(),
                 "duration_s": replay.log().duration(),
                 "time_scale": replay.time_scale(),
+                "drift_progress": replay.drift_progress(),
             })
         });
         if let Some(map) = state.as_object_mut() {
@@ -277,7 +278,13 @@ impl WebHandle {
             .map_err(|e| JsValue::from_str(&e.to_string()))?;
         let summary = {
             let mut shared = self.shared.borrow_mut();
+            // A short log's drift is integrated now, so the summary has it; a long one's in
+            // slices over the next frames (state().log.drift_progress says how far).
+            let short = log.len() <= 200_000;
             shared.model.open_log(log);
+            if short {
+                shared.model.finish_log_drift();
+            }
             shared.model.replay().map(|replay| {
                 serde_json::json!({
                     "source": replay.log().source,

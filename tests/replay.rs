@@ -187,3 +187,29 @@ fn the_log_panel_and_the_way_back_are_laid_out() {
     let rects: Vec<String> = app.rects().into_iter().map(|(name, _)| name).collect();
     assert!(rects.iter().any(|r| r == "open-log"), "{rects:?}");
 }
+
+/// The app integrates a log's rates a slice a frame and ends with the drift the CLI computes
+/// in one go, to the bit.
+#[test]
+fn the_drift_arrives_in_slices_and_equals_the_whole_analysis() {
+    use stereoflight::app_model::Replay;
+    use stereoflight::log::{AnalysisConfig, LogAnalysis};
+    let log = LogRequest::Path(fixture("ulog/loop-250hz.ulg"))
+        .read()
+        .unwrap();
+    let whole = LogAnalysis::of(&log, AnalysisConfig::default());
+    let mut replay = Replay::new(log, AnalysisConfig::default().switching);
+    assert!(replay.analysis().drift.is_empty());
+    let mut progress = vec![];
+    while let Some(p) = replay.drift_progress() {
+        progress.push(p);
+        replay.work(5000);
+        assert!(progress.len() < 100, "the drift never finishes");
+    }
+    assert!(
+        progress.len() > 3 && progress.windows(2).all(|w| w[1] > w[0]),
+        "{progress:?}"
+    );
+    assert_eq!(replay.analysis().drift, whole.drift);
+    assert_eq!(replay.analysis().summary, whole.summary);
+}

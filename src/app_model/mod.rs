@@ -255,6 +255,7 @@ impl AppModel {
     pub fn advance(&mut self, real_dt: f64) -> u32 {
         if let Some(replay) = &mut self.replay {
             replay.advance(real_dt);
+            replay.work(replay::DRIFT_STEPS_PER_FRAME);
             return 0;
         }
         if self.scrub.is_some() {
@@ -418,6 +419,13 @@ impl AppModel {
     /// The log being replayed, if any.
     pub fn replay(&self) -> Option<&Replay> {
         self.replay.as_ref()
+    }
+
+    /// Integrates the rest of a replayed log's rates now, rather than a slice a frame.
+    pub fn finish_log_drift(&mut self) {
+        if let Some(replay) = &mut self.replay {
+            replay.finish_drift();
+        }
     }
 
     /// Puts a replay's playhead at `t` s (paused).

@@ -11,9 +11,13 @@ use super::{MAX_POINTS, PLOT_POINTS, PlotPoint, Readout, TRAIL_POINTS, TRAIL_SEC
 use crate::attitude::{
     Attitude, Chart, ChartDigitsLost, ChartSwitch, EulerConditioning, Quaternion, SwitchingConfig,
 };
-use crate::log::analysis::DriftScheme;
+use crate::log::analysis::{DriftRun, DriftScheme};
 use crate::log::{AnalysisConfig, FlightLog, LogAnalysis};
 use crate::sphere::{Plane, Symbol};
+
+/// Intervals of the logged rates integrated a frame, over all five drift schemes: about 5 ms
+/// natively, so an hour at 250 Hz has its drift 120 frames after it opened.
+pub const DRIFT_STEPS_PER_FRAME: usize = 40_000;
 
 /// The fastest replay, log seconds per second: an hour's log in a minute.
 pub const MAX_REPLAY_SCALE: f64 = 64.0;
@@ -25,6 +29,8 @@ pub const MIN_REPLAY_SCALE: f64 = 0.1;
 pub struct Replay {
     log: FlightLog,
     analysis: LogAnalysis,
+    /// The drift integrations still running (none once done, or without logged rates).
+    pending: Vec<DriftRun>,
     /// The playhead, s from the first sample.
     t: f64,
     playing: bool,
@@ -59,14 +65,52 @@ fn picks(start: usize, end: usize, max_points: usize) -> impl Iterator<Item = us
 impl Replay {
     /// Opens `log` at its start, playing, analysed with `switching`.
     pub fn new(log: FlightLog, switching: SwitchingConfig) -> Self {
-        let analysis = LogAnalysis::of(&log, config(switching));
+        let analysis = LogAnalysis::without_drift(&log, config(switching));
+        let pending = drift_runs(&log, switching);
         Self {
             log,
             analysis,
+            pending,
             t: 0.0,
             playing: true,
             time_scale: 1.0,
         }
+    }
+
+    /// Integrates the next slice of the logged rates (`steps` intervals over all schemes); the
+    /// drift joins the analysis when every scheme reached the end.
+    pub fn work(&mut self, steps: usize) {
+        if self.pending.is_empty() {
+            return;
+        }
+        let Some(rates) = self.log.rates() else {
+            self.pending.clear();
+            return;
+        };
+        let each = (steps / self.pending.len()).max(1);
+        let (t, q) = (self.log.times(), self.log.attitudes());
+        let mut done = true;
+        for run in &mut self.pending {
+            done &= run.advance(t, q, rates, each);
+        }
+        if done {
+            let drift = std::mem::take(&mut self.pending)
+                .into_iter()
+                .map(DriftRun::finish)
+                .collect();
+            self.analysis.set_drift(drift);
+        }
+    }
+
+    /// Integrates what is left of the drift at once.
+    pub fn finish_drift(&mut self) {
+        self.work(usize::MAX);
+    }
+
+    /// How far the drift integration has come, 0…1; `None` once done or without logged rates.
+    pub fn drift_progress(&self) -> Option<f64> {
+        let least = self.pending.iter().map(DriftRun::done).min()?;
+        Some(least as f64 / self.log.len() as f64)
     }
 
     /// The log.
@@ -82,7 +126,8 @@ impl Replay {
     /// Analyses again for new switching parameters (Θ, hysteresis).
     pub fn reanalyse(&mut self, switching: SwitchingConfig) {
         if self.analysis.config.switching != switching {
-            self.analysis = LogAnalysis::of(&self.log, config(switching));
+            self.analysis = LogAnalysis::without_drift(&self.log, config(switching));
+            self.pending = drift_runs(&self.log, switching);
         }
     }
 
@@ -176,13 +221,20 @@ impl Replay {
         }
     }
 
-    /// The three-regime scheme's drift from the log at sample `i`, if rates are logged.
+    /// The three-regime scheme's drift from the log at sample `i`, where it has been integrated.
     fn drift_at(&self, i: usize) -> Option<f64> {
-        self.analysis
+        let done = self
+            .analysis
             .drift
             .iter()
             .find(|d| d.scheme == DriftScheme::ThreeRegime)
-            .map(|d| d.values[i])
+            .map(|d| d.values.as_slice());
+        let running = self
+            .pending
+            .iter()
+            .find(|r| r.scheme() == DriftScheme::ThreeRegime)
+            .map(DriftRun::values);
+        done.or(running)?.get(i).copied()
     }
 
     /// The playhead's attitude in every chart, as the live flight's readout has it: the phase
@@ -281,6 +333,17 @@ impl Replay {
             })
             .collect()
     }
+}
+
+/// A drift integration for each scheme, where the log has rates.
+fn drift_runs(log: &FlightLog, switching: SwitchingConfig) -> Vec<DriftRun> {
+    if log.rates().is_none() {
+        return Vec::new();
+    }
+    DriftScheme::ALL
+        .into_iter()
+        .map(|scheme| DriftRun::new(scheme, log.attitudes()[0], switching, log.len()))
+        .collect()
 }
 
 fn config(switching: SwitchingConfig) -> AnalysisConfig {

@@ -224,8 +224,23 @@ pub struct SampleView {
 }
 
 impl LogAnalysis {
-    /// Analyses `log` (all of it: about 1 µs a sample with rates, `cargo bench --bench log`).
+    /// Analyses `log` (all of it: about 0.7 µs a sample with rates, `cargo bench --bench log`).
     pub fn of(log: &FlightLog, config: AnalysisConfig) -> Self {
+        let mut analysis = Self::without_drift(log, config);
+        if let Some(rates) = log.rates() {
+            analysis.set_drift(drift_of_every_scheme(
+                log.times(),
+                log.attitudes(),
+                rates,
+                config.switching,
+            ));
+        }
+        analysis
+    }
+
+    /// Everything but the drift (a quarter of the work on a log with rates): the app shows a log
+    /// at once and integrates its rates a slice a frame ([`DriftRun`]), then [`Self::set_drift`].
+    pub fn without_drift(log: &FlightLog, config: AnalysisConfig) -> Self {
         let t = log.times();
         let q = log.attitudes();
         let n = log.len();
@@ -302,10 +317,6 @@ impl LogAnalysis {
                 _ => {}
             }
         }
-        let drift = log
-            .rates()
-            .map(|rates| drift_of_every_scheme(t, q, rates, config.switching))
-            .unwrap_or_default();
         let summary = Summary {
             samples: n,
             duration_s: log.duration(),
@@ -322,15 +333,7 @@ impl LogAnalysis {
             lossy_digits: config.lossy_digits,
             lossy_intervals: lossy.len(),
             lossy_time_s: lossy.iter().fold(0.0, |sum, l| sum + (l.end - l.start)),
-            drift: drift
-                .iter()
-                .map(|d| DriftSummary {
-                    scheme: d.scheme,
-                    final_rad: Some(d.last()).filter(|v| v.is_finite()),
-                    max_rad: d.max(),
-                    diverged_at_s: d.diverged_at,
-                })
-                .collect(),
+            drift: Vec::new(),
         };
         Self {
             config,
@@ -338,9 +341,23 @@ impl LogAnalysis {
             euler_digits_lost,
             switches: switching.switch_log().clone(),
             lossy,
-            drift,
+            drift: Vec::new(),
             summary,
         }
+    }
+
+    /// Takes each scheme's drift, and sums it up.
+    pub fn set_drift(&mut self, drift: Vec<SchemeDrift>) {
+        self.summary.drift = drift
+            .iter()
+            .map(|d| DriftSummary {
+                scheme: d.scheme,
+                final_rad: Some(d.last()).filter(|v| v.is_finite()),
+                max_rad: d.max(),
+                diverged_at_s: d.diverged_at,
+            })
+            .collect();
+        self.drift = drift;
     }
 
     /// The chart the three-regime scheme holds each sample in.
@@ -416,45 +433,101 @@ pub fn drift_of(
     rates: &[nalgebra::Vector3<f64>],
     config: SwitchingConfig,
 ) -> SchemeDrift {
-    let n = t.len();
-    let mut values = Vec::with_capacity(n);
-    values.push(0.0);
-    let mut diverged_at = None;
-    let mut exact = q[0];
-    let mut integrator = scheme
-        .scheme()
-        .map(|s| AttitudeIntegrator::new(&Attitude::Quaternion(q[0]), s, config));
-    for i in 1..n {
-        if diverged_at.is_some() {
-            values.push(f64::NAN);
-            continue;
-        }
-        let dt = t[i] - t[i - 1];
-        let omega = (rates[i - 1] + rates[i]) * 0.5;
-        let attitude = match &mut integrator {
-            None => {
-                exact = exact
-                    .mul(&Quaternion::body_rotation(&omega, dt))
-                    .normalized();
-                exact
-            }
-            Some(run) => {
-                run.step(&omega, dt);
-                run.attitude().to_quaternion()
-            }
-        };
-        let d = attitude.distance(&q[i]);
-        if d.is_finite() {
-            values.push(d);
-        } else {
-            diverged_at = Some(t[i]);
-            values.push(f64::NAN);
+    let mut run = DriftRun::new(scheme, q[0], config, t.len());
+    run.advance(t, q, rates, usize::MAX);
+    run.finish()
+}
+
+/// One scheme's integration of a log's rates, done in slices (the app does a slice a frame, so a
+/// long log shows at once and its drift follows).
+#[derive(Debug, Clone)]
+pub struct DriftRun {
+    scheme: DriftScheme,
+    values: Vec<f64>,
+    diverged_at: Option<f64>,
+    exact: Quaternion,
+    integrator: Option<AttitudeIntegrator>,
+}
+
+impl DriftRun {
+    /// At the first logged attitude `q0`, for a log of `n` samples.
+    pub fn new(scheme: DriftScheme, q0: Quaternion, config: SwitchingConfig, n: usize) -> Self {
+        let mut values = Vec::with_capacity(n);
+        values.push(0.0);
+        Self {
+            scheme,
+            values,
+            diverged_at: None,
+            exact: q0,
+            integrator: scheme
+                .scheme()
+                .map(|s| AttitudeIntegrator::new(&Attitude::Quaternion(q0), s, config)),
         }
     }
-    SchemeDrift {
-        scheme,
-        values,
-        diverged_at,
+
+    /// Integrates up to `steps` more intervals of the log; true once it reached the end.
+    pub fn advance(
+        &mut self,
+        t: &[f64],
+        q: &[Quaternion],
+        rates: &[nalgebra::Vector3<f64>],
+        steps: usize,
+    ) -> bool {
+        let start = self.values.len();
+        let end = t.len().min(start.saturating_add(steps));
+        for i in start..end {
+            if self.diverged_at.is_some() {
+                self.values.push(f64::NAN);
+                continue;
+            }
+            let dt = t[i] - t[i - 1];
+            let omega = (rates[i - 1] + rates[i]) * 0.5;
+            let attitude = match &mut self.integrator {
+                None => {
+                    self.exact = self
+                        .exact
+                        .mul(&Quaternion::body_rotation(&omega, dt))
+                        .normalized();
+                    self.exact
+                }
+                Some(run) => {
+                    run.step(&omega, dt);
+                    run.attitude().to_quaternion()
+                }
+            };
+            let d = attitude.distance(&q[i]);
+            if d.is_finite() {
+                self.values.push(d);
+            } else {
+                self.diverged_at = Some(t[i]);
+                self.values.push(f64::NAN);
+            }
+        }
+        self.values.len() >= t.len()
+    }
+
+    /// Its scheme.
+    pub fn scheme(&self) -> DriftScheme {
+        self.scheme
+    }
+
+    /// The samples integrated so far.
+    pub fn done(&self) -> usize {
+        self.values.len()
+    }
+
+    /// The drift of the samples integrated so far.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The result.
+    pub fn finish(self) -> SchemeDrift {
+        SchemeDrift {
+            scheme: self.scheme,
+            values: self.values,
+            diverged_at: self.diverged_at,
+        }
     }
 }
 

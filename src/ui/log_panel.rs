@@ -280,7 +280,16 @@ pub fn log_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         plural(s.lossy_intervals, "interval", "intervals"),
         s.lossy_time_s
     ));
-    if s.drift.is_empty() {
+    if let Some(progress) = replay.drift_progress() {
+        ui.label(
+            RichText::new(format!(
+                "integrating the logged rates in five schemes… {:.0} %",
+                100.0 * progress
+            ))
+            .small(),
+        );
+        ui.ctx().request_repaint();
+    } else if s.drift.is_empty() {
         ui.label(
             RichText::new("no body rates logged: no drift to measure")
                 .small()

@@ -31,11 +31,12 @@ whenMounted(document.getElementById('real-flight'), (instance) => {
   const caption = document.getElementById('real-flight-summary');
   const show = ({ summary }) => {
     const drift = Object.fromEntries(summary.drift.map((d) => [d.scheme, d.final_rad]));
+    const drifts = drift.euler === undefined ? ''
+      : `; drift of the logged rates after the flight: three-regime ${drift['three-regime'].toExponential(1)} rad, `
+        + `plain Euler ${drift.euler.toExponential(1)} rad`;
     caption.textContent = `${summary.samples} samples over ${summary.duration_s.toFixed(1)} s; `
       + `${summary.switches} chart switches; Euler angles lose up to `
-      + `${summary.worst_euler.digits_lost.toFixed(1)} digits (θ = ${summary.worst_euler.theta_deg.toFixed(2)}°); `
-      + `drift of the logged rates after the flight: three-regime ${drift['three-regime'].toExponential(1)} rad, `
-      + `plain Euler ${drift.euler.toExponential(1)} rad.`;
+      + `${summary.worst_euler.digits_lost.toFixed(1)} digits (θ = ${summary.worst_euler.theta_deg.toFixed(2)}°)${drifts}.`;
   };
   if (instance.log) show(instance.log);
   instance.on('loaded', show);
