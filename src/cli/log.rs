@@ -120,24 +120,37 @@ pub(super) fn analysis_config(
     })
 }
 
+/// A progress bar on stderr, drawn only once its total is large enough to take a while and
+/// only on a terminal (indicatif draws nothing otherwise).
+fn progress_bar(template: &str, what: String) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::hidden();
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(template)
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar.set_message(what);
+    bar
+}
+
+/// Moves `bar` to `done` of `total`, showing it the first time if `total` is at least `large`.
+fn advance(bar: &indicatif::ProgressBar, done: u64, total: u64, large: u64) {
+    if total >= large && bar.length().is_none() {
+        bar.set_length(total);
+        bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+    }
+    bar.set_position(done);
+}
+
 /// Reads `path` with the mapping flags, a progress bar on a terminal's stderr.
 pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, CliError> {
     let mapping = flags.mapping().map_err(CliError::Usage)?;
-    let bar =
-        indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "reading {msg} {bar:30} {bytes}/{total_bytes} ({eta})",
-        )
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    let bar = progress_bar(
+        "reading {msg} {bar:30} {bytes}/{total_bytes} ({eta})",
+        path.display().to_string(),
     );
-    bar.set_message(path.display().to_string());
     let log = FlightLog::read_file(path, &ReadOptions { mapping }, &mut |done, total| {
         // A small file reads before a bar would be seen.
-        if total >= 16 << 20 {
-            bar.set_length(total);
-            bar.set_position(done);
-        }
+        advance(&bar, done, total, 16 << 20);
     });
     bar.finish_and_clear();
     log.map_err(|e| CliError::Usage(e.to_string()))
@@ -185,14 +198,21 @@ pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {
     };
     let head_json = to_json(&head)?;
     if let (Some(out), Some(json)) = (&args.out, out_json) {
+        let bar = progress_bar(
+            "writing {msg} {bar:30} {pos}/{len} samples ({eta})",
+            out.display().to_string(),
+        );
+        let total = log.len() as u64;
+        let mut progress = |done: usize| advance(&bar, done as u64, total, 100_000);
         output_file::write_streamed(out, |w| {
             let written = if json {
-                write_json(w, &head_json, &log, &analysis)
+                write_json(w, &head_json, &log, &analysis, &mut progress)
             } else {
-                write_csv(w, &log, &analysis)
+                write_csv(w, &log, &analysis, &mut progress)
             };
             written.map_err(|e| CliError::Failure(format!("cannot write '{}': {e}", out.display())))
         })?;
+        bar.finish_and_clear();
         eprintln!("wrote {} samples to {}", log.len(), out.display());
     }
     Ok(head_json)
@@ -204,6 +224,7 @@ fn write_json(
     head_json: &str,
     log: &FlightLog,
     analysis: &LogAnalysis,
+    progress: &mut dyn FnMut(usize),
 ) -> std::io::Result<()> {
     let open = head_json
         .trim_end()
@@ -216,6 +237,9 @@ fn write_json(
             .map_err(std::io::Error::other)?;
         let separator = if i + 1 < log.len() { "," } else { "" };
         writeln!(w, "    {record}{separator}")?;
+        if i % 10_000 == 9_999 {
+            progress(i + 1);
+        }
     }
     writeln!(w, "  ]\n}}")
 }

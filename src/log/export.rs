@@ -6,7 +6,7 @@ use std::io::{self, Write};
 use serde::Serialize;
 
 use super::FlightLog;
-use super::analysis::LogAnalysis;
+use super::analysis::{DriftScheme, LogAnalysis};
 
 /// One sample of the analysis. Angles in degrees where the name says `_deg`, else radians.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -41,7 +41,44 @@ pub struct SampleRecord {
     /// Each scheme's drift from this attitude, rad (null after a divergence), if rates are
     /// logged.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub drift: Option<serde_json::Map<String, serde_json::Value>>,
+    pub drift: Option<DriftAt>,
+}
+
+/// Each scheme's drift at one sample, rad; `None` (null) after the scheme diverged.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct DriftAt {
+    /// The exact rotation at the mean rates.
+    pub exact: Option<f64>,
+    /// RK4, three-regime switching.
+    #[serde(rename = "three-regime")]
+    pub three_regime: Option<f64>,
+    /// RK4, two-regime switching.
+    #[serde(rename = "two-regime")]
+    pub two_regime: Option<f64>,
+    /// RK4 in Euler angles.
+    pub euler: Option<f64>,
+    /// RK4 on the quaternion.
+    pub quaternion: Option<f64>,
+}
+
+impl DriftAt {
+    fn of(analysis: &LogAnalysis, i: usize) -> Option<Self> {
+        if analysis.drift.is_empty() {
+            return None;
+        }
+        let mut at = Self::default();
+        for d in &analysis.drift {
+            let value = Some(d.values[i]).filter(|v| v.is_finite());
+            match d.scheme {
+                DriftScheme::Exact => at.exact = value,
+                DriftScheme::ThreeRegime => at.three_regime = value,
+                DriftScheme::TwoRegime => at.two_regime = value,
+                DriftScheme::EulerOnly => at.euler = value,
+                DriftScheme::Quaternion => at.quaternion = value,
+            }
+        }
+        Some(at)
+    }
 }
 
 impl SampleRecord {
@@ -50,13 +87,7 @@ impl SampleRecord {
         let view = analysis.sample(log, i);
         let r = &view.representations;
         let q = log.attitudes()[i];
-        let drift = (!analysis.drift.is_empty()).then(|| {
-            analysis
-                .drift
-                .iter()
-                .map(|d| (d.scheme.name().to_string(), serde_json::json!(d.values[i])))
-                .collect()
-        });
+        let drift = DriftAt::of(analysis, i);
         Self {
             t: view.t,
             quaternion: [q.w, q.x, q.y, q.z],
@@ -115,11 +146,18 @@ pub fn csv_header(log: &FlightLog, analysis: &LogAnalysis) -> String {
     columns.join(",")
 }
 
-/// Writes every sample as CSV, with the header: `{:?}` numbers (the shortest text that reads
-/// back to the same f64), empty cells where a chart is singular.
-pub fn write_csv(out: &mut dyn Write, log: &FlightLog, analysis: &LogAnalysis) -> io::Result<()> {
+/// Writes every sample as CSV, with the header: numbers in the shortest text that reads back to
+/// the same f64 (ryu's, as the JSON has them), empty cells where a chart is singular. `progress` hears the samples
+/// written, every 10 000.
+pub fn write_csv(
+    out: &mut dyn Write,
+    log: &FlightLog,
+    analysis: &LogAnalysis,
+    progress: &mut dyn FnMut(usize),
+) -> io::Result<()> {
     writeln!(out, "{}", csv_header(log, analysis))?;
     let mut line = String::with_capacity(512);
+    let mut number = ryu::Buffer::new();
     for i in 0..log.len() {
         line.clear();
         let rec = SampleRecord::of(log, analysis, i);
@@ -151,12 +189,17 @@ pub fn write_csv(out: &mut dyn Write, log: &FlightLog, analysis: &LogAnalysis) -
                 line.push(',');
             }
             if let Some(v) = cell.filter(|v| v.is_finite()) {
-                line.push_str(&format!("{v:?}"));
+                line.push_str(number.format_finite(v));
             }
             line.push(',');
         }
         line.pop();
-        writeln!(out, "{line}")?;
+        line.push('\n');
+        out.write_all(line.as_bytes())?;
+        if i % 10_000 == 9_999 {
+            progress(i + 1);
+        }
     }
+    progress(log.len());
     Ok(())
 }
