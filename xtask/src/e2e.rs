@@ -124,7 +124,7 @@ fn prepare_baseline(profile: Profile) -> Result<String, String> {
 /// `cargo xtask bench-web`: the release build's transfer size, cold load to first frame (in
 /// the page, and by the first non-blank screenshot), and CPU time per frame during a hammerhead
 /// with every view showing, each beside the same measure of the baseline app and as a ratio
-/// to it.
+/// to it; then a one-hour flight log dropped on the page (`log-bench.mjs`).
 pub fn bench() -> Result<(), String> {
     let base = prepare(Profile::Release, false)?;
     let baseline = prepare_baseline(Profile::Release)?;
@@ -133,7 +133,9 @@ pub fn bench() -> Result<(), String> {
     let baseline_wasm = target_dir().join("web-baseline/pkg/web_baseline_bg.wasm");
     let baseline_wasm = baseline_wasm.to_string_lossy();
     let (_, _, ok) = run_node("bench.mjs", &[&base, &wasm, &baseline, &baseline_wasm])?;
-    if ok {
+    // A one-hour flight log dropped on the page: its first frame, and the frame rate after.
+    let (_, _, logs_ok) = run_node("log-bench.mjs", &[&base, "3"])?;
+    if ok && logs_ok {
         Ok(())
     } else {
         Err("the web benchmark failed".into())
