@@ -305,7 +305,7 @@ impl Workbench {
 }
 
 /// A file's name without its folders.
-fn short_name(path: &str) -> String {
+pub(crate) fn short_name(path: &str) -> String {
     std::path::Path::new(path)
         .file_name()
         .map_or(path.to_string(), |n| n.to_string_lossy().into_owned())

@@ -24,7 +24,17 @@ impl Workbench {
                             .monospace()
                             .color(Color32::from_gray(230)),
                     );
-                    if let Some((name, _)) = model.sim().maneuver() {
+                    if let Some(replay) = model.replay() {
+                        let name = super::short_name(&replay.log().source.name);
+                        ui.label(
+                            RichText::new(format!(
+                                "log {name}: t = {:.1} of {:.1} s",
+                                r.t,
+                                replay.log().duration()
+                            ))
+                            .color(Color32::from_rgb(140, 200, 255)),
+                        );
+                    } else if let Some((name, _)) = model.sim().maneuver() {
                         ui.label(
                             RichText::new(format!("{name}: {}", r.phase))
                                 .color(Color32::from_gray(200)),
