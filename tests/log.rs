@@ -723,3 +723,31 @@ fn the_log_command_writes_the_contract() {
             .all(|(a, b)| a.distance(b) < 1e-15)
     );
 }
+
+/// PX4's quaternion convention, checked on PX4's own data: the heading the logged attitude turns
+/// through agrees with the logged yaw rate in sign and size (were `q` earth-to-body, ψ would
+/// turn against the gyro).
+#[test]
+fn px4s_attitude_turns_the_way_its_gyro_says() {
+    let log = read("px4/sample_log_small.ulg");
+    let end = log.index_at(0.5);
+    let heading = |i: usize| {
+        stereoflight::attitude::Attitude::Quaternion(log.attitudes()[i])
+            .to_euler()
+            .psi
+    };
+    let turned = heading(end) - heading(0);
+    let rates = log.rates().unwrap();
+    let integrated: f64 = (1..=end)
+        .map(|i| 0.5 * (rates[i - 1].z + rates[i].z) * (log.times()[i] - log.times()[i - 1]))
+        .sum();
+    let ratio = turned / integrated;
+    assert!(
+        integrated.abs() > 0.02,
+        "the vehicle turns: {integrated} rad"
+    );
+    assert!(
+        (0.7..1.3).contains(&ratio),
+        "turned {turned} rad, the gyro says {integrated} rad"
+    );
+}

@@ -335,6 +335,40 @@ impl Replay {
     }
 }
 
+impl super::AppModel {
+    /// Shows `log` instead of the live flight, from its start, playing; the live flight pauses
+    /// and waits as it is. Another log open before is closed.
+    pub fn open_log(&mut self, log: crate::log::FlightLog) {
+        self.replay = None;
+        self.pause();
+        self.replay = Some(Replay::new(log, self.sim.config().switching));
+    }
+
+    /// Back to the live flight, paused where it was.
+    pub fn close_log(&mut self) {
+        self.replay = None;
+    }
+
+    /// The log being replayed, if any.
+    pub fn replay(&self) -> Option<&Replay> {
+        self.replay.as_ref()
+    }
+
+    /// Integrates the rest of a replayed log's rates now, rather than a slice a frame.
+    pub fn finish_log_drift(&mut self) {
+        if let Some(replay) = &mut self.replay {
+            replay.finish_drift();
+        }
+    }
+
+    /// Puts a replay's playhead at `t` s (paused).
+    pub fn seek_log(&mut self, t: f64) {
+        if let Some(replay) = &mut self.replay {
+            replay.seek(t);
+        }
+    }
+}
+
 /// A drift integration for each scheme, where the log has rates.
 fn drift_runs(log: &FlightLog, switching: SwitchingConfig) -> Vec<DriftRun> {
     if log.rates().is_none() {

@@ -18,6 +18,7 @@
 pub mod analysis;
 pub mod column_mapping;
 pub mod csv_file;
+pub mod drift;
 pub mod export;
 pub mod series;
 pub mod ulog;
