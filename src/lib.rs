@@ -18,6 +18,8 @@
 //! - [`autopilot`]: the aerobatic figures;
 //! - [`sim`]: a [`sim::Simulation`] that flies an aircraft by a pilot's inputs or a figure;
 //! - [`scenario`]: the kinematic and flight scenario files of the command line;
+//! - [`log`]: real flight logs (PX4 ULog, JSBSim and other CSV) and their analysis;
+//! - [`input_mapping`]: a gamepad's or joystick's axes, and the keyboard's ramp, to the controls;
 //! - [`sphere`]: the geometry of S and its projections onto the planes p_n and p_z;
 //! - [`app_model`] and [`options`]: what an app instance drives, and its page options.
 //!
@@ -108,6 +110,28 @@
 //! assert!(sim.history().iter().all(|s| s.shadow_error < 1e-9));
 //! ```
 
+//! # Reading a flight log
+//!
+//! JSBSim's own CSV output of its F-16 pulled over the top, and what the three-regime scheme
+//! and plain Euler angles make of it:
+//!
+//! ```
+//! use stereoflight::log::analysis::DriftScheme;
+//! use stereoflight::log::{AnalysisConfig, FlightLog, LogAnalysis, LogFormat, ReadOptions};
+//!
+//! let path = std::path::Path::new("tests/logs/jsbsim/f16-loop.csv");
+//! let log = FlightLog::read_file(path, &ReadOptions::default(), &mut |_, _| {}).unwrap();
+//! assert_eq!((log.source.format, log.len()), (LogFormat::JsbsimCsv, 1921));
+//! let analysis = LogAnalysis::of(&log, AnalysisConfig::default());
+//! let to: Vec<_> = analysis.switch_log().kept().iter().map(|s| s.to.name()).collect();
+//! assert_eq!(to, ["zenith", "euler", "nadir"]);
+//! // Plain Euler angles lose almost six digits at the top of the loop…
+//! assert!(analysis.summary.worst_euler.digits_lost > 5.5);
+//! // …and, integrating JSBSim's logged rates, drift far more than the switching scheme.
+//! let last = |scheme| analysis.drift.iter().find(|d| d.scheme == scheme).unwrap().last();
+//! assert!(last(DriftScheme::EulerOnly) > 50.0 * last(DriftScheme::ThreeRegime));
+//! ```
+
 pub mod aircraft;
 pub mod app_model;
 pub mod attitude;
@@ -116,6 +140,7 @@ pub mod autopilot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
+pub mod input_mapping;
 pub mod log;
 mod named_enum;
 pub mod number_text;

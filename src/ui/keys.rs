@@ -84,8 +84,7 @@ impl Stick {
                 any,
             )
         });
-        let step = RAMP * dt;
-        let ramp = |v: f64, t: f64| v + (t - v).clamp(-step, step);
+        let ramp = |v: f64, t: f64| crate::input_mapping::ramp_toward(v, t, RAMP, dt);
         self.value.pitch = ramp(self.value.pitch, target.pitch);
         self.value.roll = ramp(self.value.roll, target.roll);
         self.value.yaw = ramp(self.value.yaw, target.yaw);

@@ -1,0 +1,338 @@
+//! From a pilot's device to the controls: a gamepad's or a joystick's raw axes to pitch, roll,
+//! yaw and throttle, through a dead zone and an expo curve, with axes swapped or inverted as the
+//! user chose; and the ramp that makes a keyboard proportional. Pure functions over numbers, so
+//! the UI (egui's keys, the browser's Gamepad API, a native gamepad crate) only hands in what
+//! the device reports.
+//!
+//! Conventions (those of [`ControlInputs`]): pitch +1 is the stick fully back (nose up), roll +1
+//! right, yaw +1 right rudder, throttle 0…1. A device's axis reads −1…1; the standard gamepad
+//! mapping (W3C Gamepad, and SDL's for Xbox and PlayStation pads) has the left stick on axes 0
+//! (right +1) and 1 (forward −1, back +1), the right stick on axes 2 and 3; a plain joystick
+//! has roll, pitch, twist and throttle on axes 0–3.
+
+use serde::{Deserialize, Serialize};
+
+use crate::aircraft::ControlInputs;
+
+/// The largest dead zone: half the travel.
+pub const MAX_DEAD_ZONE: f64 = 0.5;
+
+/// How an axis's travel becomes a control's deflection.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AxisShape {
+    /// The travel around the centre that reads as 0 (0…0.5): worn sticks do not rest at 0.
+    pub dead_zone: f64,
+    /// 0 linear … 1 cubic: (1 − e)·x + e·x³, fine control near the centre, full travel at the end.
+    pub expo: f64,
+}
+
+impl Default for AxisShape {
+    fn default() -> Self {
+        Self {
+            dead_zone: 0.08,
+            expo: 0.3,
+        }
+    }
+}
+
+impl AxisShape {
+    /// `raw` (−1…1; beyond is clamped, NaN reads as centred) through the dead zone, rescaled
+    /// so the deflection still reaches ±1, then the expo curve. Odd, monotonic, and 0 inside
+    /// the dead zone.
+    pub fn apply(&self, raw: f64) -> f64 {
+        if !raw.is_finite() {
+            return 0.0;
+        }
+        let dead = self.dead_zone.clamp(0.0, MAX_DEAD_ZONE);
+        let expo = self.expo.clamp(0.0, 1.0);
+        let x = raw.clamp(-1.0, 1.0);
+        let beyond = (x.abs() - dead).max(0.0) / (1.0 - dead);
+        let shaped = (1.0 - expo) * beyond + expo * beyond.powi(3);
+        shaped.copysign(x) * f64::from(u8::from(beyond > 0.0))
+    }
+}
+
+/// Which axis drives a control, and which way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct AxisBinding {
+    /// The device's axis number, from 0.
+    pub axis: usize,
+    /// Read it the other way round.
+    pub invert: bool,
+}
+
+impl AxisBinding {
+    /// Axis `axis`, as it reads.
+    pub const fn new(axis: usize) -> Self {
+        Self {
+            axis,
+            invert: false,
+        }
+    }
+
+    /// Axis `axis`, inverted.
+    pub const fn inverted(axis: usize) -> Self {
+        Self { axis, invert: true }
+    }
+}
+
+/// Which axes fly the aircraft: the user's settings for one kind of device.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StickMapping {
+    /// Stick back (+1) is nose up.
+    pub pitch: Option<AxisBinding>,
+    /// Right is +1.
+    pub roll: Option<AxisBinding>,
+    /// Right rudder is +1.
+    pub yaw: Option<AxisBinding>,
+    /// −1…1 read as idle…full (after inversion).
+    pub throttle: Option<AxisBinding>,
+    /// The shape of the stick axes (the throttle is taken linearly, without a dead zone).
+    pub shape: AxisShape,
+}
+
+/// What was wrong with a device's axes this time (each said once by the UI, not every frame).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum AxisProblem {
+    /// A control bound to an axis the device does not have.
+    #[error("{control} is set to axis {axis}, but the device has {}; it reads as centred", axes_text(*.axes))]
+    Missing {
+        /// The control.
+        control: &'static str,
+        /// Its axis.
+        axis: usize,
+        /// How many the device has.
+        axes: usize,
+    },
+    /// An axis that reported NaN or infinity (a broken driver).
+    #[error("axis {axis} reads {value}, not a number in −1…1; it reads as centred")]
+    NotFinite {
+        /// The axis.
+        axis: usize,
+        /// What it read, as text.
+        value: String,
+    },
+}
+
+/// "no axes", "one axis (0)", "4 axes (0–3)".
+fn axes_text(axes: usize) -> String {
+    match axes {
+        0 => "no axes".to_string(),
+        1 => "one axis (0)".to_string(),
+        n => format!("{n} axes (0–{})", n - 1),
+    }
+}
+
+impl StickMapping {
+    /// The standard gamepad layout: left stick pitch (back, +1, is nose up) and roll, right
+    /// stick yaw (across) and throttle (up is more; the axis reads −1 up, so it is inverted).
+    pub const fn standard_gamepad() -> Self {
+        Self {
+            pitch: Some(AxisBinding::new(1)),
+            roll: Some(AxisBinding::new(0)),
+            yaw: Some(AxisBinding::new(2)),
+            throttle: Some(AxisBinding::inverted(3)),
+            shape: AxisShape {
+                dead_zone: 0.08,
+                expo: 0.3,
+            },
+        }
+    }
+
+    /// A plain joystick: roll, pitch (pulled back, +1, is nose up), twist for the rudder, and
+    /// the throttle lever (forward, −1, is full), on axes 0–3.
+    pub const fn joystick() -> Self {
+        Self {
+            pitch: Some(AxisBinding::new(1)),
+            roll: Some(AxisBinding::new(0)),
+            yaw: Some(AxisBinding::new(2)),
+            throttle: Some(AxisBinding::inverted(3)),
+            shape: AxisShape {
+                dead_zone: 0.03,
+                expo: 0.2,
+            },
+        }
+    }
+
+    /// The controls the device's `axes` ask for, and what was wrong with them. A control with
+    /// no usable axis is `None` (the keyboard or the trim keeps it).
+    pub fn read(&self, axes: &[f64]) -> (MappedControls, Vec<AxisProblem>) {
+        let mut problems = Vec::new();
+        let mut take = |control: &'static str, binding: Option<AxisBinding>| -> Option<f64> {
+            let b = binding?;
+            let Some(&raw) = axes.get(b.axis) else {
+                problems.push(AxisProblem::Missing {
+                    control,
+                    axis: b.axis,
+                    axes: axes.len(),
+                });
+                return None;
+            };
+            if !raw.is_finite() {
+                problems.push(AxisProblem::NotFinite {
+                    axis: b.axis,
+                    value: raw.to_string(),
+                });
+                return None;
+            }
+            Some(if b.invert { -raw } else { raw })
+        };
+        let pitch = take("pitch", self.pitch).map(|v| self.shape.apply(v));
+        let roll = take("roll", self.roll).map(|v| self.shape.apply(v));
+        let yaw = take("yaw", self.yaw).map(|v| self.shape.apply(v));
+        let throttle = take("throttle", self.throttle).map(|v| 0.5 * (v.clamp(-1.0, 1.0) + 1.0));
+        (
+            MappedControls {
+                pitch,
+                roll,
+                yaw,
+                throttle,
+            },
+            problems,
+        )
+    }
+}
+
+/// The controls a device gives, each `None` where it gives none.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MappedControls {
+    /// −1…1, back is nose up.
+    pub pitch: Option<f64>,
+    /// −1…1, right is +.
+    pub roll: Option<f64>,
+    /// −1…1, right rudder is +.
+    pub yaw: Option<f64>,
+    /// 0…1.
+    pub throttle: Option<f64>,
+}
+
+impl MappedControls {
+    /// Over `base` (the trim, or the keyboard's): each control the device gives replaces it.
+    pub fn over(&self, base: ControlInputs) -> ControlInputs {
+        ControlInputs {
+            pitch: self.pitch.unwrap_or(base.pitch),
+            roll: self.roll.unwrap_or(base.roll),
+            yaw: self.yaw.unwrap_or(base.yaw),
+            throttle: self.throttle.unwrap_or(base.throttle),
+        }
+    }
+}
+
+/// One frame of a ramped control: `current` moves toward `target` by at most `rate · dt`, so a
+/// key held down deflects the surface over a moment instead of slamming it. A `dt` that is not
+/// a finite non-negative number moves nothing.
+pub fn ramp_toward(current: f64, target: f64, rate: f64, dt: f64) -> f64 {
+    if !(dt.is_finite() && dt >= 0.0 && rate.is_finite() && rate >= 0.0 && target.is_finite()) {
+        return current;
+    }
+    let step = rate * dt;
+    let gap = target - current;
+    if gap.abs() <= step {
+        // Exactly there (current + gap can miss target by a rounding).
+        target
+    } else {
+        current + step.copysign(gap)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn the_dead_zone_holds_the_centre_and_the_ends_reach_full_travel() {
+        let shape = AxisShape {
+            dead_zone: 0.1,
+            expo: 0.0,
+        };
+        assert_eq!(shape.apply(0.05), 0.0);
+        assert_eq!(shape.apply(-0.1), 0.0);
+        assert!((shape.apply(0.55) - 0.5).abs() < 1e-15);
+        assert_eq!(shape.apply(1.0), 1.0);
+        assert_eq!(shape.apply(-3.0), -1.0, "clamped");
+        assert_eq!(shape.apply(f64::NAN), 0.0);
+        let cubic = AxisShape {
+            dead_zone: 0.0,
+            expo: 1.0,
+        };
+        assert!((cubic.apply(0.5) - 0.125).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_standard_pad_flies_back_for_up_and_up_for_more_throttle() {
+        // Left stick pulled back (+1 on axis 1), a little right; right stick pushed up (−1).
+        let (c, problems) = StickMapping::standard_gamepad().read(&[0.5, 1.0, 0.0, -1.0]);
+        assert!(problems.is_empty());
+        assert_eq!(c.pitch, Some(1.0), "stick back: nose up");
+        assert!(c.roll.unwrap() > 0.0);
+        assert_eq!(c.yaw, Some(0.0));
+        assert_eq!(c.throttle, Some(1.0));
+        let (idle, _) = StickMapping::standard_gamepad().read(&[0.0, -1.0, 0.0, 1.0]);
+        assert_eq!((idle.pitch, idle.throttle), (Some(-1.0), Some(0.0)));
+    }
+
+    #[test]
+    fn odd_devices_are_named_and_read_as_centred() {
+        // One axis only, and a broken driver's NaN on it.
+        let (c, problems) = StickMapping::joystick().read(&[f64::NAN]);
+        assert_eq!(c, MappedControls::default());
+        assert_eq!(problems.len(), 4);
+        assert_eq!(
+            problems[0].to_string(),
+            "pitch is set to axis 1, but the device has one axis (0); it reads as centred"
+        );
+        assert_eq!(
+            problems[1].to_string(),
+            "axis 0 reads NaN, not a number in −1…1; it reads as centred"
+        );
+        let base = ControlInputs {
+            pitch: 0.1,
+            roll: 0.0,
+            yaw: 0.0,
+            throttle: 0.4,
+        };
+        assert_eq!(c.over(base), base, "the trim keeps every control");
+    }
+
+    #[test]
+    fn a_ramp_moves_at_its_rate_and_stops_at_the_target() {
+        assert_eq!(ramp_toward(0.0, 1.0, 3.0, 0.1), 0.30000000000000004);
+        assert_eq!(ramp_toward(0.9, 1.0, 3.0, 0.1), 1.0);
+        assert_eq!(ramp_toward(0.5, 0.0, 3.0, f64::NAN), 0.5);
+        assert_eq!(ramp_toward(0.5, f64::NAN, 3.0, 0.1), 0.5);
+    }
+
+    proptest! {
+        #[test]
+        fn shaping_is_odd_monotonic_and_bounded(
+            a in -1.5f64..1.5, b in -1.5f64..1.5, dead in 0.0f64..0.5, expo in 0.0f64..1.0
+        ) {
+            let shape = AxisShape { dead_zone: dead, expo };
+            let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+            prop_assert!(shape.apply(lo) <= shape.apply(hi));
+            prop_assert_eq!(shape.apply(-a), -shape.apply(a));
+            prop_assert!(shape.apply(a).abs() <= 1.0);
+            if a.abs() <= dead {
+                prop_assert_eq!(shape.apply(a), 0.0);
+            }
+        }
+
+        #[test]
+        fn inverting_an_axis_mirrors_its_control(v in -1.0f64..1.0) {
+            let mut mapping = StickMapping::standard_gamepad();
+            let (plain, _) = mapping.read(&[v, 0.0, 0.0, 0.0]);
+            mapping.roll = Some(AxisBinding::inverted(0));
+            let (inverted, _) = mapping.read(&[v, 0.0, 0.0, 0.0]);
+            prop_assert_eq!(inverted.roll.unwrap(), -plain.roll.unwrap());
+        }
+
+        #[test]
+        fn a_ramp_never_overshoots(current in -1.0f64..1.0, target in -1.0f64..1.0, dt in 0.0f64..1.0) {
+            let next = ramp_toward(current, target, 3.0, dt);
+            let (lo, hi) = if current <= target { (current, target) } else { (target, current) };
+            prop_assert!(next >= lo && next <= hi);
+            prop_assert!((next - current).abs() <= 3.0 * dt + 1e-15);
+        }
+    }
+}
