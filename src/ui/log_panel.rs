@@ -245,6 +245,8 @@ pub fn log_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         .small()
         .color(Color32::from_gray(180)),
     );
+    let plural =
+        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
     let rate = s
         .sample_rate_hz
         .map_or(String::new(), |hz| format!(" · {hz:.0} Hz"));
@@ -261,8 +263,6 @@ pub fn log_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
             String::new()
         }
     ));
-    let plural =
-        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
     ui.label(format!(
         "{} at Θ = {}° · beyond ±Θ {:.1} s · {}",
         plural(s.switches as usize, "switch", "switches"),
