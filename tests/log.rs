@@ -416,6 +416,19 @@ fn bad_rows_are_skipped_and_counted_with_their_first_place() {
     );
     let all_bad = read_text("t,qw,qx,qy,qz\n0,0,0,0,0\n", MappingFlags::default()).unwrap_err();
     assert!(matches!(all_bad, LogError::NoSamples { .. }), "{all_bad}");
+    let header_only = read_text("t,qw,qx,qy,qz\n", MappingFlags::default()).unwrap_err();
+    assert_eq!(
+        header_only.to_string(),
+        "'test.csv' has no usable attitude samples (it holds none)"
+    );
+    // A spreadsheet's UTF-16 export, and bytes that are no text.
+    let utf16 = refused("sheet.csv", &[0xff, 0xfe, b't', 0, b',', 0]);
+    assert_eq!(
+        utf16,
+        "'sheet.csv': is UTF-16 text (as some spreadsheets save it); save it as a UTF-8 CSV"
+    );
+    let junk = refused("junk.csv", &[b'a', 0xc3, 0x28, b'\n']);
+    assert!(junk.contains("is neither a PX4 ULog"), "{junk}");
 }
 
 /// A ULog of `topics` (name, format fields) with one data message each.

@@ -56,6 +56,9 @@ pub fn read(
             name: name.to_string(),
             message: e.to_string(),
         })?;
+    if std::str::from_utf8(&first_line).is_err() {
+        return Err(LogError::UnknownFormat(name.to_string()));
+    }
     let delimiter = [b',', b';', b'\t']
         .into_iter()
         .rev()

@@ -303,6 +303,12 @@ impl FlightLog {
         let whole = head.chain(reader);
         if head == b"ULog" {
             ulog::read(name, whole)
+        } else if head.starts_with(&[0xff, 0xfe]) || head.starts_with(&[0xfe, 0xff]) {
+            Err(LogError::Csv {
+                name: name.to_string(),
+                message: "is UTF-16 text (as some spreadsheets save it); save it as a UTF-8 CSV"
+                    .to_string(),
+            })
         } else if head.contains(&0) {
             Err(LogError::UnknownFormat(name.to_string()))
         } else {

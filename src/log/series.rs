@@ -103,7 +103,7 @@ impl SkipCounts {
     /// One line: "3 skipped for …; 1 skipped for …".
     pub fn describe(&self) -> String {
         if self.0.is_empty() {
-            return "none skipped".to_string();
+            return "it holds none".to_string();
         }
         self.0
             .iter()
