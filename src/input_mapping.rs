@@ -154,6 +154,29 @@ impl StickMapping {
         }
     }
 
+    /// The layout for a device as the browser's Gamepad API (and gilrs) describe it: its
+    /// `mapping` ("standard" for a pad the browser knows, "" for anything else) and its number
+    /// of axes. An unknown device is taken as a joystick; controls beyond its axes are left to
+    /// the keyboard (a two-axis stick flies pitch and roll only).
+    pub fn for_device(mapping: &str, axes: usize) -> Self {
+        let mut layout = if mapping == "standard" {
+            Self::standard_gamepad()
+        } else {
+            Self::joystick()
+        };
+        for binding in [
+            &mut layout.pitch,
+            &mut layout.roll,
+            &mut layout.yaw,
+            &mut layout.throttle,
+        ] {
+            if binding.is_some_and(|b| b.axis >= axes) {
+                *binding = None;
+            }
+        }
+        layout
+    }
+
     /// The controls the device's `axes` ask for, and what was wrong with them. A control with
     /// no usable axis is `None` (the keyboard or the trim keeps it).
     pub fn read(&self, axes: &[f64]) -> (MappedControls, Vec<AxisProblem>) {
@@ -293,6 +316,25 @@ mod tests {
             throttle: 0.4,
         };
         assert_eq!(c.over(base), base, "the trim keeps every control");
+    }
+
+    #[test]
+    fn a_device_gets_the_layout_its_mapping_and_axes_allow() {
+        assert_eq!(
+            StickMapping::for_device("standard", 4),
+            StickMapping::standard_gamepad()
+        );
+        assert_eq!(StickMapping::for_device("", 4), StickMapping::joystick());
+        let two = StickMapping::for_device("", 2);
+        assert!(two.pitch.is_some() && two.roll.is_some());
+        assert!(two.yaw.is_none() && two.throttle.is_none());
+        let (c, problems) = two.read(&[0.0, 1.0]);
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!((c.pitch, c.yaw), (Some(1.0), None));
+        assert_eq!(
+            StickMapping::for_device("standard", 0).read(&[]).0,
+            MappedControls::default()
+        );
     }
 
     #[test]
