@@ -20,6 +20,7 @@
 //! - [`scenario`]: the kinematic and flight scenario files of the command line;
 //! - [`log`]: real flight logs (PX4 ULog, JSBSim and other CSV) and their analysis;
 //! - [`input_mapping`]: a gamepad's or joystick's axes, and the keyboard's ramp, to the controls;
+//! - [`recorder`]: a flight kept as its start and its controls, replayed to the last bit;
 //! - [`sphere`]: the geometry of S and its projections onto the planes p_n and p_z;
 //! - [`app_model`] and [`options`]: what an app instance drives, and its page options.
 //!
@@ -145,6 +146,7 @@ pub mod log;
 mod named_enum;
 pub mod number_text;
 pub mod options;
+pub mod recorder;
 pub mod scenario;
 pub mod sim;
 pub mod sphere;
