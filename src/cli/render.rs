@@ -230,7 +230,8 @@ fn log_moment(path: &Path, t: f64, config: SwitchingConfig) -> Result<Moment, Cl
             crate::number_text::Shown(log.duration())
         )));
     }
-    let analysis = LogAnalysis::of(
+    // The chart at t is all it needs: not the drift of the logged rates.
+    let analysis = LogAnalysis::without_drift(
         &log,
         AnalysisConfig {
             switching: config,

@@ -281,22 +281,15 @@ impl FlightLog {
                 size,
             });
         }
-        let mut head = [0u8; 4];
-        let mut filled = 0;
-        while filled < head.len() {
-            match reader.read(&mut head[filled..]) {
-                Ok(0) => break,
-                Ok(n) => filled += n,
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-                Err(e) => {
-                    return Err(LogError::Io {
-                        name: name.to_string(),
-                        message: e.to_string(),
-                    });
-                }
-            }
-        }
-        let head = &head[..filled];
+        let mut head = Vec::with_capacity(4);
+        (&mut reader)
+            .take(4)
+            .read_to_end(&mut head)
+            .map_err(|e| LogError::Io {
+                name: name.to_string(),
+                message: e.to_string(),
+            })?;
+        let head = head.as_slice();
         if head.is_empty() {
             return Err(LogError::Empty(name.to_string()));
         }

@@ -88,6 +88,8 @@ impl Collected {
         let format = m.flattened_format;
         let topic = format.message_name();
         let instance = m.multi_id.value();
+        // Once a subscription, not once a message: the topics a log has, for its messages.
+        self.topics.insert(topic.to_string());
         let t = format.get_field_parser::<u64>("timestamp").ok();
         if topic == "vehicle_attitude" {
             self.attitude_instances.insert(instance);
@@ -203,9 +205,6 @@ pub fn read(name: &str, mut reader: impl Read) -> Result<FlightLog, LogError> {
         if collected.error.is_some() {
             return;
         }
-        collected
-            .topics
-            .insert(m.flattened_format.message_name().to_string());
         let decoder = decoders
             .entry(m.msg_id)
             .or_insert_with(|| collected.decoder_for(m));
