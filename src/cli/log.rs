@@ -161,21 +161,7 @@ pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {
         None => None,
         Some(out) => {
             output_file::not_an_input(out, &args.file)?;
-            let extension = out
-                .extension()
-                .and_then(|e| e.to_str())
-                .map(str::to_ascii_lowercase);
-            match extension.as_deref() {
-                Some("csv") => Some(false),
-                Some("json") => Some(true),
-                other => {
-                    return Err(CliError::Usage(format!(
-                        "--out '{}' has extension {:?}; valid: .csv, .json",
-                        out.display(),
-                        other.unwrap_or_default()
-                    )));
-                }
-            }
+            Some(output_file::is_json(out)?)
         }
     };
     let config = analysis_config(args.threshold_deg, args.hysteresis_deg, args.digits)?;

@@ -51,6 +51,24 @@ pub(super) fn write_streamed<T>(
     result
 }
 
+/// Whether `--out` names a JSON file (else CSV): by its extension, `.csv` or `.json` in any
+/// case, anything else refused with the valid ones.
+pub(super) fn is_json(out: &Path) -> Result<bool, CliError> {
+    let extension = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match extension.as_deref() {
+        Some("csv") => Ok(false),
+        Some("json") => Ok(true),
+        other => Err(CliError::Usage(format!(
+            "--out '{}' has extension {:?}; valid: .csv, .json",
+            out.display(),
+            other.unwrap_or_default()
+        ))),
+    }
+}
+
 /// Refuses an output that is one of the command's inputs (it would be destroyed).
 pub(super) fn not_an_input(out: &Path, input: &Path) -> Result<(), CliError> {
     let same = match (std::fs::canonicalize(out), std::fs::canonicalize(input)) {

@@ -45,20 +45,9 @@ pub(super) fn run(args: &SimulateArgs) -> Result<String, CliError> {
             )));
         }
     };
-    let out_json = match args.out.as_deref().map(extension) {
+    let out_json = match &args.out {
+        Some(out) => output_file::is_json(out)?,
         None => false,
-        Some(Some(e)) if e == "csv" => false,
-        Some(Some(e)) if e == "json" => true,
-        Some(other) => {
-            return Err(CliError::Usage(format!(
-                "--out '{}' has extension {:?}; valid: .csv, .json",
-                args.out
-                    .as_deref()
-                    .map(|p| p.display().to_string())
-                    .unwrap_or_default(),
-                other.unwrap_or_default()
-            )));
-        }
     };
     let text = std::fs::read_to_string(&args.scenario)
         .map_err(|e| CliError::Usage(format!("cannot read scenario '{path}': {e}")))?;
