@@ -28,6 +28,18 @@ pub fn picks(
     max_points: usize,
 ) -> impl Iterator<Item = (u64, &Sample)> {
     let end = end.min(history.len());
+    pick_indices(first, start, end, max_points).map(move |i| (first + i as u64, &history[i]))
+}
+
+/// The indices [`picks`] takes of `start..end`, where index `i` is sample number `first + i`:
+/// every `stride`-th by number, the stride the smallest power of two that keeps them within
+/// `max_points`, and always `end − 1`. (A log replayed numbers its samples from 0.)
+pub fn pick_indices(
+    first: u64,
+    start: usize,
+    end: usize,
+    max_points: usize,
+) -> impl Iterator<Item = usize> {
     let start = start.min(end);
     let stride = (end - start)
         .div_ceil(max_points.max(1))
@@ -43,9 +55,7 @@ pub fn picks(
     let last = end.checked_sub(1).filter(|&l| l >= start);
     let regular = (aligned..end).step_by(stride);
     let extra = last.filter(|&l| l < aligned || (l - aligned) % stride != 0);
-    regular
-        .chain(extra)
-        .map(move |i| (first + i as u64, &history[i]))
+    regular.chain(extra)
 }
 
 /// Values derived from history samples, kept from one call to the next. An entry is reused

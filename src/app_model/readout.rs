@@ -2,11 +2,11 @@
 //! shown (the latest, or the one scrubbed to), in every chart; the trails, the path flown and
 //! the plotted series up to it; and compare mode's twin beside it.
 
-use nalgebra::{Vector2, Vector3};
+use nalgebra::{Matrix3, Vector2, Vector3};
 use serde::Serialize;
 
 use super::history_memo;
-use super::{AppModel, MAX_POINTS, PLOT_POINTS, Pose, TRAIL_POINTS, TRAIL_SECONDS};
+use super::{AppModel, MAX_POINTS, PLOT_POINTS, Pose, TRAIL_POINTS, TRAIL_SECONDS, TrailPoint};
 use crate::attitude::{
     Attitude, Chart, ChartDigitsLost, ChartSwitch, EulerConditioning, Representations, exact,
 };
@@ -58,15 +58,29 @@ pub struct PlotPoint {
     pub log_error: f64,
 }
 
-/// One sample as a plot point.
-pub(super) fn plot_point(s: &Sample) -> PlotPoint {
-    let euler = s.state.attitude.to_euler().to_degrees();
-    let chart_coordinates = match s.state.attitude {
-        Attitude::Euler(_) => euler,
+/// The coordinates of the chart `attitude` is held in, angles in degrees (`euler_deg` for the
+/// Euler chart), as the plots show them.
+pub(super) fn chart_coordinates(attitude: &Attitude, euler_deg: [f64; 3]) -> [f64; 3] {
+    match attitude {
+        Attitude::Euler(_) => euler_deg,
         Attitude::Nadir(n) => [n.lambda, n.mu, n.sigma.to_degrees()],
         Attitude::Zenith(z) => [z.lambda, z.mu, z.delta.to_degrees()],
         Attitude::Quaternion(q) => [q.x, q.y, q.z],
-    };
+    }
+}
+
+/// A's projection on the nadir and on the zenith plane for the attitude `earth_from_body`,
+/// where it is finite and within 50 of the centre (a trail's point).
+pub(super) fn trail_point(earth_from_body: &Matrix3<f64>) -> TrailPoint {
+    let a = Symbol::from_matrix(earth_from_body).a;
+    let on = |plane: Plane| plane.project(&a).filter(|p| p.norm() < 50.0);
+    (on(Plane::Nadir), on(Plane::Zenith))
+}
+
+/// One sample as a plot point.
+pub(super) fn plot_point(s: &Sample) -> PlotPoint {
+    let euler = s.state.attitude.to_euler().to_degrees();
+    let chart_coordinates = chart_coordinates(&s.state.attitude, euler);
     PlotPoint {
         t: s.t,
         euler_deg: euler,
@@ -85,30 +99,63 @@ fn pose_of(sample: &Sample) -> Pose {
     }
 }
 
-/// One sample of `sim` in every chart.
-pub(super) fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
-    let r: Representations = sample.state.attitude.representations();
+/// What a readout says beside the attitude: where the moment stands in the flight (or log).
+pub(super) struct Circumstances {
+    pub phase: &'static str,
+    pub maneuver: Option<Figure>,
+    pub paused: bool,
+    pub shadow_error: f64,
+    pub airspeed: f64,
+    pub altitude: f64,
+}
+
+/// The readout of `attitude` at `t`, held in `chart`: every chart, the Euler chart's
+/// amplification and each chart's digits lost.
+pub(super) fn attitude_readout(
+    t: f64,
+    chart: Chart,
+    attitude: &Attitude,
+    around: Circumstances,
+) -> Readout {
+    let r: Representations = attitude.representations();
     let q = r.quaternion.canonical_sign();
-    let conditioning = EulerConditioning::at(sample.state.attitude.theta());
+    let conditioning = EulerConditioning::at(attitude.theta());
     let lost = ChartDigitsLost::of(&r);
     Readout {
-        t: sample.t,
-        chart: sample.chart,
+        t,
+        chart,
         euler_deg: r.euler.to_degrees(),
         nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma.to_degrees()]),
         zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta.to_degrees()]),
         quaternion: [q.w, q.x, q.y, q.z],
-        phase: sample.phase,
-        maneuver: sim.maneuver().map(|(figure, _)| figure),
-        paused: sim.paused(),
-        shadow_error: sample.shadow_error,
+        phase: around.phase,
+        maneuver: around.maneuver,
+        paused: around.paused,
+        shadow_error: around.shadow_error,
         amplification: conditioning.amplification(),
         digits_lost: conditioning.digits_lost,
         nadir_digits_lost: lost.nadir,
         zenith_digits_lost: lost.zenith,
-        airspeed: sample.state.velocity_body.norm(),
-        altitude: sample.state.altitude(),
+        airspeed: around.airspeed,
+        altitude: around.altitude,
     }
+}
+
+/// One sample of `sim` in every chart.
+pub(super) fn readout_of(sample: &Sample, sim: &Simulation) -> Readout {
+    attitude_readout(
+        sample.t,
+        sample.chart,
+        &sample.state.attitude,
+        Circumstances {
+            phase: sample.phase,
+            maneuver: sim.maneuver().map(|(figure, _)| figure),
+            paused: sim.paused(),
+            shadow_error: sample.shadow_error,
+            airspeed: sample.state.velocity_body.norm(),
+            altitude: sample.state.altitude(),
+        },
+    )
 }
 
 impl AppModel {
@@ -190,11 +237,7 @@ impl AppModel {
         if let Some(replay) = &self.replay {
             return replay.trails();
         }
-        let project = |s: &Sample| {
-            let a = Symbol::from_matrix(&s.state.attitude.earth_from_body()).a;
-            let on = |plane: Plane| plane.project(&a).filter(|p| p.norm() < 50.0);
-            (on(Plane::Nadir), on(Plane::Zenith))
-        };
+        let project = |s: &Sample| trail_point(&s.state.attitude.earth_from_body());
         let points = self
             .trail_memo
             .values(self.recent(TRAIL_SECONDS, TRAIL_POINTS), project);

@@ -7,13 +7,12 @@
 
 use nalgebra::{Matrix3, Vector2, Vector3};
 
-use super::{MAX_POINTS, PLOT_POINTS, PlotPoint, Readout, TRAIL_POINTS, TRAIL_SECONDS};
-use crate::attitude::{
-    Attitude, Chart, ChartDigitsLost, ChartSwitch, EulerConditioning, Quaternion, SwitchingConfig,
-};
+use super::history_memo::pick_indices;
+use super::readout::{Circumstances, attitude_readout, chart_coordinates, trail_point};
+use super::{MAX_POINTS, PLOT_POINTS, PlotPoint, Readout, TRAIL_POINTS, TRAIL_SECONDS, TrailPoint};
+use crate::attitude::{Attitude, Chart, Quaternion, SwitchingConfig};
 use crate::log::analysis::{DriftRun, DriftScheme};
 use crate::log::{AnalysisConfig, FlightLog, LogAnalysis};
-use crate::sphere::{Plane, Symbol};
 
 /// Intervals of the logged rates integrated a frame, over all five drift schemes: about 5 ms
 /// natively, so an hour at 250 Hz has its drift 120 frames after it opened.
@@ -46,20 +45,6 @@ pub struct Pose {
     pub chart: Chart,
     /// NED position, m (the log's, or straight above the origin at its altitude).
     pub position_ned: Vector3<f64>,
-}
-
-/// Every `stride`-th index of `start..=end` counted from 0, the stride the smallest power of two
-/// that keeps them within `max_points`, and `end` itself: stable picks, so a trail does not
-/// shimmer as the playhead moves.
-fn picks(start: usize, end: usize, max_points: usize) -> impl Iterator<Item = usize> {
-    let stride = (end + 1 - start)
-        .div_ceil(max_points.max(1))
-        .max(1)
-        .next_power_of_two();
-    let first = start.div_ceil(stride) * stride;
-    (first..=end)
-        .step_by(stride)
-        .chain((!end.is_multiple_of(stride) || first > end).then_some(end))
 }
 
 impl Replay {
@@ -242,43 +227,23 @@ impl Replay {
     /// logged rates), airspeed and altitude the log's (NaN where not logged).
     pub fn readout(&self) -> Readout {
         let i = self.index();
-        let attitude = Attitude::Quaternion(self.attitude());
-        let r = attitude.representations();
-        let q = r.quaternion.canonical_sign();
-        let conditioning = EulerConditioning::at(r.euler.theta);
-        let lost = ChartDigitsLost::of(&r);
-        Readout {
-            t: self.t,
-            chart: self.analysis.charts()[i],
-            euler_deg: r.euler.to_degrees(),
-            nadir: r.nadir.map(|n| [n.lambda, n.mu, n.sigma.to_degrees()]),
-            zenith: r.zenith.map(|z| [z.lambda, z.mu, z.delta.to_degrees()]),
-            quaternion: [q.w, q.x, q.y, q.z],
-            phase: "log",
-            maneuver: None,
-            paused: !self.playing,
-            shadow_error: self.drift_at(i).filter(|d| d.is_finite()).unwrap_or(0.0),
-            amplification: conditioning.amplification(),
-            digits_lost: conditioning.digits_lost,
-            nadir_digits_lost: lost.nadir,
-            zenith_digits_lost: lost.zenith,
-            airspeed: self.log.airspeeds().map_or(f64::NAN, |a| a[i]),
-            altitude: match (self.log.altitudes(), self.log.positions()) {
-                (Some(a), _) => a[i],
-                (None, Some(p)) => -p[i].z,
-                (None, None) => f64::NAN,
+        attitude_readout(
+            self.t,
+            self.analysis.charts()[i],
+            &Attitude::Quaternion(self.attitude()),
+            Circumstances {
+                phase: "log",
+                maneuver: None,
+                paused: !self.playing,
+                shadow_error: self.drift_at(i).filter(|d| d.is_finite()).unwrap_or(0.0),
+                airspeed: self.log.airspeeds().map_or(f64::NAN, |a| a[i]),
+                altitude: match (self.log.altitudes(), self.log.positions()) {
+                    (Some(a), _) => a[i],
+                    (None, Some(p)) => -p[i].z,
+                    (None, None) => f64::NAN,
+                },
             },
-        }
-    }
-
-    /// The switches up to the playhead.
-    pub fn switches(&self) -> impl Iterator<Item = &ChartSwitch> {
-        let t = self.t;
-        self.analysis
-            .switch_log()
-            .kept()
-            .iter()
-            .filter(move |s| s.t <= t + 1e-12)
+        )
     }
 
     /// A's projections on the nadir and zenith planes over the last [`TRAIL_SECONDS`] up to the
@@ -286,18 +251,15 @@ impl Replay {
     pub fn trails(&self) -> (Vec<Vector2<f64>>, Vec<Vector2<f64>>) {
         let end = self.index();
         let start = self.log.index_at(self.t - TRAIL_SECONDS);
-        let mut nadir = Vec::new();
-        let mut zenith = Vec::new();
-        let attitudes = picks(start, end, TRAIL_POINTS)
+        let points: Vec<TrailPoint> = pick_indices(0, start, end + 1, TRAIL_POINTS)
             .map(|i| self.log.attitudes()[i])
-            .chain(std::iter::once(self.attitude()));
-        for q in attitudes {
-            let a = Symbol::from_matrix(&q.earth_from_body()).a;
-            let near = |p: &Vector2<f64>| p.norm() < 50.0;
-            nadir.extend(Plane::Nadir.project(&a).filter(near));
-            zenith.extend(Plane::Zenith.project(&a).filter(near));
-        }
-        (nadir, zenith)
+            .chain(std::iter::once(self.attitude()))
+            .map(|q| trail_point(&q.earth_from_body()))
+            .collect();
+        (
+            points.iter().filter_map(|p| p.0).collect(),
+            points.iter().filter_map(|p| p.1).collect(),
+        )
     }
 
     /// The path flown up to the playhead, where the log has positions or altitudes.
@@ -305,7 +267,7 @@ impl Replay {
         if self.log.positions().is_none() && self.log.altitudes().is_none() {
             return Vec::new();
         }
-        picks(0, self.index(), MAX_POINTS)
+        pick_indices(0, 0, self.index() + 1, MAX_POINTS)
             .map(|i| self.position(i))
             .collect()
     }
@@ -313,16 +275,14 @@ impl Replay {
     /// The log up to the playhead as plot points; the error plot shows the three-regime
     /// integration's drift from the log.
     pub fn plot_points(&self) -> Vec<PlotPoint> {
-        picks(0, self.index(), PLOT_POINTS)
+        pick_indices(0, 0, self.index() + 1, PLOT_POINTS)
             .map(|i| {
                 let attitude = Attitude::Quaternion(self.log.attitudes()[i]);
                 let chart = self.analysis.charts()[i];
                 let euler = attitude.to_euler().to_degrees();
-                let chart_coordinates = match attitude.in_chart(chart) {
-                    Ok(Attitude::Nadir(n)) => [n.lambda, n.mu, n.sigma.to_degrees()],
-                    Ok(Attitude::Zenith(z)) => [z.lambda, z.mu, z.delta.to_degrees()],
-                    _ => euler,
-                };
+                let chart_coordinates = attitude
+                    .in_chart(chart)
+                    .map_or(euler, |held| chart_coordinates(&held, euler));
                 PlotPoint {
                     t: self.log.times()[i],
                     euler_deg: euler,
@@ -393,6 +353,7 @@ mod tests {
 
     #[test]
     fn picks_are_stable_bounded_and_end_at_the_playhead() {
+        let picks = |start, end: usize, most| pick_indices(0, start, end + 1, most);
         let a: Vec<usize> = picks(0, 10, 4).collect();
         assert_eq!(a, [0, 4, 8, 10]);
         let b: Vec<usize> = picks(3, 11, 4).collect();
