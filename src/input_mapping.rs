@@ -26,12 +26,15 @@ pub struct AxisShape {
     pub expo: f64,
 }
 
+/// A gamepad's stick: a worn centre, fine control about it.
+const PAD_SHAPE: AxisShape = AxisShape {
+    dead_zone: 0.08,
+    expo: 0.3,
+};
+
 impl Default for AxisShape {
     fn default() -> Self {
-        Self {
-            dead_zone: 0.08,
-            expo: 0.3,
-        }
+        PAD_SHAPE
     }
 }
 
@@ -132,25 +135,20 @@ impl StickMapping {
             roll: Some(AxisBinding::new(0)),
             yaw: Some(AxisBinding::new(2)),
             throttle: Some(AxisBinding::inverted(3)),
-            shape: AxisShape {
-                dead_zone: 0.08,
-                expo: 0.3,
-            },
+            shape: PAD_SHAPE,
         }
     }
 
     /// A plain joystick: roll, pitch (pulled back, +1, is nose up), twist for the rudder, and
     /// the throttle lever (forward, −1, is full), on axes 0–3.
     pub const fn joystick() -> Self {
+        // The same axes as the standard pad; a joystick's longer travel wants less of both.
         Self {
-            pitch: Some(AxisBinding::new(1)),
-            roll: Some(AxisBinding::new(0)),
-            yaw: Some(AxisBinding::new(2)),
-            throttle: Some(AxisBinding::inverted(3)),
             shape: AxisShape {
                 dead_zone: 0.03,
                 expo: 0.2,
             },
+            ..Self::standard_gamepad()
         }
     }
 

@@ -194,12 +194,7 @@ fn convert_rejects_bad_input_in_one_line() {
 #[test]
 fn integrate_the_hammerhead_logs_every_switch() {
     let out = json(&["integrate", "assets/scenarios/kinematic/hammerhead.json"]);
-    let charts: Vec<(&str, &str)> = out["switches"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| (s["from"].as_str().unwrap(), s["to"].as_str().unwrap()))
-        .collect();
+    let charts = switch_charts(&out["switches"]);
     assert_eq!(
         charts,
         [

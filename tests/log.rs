@@ -649,10 +649,7 @@ fn the_log_command_writes_the_contract() {
     assert_eq!(doc["summary"]["switches"], 4);
     assert_eq!(doc["summary"]["duration_s"], 21.06);
     let switches = doc["switches"].as_array().unwrap();
-    let charts: Vec<(&str, &str)> = switches
-        .iter()
-        .map(|s| (s["from"].as_str().unwrap(), s["to"].as_str().unwrap()))
-        .collect();
+    let charts = switch_charts(&doc["switches"]);
     assert_eq!(
         charts,
         [

@@ -125,6 +125,16 @@ pub fn run_cli(args: &[&str]) -> Output {
     run_cli_with_env(args, &[])
 }
 
+/// The (from, to) charts of a JSON switch log, `[{"t", "from", "to", "theta_deg"}, …]`.
+pub fn switch_charts(switches: &Value) -> Vec<(&str, &str)> {
+    switches
+        .as_array()
+        .expect("a switch log is an array")
+        .iter()
+        .map(|s| (s["from"].as_str().unwrap(), s["to"].as_str().unwrap()))
+        .collect()
+}
+
 /// The run of `args`, which must succeed (its stderr is the failure's message).
 pub fn succeeded(args: &[&str]) -> Output {
     let out = run_cli(args);
