@@ -14,6 +14,10 @@ use crate::options::{AppOptions, Notice};
 use crate::ui::Workbench;
 use crate::ui::atlas::GpuViews;
 
+/// Where the user's gamepad and joystick settings are kept (eframe's storage: the browser's
+/// local storage, natively a file in the user's data folder).
+const INPUT_SETTINGS_KEY: &str = "stereoflight.input";
+
 /// Frames whose CPU time is kept for the mean.
 const STATS_FRAMES: usize = 240;
 
@@ -154,6 +158,17 @@ impl StereoflightApp {
                 s.samples = gpu.samples();
             }
             s.egui_ctx = Some(cc.egui_ctx.clone());
+            if let Some(text) = cc.storage.and_then(|st| st.get_string(INPUT_SETTINGS_KEY)) {
+                match serde_json::from_str(&text) {
+                    Ok(settings) => s.bench.gamepads.settings = settings,
+                    Err(e) => s.bench.notices.push(Notice {
+                        key: "controls".into(),
+                        message: format!(
+                            "the saved gamepad settings cannot be read ({e}); using the defaults"
+                        ),
+                    }),
+                }
+            }
         }
         Self { shared, gpu }
     }
@@ -194,14 +209,35 @@ impl eframe::App for StereoflightApp {
             gpu.hand_to_egui(ui.ctx());
         }
         stats.push(frame.info().cpu_usage, now_ms() - start);
+        if std::mem::take(&mut bench.gamepads.settings_changed)
+            && let Some(storage) = frame.storage_mut()
+        {
+            save_input_settings(storage, bench);
+            storage.flush();
+        }
         if !model.paused() {
             ui.ctx().request_repaint();
         }
     }
 
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        save_input_settings(storage, &self.shared.borrow().bench);
+    }
+
+    /// The layout is the page's options' (an embed's `view` and `ui`), not the last visit's.
+    fn persist_egui_memory(&self) -> bool {
+        false
+    }
+
     #[cfg(target_arch = "wasm32")]
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut *self)
+    }
+}
+
+fn save_input_settings(storage: &mut dyn eframe::Storage, bench: &Workbench) {
+    if let Ok(text) = serde_json::to_string(&bench.gamepads.settings) {
+        storage.set_string(INPUT_SETTINGS_KEY, text);
     }
 }
 

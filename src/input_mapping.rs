@@ -13,6 +13,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::aircraft::ControlInputs;
+use crate::autopilot::Figure;
 
 /// The largest dead zone: half the travel.
 pub const MAX_DEAD_ZONE: f64 = 0.5;
@@ -92,7 +93,26 @@ pub struct StickMapping {
     pub throttle: Option<AxisBinding>,
     /// The shape of the stick axes (the throttle is taken linearly, without a dead zone).
     pub shape: AxisShape,
+    /// How the throttle axis is read: a lever's position, or a sprung stick's push.
+    #[serde(default)]
+    pub throttle_mode: ThrottleMode,
 }
+
+/// A throttle lever stays where it is put, so its position is the throttle; a gamepad's stick
+/// springs back to the centre, so its push moves the throttle (as + and − do on the keys) and
+/// letting go keeps it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum ThrottleMode {
+    /// −1…1 (after inversion) is idle…full.
+    #[default]
+    Position,
+    /// Full push (+1, after inversion and the dead zone) moves the throttle at
+    /// [`THROTTLE_RATE`] per second.
+    Rate,
+}
+
+/// Throttle change per second at a full push of a sprung throttle stick (that of the + key).
+pub const THROTTLE_RATE: f64 = 0.5;
 
 /// What was wrong with a device's axes this time (each said once by the UI, not every frame).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -128,7 +148,8 @@ fn axes_text(axes: usize) -> String {
 
 impl StickMapping {
     /// The standard gamepad layout: left stick pitch (back, +1, is nose up) and roll, right
-    /// stick yaw (across) and throttle (up is more; the axis reads −1 up, so it is inverted).
+    /// stick yaw (across) and throttle (pushed up is more: the axis reads −1 up, so it is
+    /// inverted; the stick springs back, so it moves the throttle rather than setting it).
     pub const fn standard_gamepad() -> Self {
         Self {
             pitch: Some(AxisBinding::new(1)),
@@ -136,20 +157,33 @@ impl StickMapping {
             yaw: Some(AxisBinding::new(2)),
             throttle: Some(AxisBinding::inverted(3)),
             shape: PAD_SHAPE,
+            throttle_mode: ThrottleMode::Rate,
         }
     }
 
     /// A plain joystick: roll, pitch (pulled back, +1, is nose up), twist for the rudder, and
     /// the throttle lever (forward, −1, is full), on axes 0–3.
     pub const fn joystick() -> Self {
-        // The same axes as the standard pad; a joystick's longer travel wants less of both.
+        // The same axes as the standard pad; a joystick's longer travel wants less of both,
+        // and its lever stays where it is put.
         Self {
             shape: AxisShape {
                 dead_zone: 0.03,
                 expo: 0.2,
             },
+            throttle_mode: ThrottleMode::Position,
             ..Self::standard_gamepad()
         }
+    }
+
+    /// Each control's binding, by name, in the order the settings panel lists them.
+    pub fn bindings_mut(&mut self) -> [(&'static str, &mut Option<AxisBinding>); 4] {
+        [
+            ("pitch", &mut self.pitch),
+            ("roll", &mut self.roll),
+            ("yaw", &mut self.yaw),
+            ("throttle", &mut self.throttle),
+        ]
     }
 
     /// The layout for a device as the browser's Gamepad API (and gilrs) describe it: its
@@ -157,22 +191,7 @@ impl StickMapping {
     /// of axes. An unknown device is taken as a joystick; controls beyond its axes are left to
     /// the keyboard (a two-axis stick flies pitch and roll only).
     pub fn for_device(mapping: &str, axes: usize) -> Self {
-        let mut layout = if mapping == "standard" {
-            Self::standard_gamepad()
-        } else {
-            Self::joystick()
-        };
-        for binding in [
-            &mut layout.pitch,
-            &mut layout.roll,
-            &mut layout.yaw,
-            &mut layout.throttle,
-        ] {
-            if binding.is_some_and(|b| b.axis >= axes) {
-                *binding = None;
-            }
-        }
-        layout
+        InputSettings::default().for_device(mapping, axes)
     }
 
     /// The controls the device's `axes` ask for, and what was wrong with them. A control with
@@ -201,13 +220,20 @@ impl StickMapping {
         let pitch = take("pitch", self.pitch).map(|v| self.shape.apply(v));
         let roll = take("roll", self.roll).map(|v| self.shape.apply(v));
         let yaw = take("yaw", self.yaw).map(|v| self.shape.apply(v));
-        let throttle = take("throttle", self.throttle).map(|v| 0.5 * (v.clamp(-1.0, 1.0) + 1.0));
+        let throttle_axis = take("throttle", self.throttle);
+        let (throttle, throttle_push) = match self.throttle_mode {
+            ThrottleMode::Position => {
+                (throttle_axis.map(|v| 0.5 * (v.clamp(-1.0, 1.0) + 1.0)), 0.0)
+            }
+            ThrottleMode::Rate => (None, throttle_axis.map_or(0.0, |v| self.shape.apply(v))),
+        };
         (
             MappedControls {
                 pitch,
                 roll,
                 yaw,
                 throttle,
+                throttle_push,
             },
             problems,
         )
@@ -223,18 +249,159 @@ pub struct MappedControls {
     pub roll: Option<f64>,
     /// −1…1, right rudder is +.
     pub yaw: Option<f64>,
-    /// 0…1.
+    /// 0…1, from a lever.
     pub throttle: Option<f64>,
+    /// −1…1, from a sprung stick: the throttle moves at `throttle_push ·` [`THROTTLE_RATE`] per
+    /// second.
+    pub throttle_push: f64,
 }
 
 impl MappedControls {
     /// Over `base` (the trim, or the keyboard's): each control the device gives replaces it.
+    /// (A sprung throttle stick's push is a rate: the caller applies it over time.)
     pub fn over(&self, base: ControlInputs) -> ControlInputs {
         ControlInputs {
             pitch: self.pitch.unwrap_or(base.pitch),
             roll: self.roll.unwrap_or(base.roll),
             yaw: self.yaw.unwrap_or(base.yaw),
             throttle: self.throttle.unwrap_or(base.throttle),
+        }
+    }
+
+    /// Whether the stick is out of its dead zone on pitch, roll or yaw: the pilot is flying
+    /// (and takes over from a figure, as a held key does).
+    pub fn deflected(&self) -> bool {
+        [self.pitch, self.roll, self.yaw]
+            .iter()
+            .any(|c| c.is_some_and(|v| v != 0.0))
+    }
+}
+
+/// What a device's button does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ButtonAction {
+    /// Start this figure (the autopilot flies it).
+    Figure(Figure),
+    TogglePause,
+    /// Back to trimmed level flight.
+    Reset,
+    /// The autopilot off: the pilot takes the controls where the figure left them.
+    TakeOver,
+}
+
+impl ButtonAction {
+    /// What the button does, as the settings panel and the help say it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Figure(f) => f.name(),
+            Self::TogglePause => "pause / play",
+            Self::Reset => "reset",
+            Self::TakeOver => "autopilot off (take over)",
+        }
+    }
+}
+
+/// Which button does what, for one kind of device.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ButtonMapping {
+    /// (button number, action).
+    pub actions: Vec<(usize, ButtonAction)>,
+}
+
+impl ButtonMapping {
+    /// The standard pad (Xbox names; PlayStation's are ✕ ○ □ △): the figures on A, X, Y and
+    /// the D-pad, B takes over, Start pauses, Back resets.
+    pub fn standard_gamepad() -> Self {
+        use ButtonAction::*;
+        Self {
+            actions: vec![
+                (0, Figure(crate::autopilot::Figure::Loop)),
+                (2, Figure(crate::autopilot::Figure::Hammerhead)),
+                (3, Figure(crate::autopilot::Figure::VerticalRoll)),
+                (12, Figure(crate::autopilot::Figure::Immelmann)),
+                (13, Figure(crate::autopilot::Figure::SplitS)),
+                (15, Figure(crate::autopilot::Figure::CubanEight)),
+                (1, TakeOver),
+                (9, TogglePause),
+                (8, Reset),
+            ],
+        }
+    }
+
+    /// A plain joystick: the trigger takes over, the thumb button pauses, buttons 2–7 start
+    /// the six figures, button 8 resets.
+    pub fn joystick() -> Self {
+        use ButtonAction::*;
+        let mut actions = vec![(0, TakeOver), (1, TogglePause), (8, Reset)];
+        actions.extend(
+            crate::autopilot::Figure::ALL
+                .iter()
+                .enumerate()
+                .map(|(i, f)| (2 + i, Figure(*f))),
+        );
+        Self { actions }
+    }
+
+    /// The layout for a device whose Gamepad API `mapping` is this.
+    pub fn for_device(mapping: &str) -> Self {
+        if mapping == "standard" {
+            Self::standard_gamepad()
+        } else {
+            Self::joystick()
+        }
+    }
+
+    /// The actions of the buttons pressed since `before` (a button held down acts once).
+    pub fn pressed(&self, before: &[bool], now: &[bool]) -> Vec<ButtonAction> {
+        self.actions
+            .iter()
+            .filter(|(b, _)| now.get(*b) == Some(&true) && before.get(*b) != Some(&true))
+            .map(|(_, a)| *a)
+            .collect()
+    }
+}
+
+/// The user's axis settings, one mapping per kind of device, kept across runs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct InputSettings {
+    /// For pads the system knows (the standard mapping).
+    pub gamepad: StickMapping,
+    /// For anything else (joysticks, pads without a known mapping).
+    pub joystick: StickMapping,
+}
+
+impl Default for InputSettings {
+    fn default() -> Self {
+        Self {
+            gamepad: StickMapping::standard_gamepad(),
+            joystick: StickMapping::joystick(),
+        }
+    }
+}
+
+impl InputSettings {
+    /// The mapping for a device of this `mapping`, its controls beyond `axes` left to the
+    /// keyboard.
+    pub fn for_device(&self, mapping: &str, axes: usize) -> StickMapping {
+        let mut layout = if mapping == "standard" {
+            self.gamepad
+        } else {
+            self.joystick
+        };
+        for (_, binding) in layout.bindings_mut() {
+            if binding.is_some_and(|b| b.axis >= axes) {
+                *binding = None;
+            }
+        }
+        layout
+    }
+
+    /// The mapping the user edits for a device of this `mapping`.
+    pub fn for_kind_mut(&mut self, mapping: &str) -> &mut StickMapping {
+        if mapping == "standard" {
+            &mut self.gamepad
+        } else {
+            &mut self.joystick
         }
     }
 }
@@ -288,9 +455,73 @@ mod tests {
         assert_eq!(c.pitch, Some(1.0), "stick back: nose up");
         assert!(c.roll.unwrap() > 0.0);
         assert_eq!(c.yaw, Some(0.0));
-        assert_eq!(c.throttle, Some(1.0));
+        assert_eq!(
+            c.throttle, None,
+            "a sprung stick does not set the throttle…"
+        );
+        assert_eq!(c.throttle_push, 1.0, "…it pushes it up");
+        assert!(c.deflected());
         let (idle, _) = StickMapping::standard_gamepad().read(&[0.0, -1.0, 0.0, 1.0]);
-        assert_eq!((idle.pitch, idle.throttle), (Some(-1.0), Some(0.0)));
+        assert_eq!((idle.pitch, idle.throttle_push), (Some(-1.0), -1.0));
+        let (centred, _) = StickMapping::standard_gamepad().read(&[0.02, -0.05, 0.0, 0.9]);
+        assert!(!centred.deflected(), "inside the dead zone, throttle aside");
+        // A joystick's lever is a position: forward (−1) is full, back idle.
+        let (lever, _) = StickMapping::joystick().read(&[0.0, 0.0, 0.0, -1.0]);
+        assert_eq!((lever.throttle, lever.throttle_push), (Some(1.0), 0.0));
+    }
+
+    #[test]
+    fn a_button_acts_once_when_pressed_and_not_while_held() {
+        let pad = ButtonMapping::standard_gamepad();
+        let mut now = vec![false; 17];
+        now[2] = true;
+        assert_eq!(
+            pad.pressed(&[false; 17], &now),
+            vec![ButtonAction::Figure(Figure::Hammerhead)]
+        );
+        assert!(pad.pressed(&now, &now).is_empty(), "held");
+        assert!(pad.pressed(&now, &[false; 17]).is_empty(), "released");
+        // A device with fewer buttons than the layout, or a new one (no "before").
+        assert_eq!(
+            pad.pressed(&[], &[true]),
+            vec![ButtonAction::Figure(Figure::Loop)]
+        );
+        let stick = ButtonMapping::for_device("");
+        let mut trigger = vec![false; 12];
+        trigger[0] = true;
+        trigger[7] = true;
+        assert_eq!(
+            stick.pressed(&[], &trigger),
+            vec![
+                ButtonAction::TakeOver,
+                ButtonAction::Figure(Figure::CubanEight)
+            ]
+        );
+        // Every figure, pause, reset and take-over has a button on both layouts.
+        for layout in [ButtonMapping::standard_gamepad(), ButtonMapping::joystick()] {
+            assert_eq!(layout.actions.len(), 9);
+            for f in Figure::ALL {
+                assert!(
+                    layout
+                        .actions
+                        .iter()
+                        .any(|(_, a)| *a == ButtonAction::Figure(f))
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_users_settings_survive_a_round_trip_and_fit_the_device() {
+        let mut settings = InputSettings::default();
+        settings.for_kind_mut("").pitch = Some(AxisBinding::inverted(3));
+        settings.gamepad.shape.expo = 0.6;
+        let text = serde_json::to_string(&settings).unwrap();
+        let back: InputSettings = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, settings);
+        assert_eq!(back.for_device("", 4).pitch, Some(AxisBinding::inverted(3)));
+        assert_eq!(back.for_device("", 3).pitch, None, "axis 3 of three");
+        assert_eq!(back.for_device("standard", 4).shape.expo, 0.6);
     }
 
     #[test]

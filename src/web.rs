@@ -130,9 +130,19 @@ impl WebHandle {
                 "drift_progress": replay.drift_progress(),
             })
         });
+        // The gamepad or joystick flying, or null.
+        let gamepad = shared.bench.gamepads.active().map(|a| {
+            serde_json::json!({
+                "name": a.reading.name,
+                "mapping": a.reading.mapping,
+                "axes": a.reading.axes.len(),
+                "buttons": a.reading.buttons.len(),
+            })
+        });
         if let Some(map) = state.as_object_mut() {
             map.insert("halt".into(), serde_json::Value::from(halt));
             map.insert("log".into(), log.unwrap_or_default());
+            map.insert("gamepad".into(), gamepad.unwrap_or_default());
         }
         state.to_string()
     }

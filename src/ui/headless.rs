@@ -50,9 +50,12 @@ impl HeadlessApp {
         let (options, mut notices) = AppOptions::from_query(query);
         let (model, model_notices) = AppModel::new(&options);
         notices.extend(model_notices);
+        let mut bench = Workbench::new(&options, vec![]);
+        // No device unless a test plugs one in (whatever the machine running it has).
+        bench.gamepads.set_source(Box::new(|| Ok(Vec::new())));
         let app = Self {
             model,
-            bench: Workbench::new(&options, vec![]),
+            bench,
             ctx: egui::Context::default(),
             size,
             frame: 0,

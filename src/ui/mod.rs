@@ -11,8 +11,10 @@
 pub mod atlas;
 pub mod charts;
 pub mod flight;
+pub mod gamepad;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
+pub mod input_panel;
 pub mod keys;
 mod layout;
 pub mod log_panel;
@@ -27,8 +29,10 @@ use std::collections::HashMap;
 
 use eframe::egui::{self, Color32, RichText};
 
+use crate::aircraft::ControlInputs;
 use crate::app_model::{AppModel, Command};
 use crate::autopilot::Figure;
+use crate::input_mapping::{ButtonAction, THROTTLE_RATE};
 use crate::options::{AppOptions, AppView, Notice, UiMode};
 use crate::scene::ViewSettings;
 use atlas::GpuViews;
@@ -61,6 +65,8 @@ pub struct Workbench {
     pub rects: HashMap<String, egui::Rect>,
     /// Logs the file picker or the page delivered, opened at the next frame.
     pub log_inbox: log_panel::LogInbox,
+    /// Gamepads and joysticks, and the user's axis settings for them.
+    pub gamepads: gamepad::Gamepads,
 }
 
 impl Workbench {
@@ -83,6 +89,7 @@ impl Workbench {
             commands: Vec::new(),
             rects: HashMap::new(),
             log_inbox: log_panel::LogInbox::default(),
+            gamepads: gamepad::Gamepads::default(),
         }
     }
 
@@ -215,12 +222,54 @@ impl Workbench {
         }
         let was_active = self.stick.active;
         let (stick, throttle) = self.stick.update(ctx, dt);
-        // A held key takes the controls from a figure; the stick springing back after a
-        // release only moves the controls of a manual flight (not a figure just started).
-        let manual = model.sim().maneuver().is_none();
-        if self.stick.held || ((self.stick.active || was_active) && manual) {
-            model.fly_manual(stick, throttle);
+        let pad = self.gamepads.poll(dt);
+        self.notices.extend(pad.notices);
+        for action in pad.actions {
+            match action {
+                ButtonAction::Figure(f) => self.send(Command::StartFigure(f)),
+                ButtonAction::TogglePause => self.send(Command::TogglePause),
+                ButtonAction::Reset => self.send(Command::Reset),
+                ButtonAction::TakeOver => {
+                    if model.sim().maneuver().is_some() {
+                        model.fly_manual(ControlInputs::default(), 0.0);
+                    }
+                }
+            }
         }
+        // A held key, or a stick out of its dead zone, takes the controls from a figure; the
+        // keys' stick springing back after a release only moves the controls of a manual
+        // flight (not a figure just started), and so does a centred pad.
+        let manual = model.sim().maneuver().is_none();
+        let pad_flies = pad.controls.is_some_and(|c| c.deflected());
+        if !(self.stick.held
+            || pad_flies
+            || ((self.stick.active || was_active || pad.controls.is_some()) && manual))
+        {
+            return;
+        }
+        let (stick, throttle) = match pad.controls {
+            Some(c) => {
+                // The pad's deflection is the control's whole travel, the keys' on top of it.
+                let zero = ControlInputs::default();
+                let deflection = c.over(zero);
+                let both = |a: f64, b: f64| (a + b).clamp(-1.0, 1.0);
+                let stick = ControlInputs {
+                    pitch: both(deflection.pitch, stick.pitch),
+                    roll: both(deflection.roll, stick.roll),
+                    yaw: both(deflection.yaw, stick.yaw),
+                    throttle: 0.0,
+                };
+                let lever = c
+                    .throttle
+                    .map_or(0.0, |t| t - model.sim().inputs().throttle);
+                (
+                    stick,
+                    throttle + lever + c.throttle_push * THROTTLE_RATE * dt,
+                )
+            }
+            None => (stick, throttle),
+        };
+        model.fly_manual(stick, throttle);
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui, model: &AppModel, narrow: bool) {
@@ -252,6 +301,7 @@ impl Workbench {
             if ui.button("?").on_hover_text("Keys (H)").clicked() {
                 self.help_open = !self.help_open;
             }
+            self.device_label(ui);
             ui.separator();
             match model.replay() {
                 Some(replay) => {
@@ -268,6 +318,26 @@ impl Workbench {
                 None => self.open_log_button(ui),
             }
         });
+    }
+
+    /// The gamepad or joystick flying, or the one just unplugged.
+    fn device_label(&mut self, ui: &mut egui::Ui) {
+        let (text, colour) = match (self.gamepads.active(), self.gamepads.unplugged()) {
+            (Some(a), _) => (
+                format!("pad: {}", short_device_name(&a.reading.name)),
+                Color32::from_rgb(150, 220, 150),
+            ),
+            (None, Some(name)) => (
+                format!("pad: {} unplugged", short_device_name(name)),
+                Color32::from_rgb(255, 180, 120),
+            ),
+            (None, None) => return,
+        };
+        ui.separator();
+        let label = ui.label(RichText::new(text).color(colour)).on_hover_text(
+            "The gamepad or joystick flying (Controls panel: its axes and settings)",
+        );
+        self.record_rect("device", label.rect);
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui, model: &AppModel) {
@@ -291,6 +361,12 @@ impl Workbench {
         egui::CollapsingHeader::new("Flight")
             .default_open(true)
             .show(ui, |ui| flight::flight_panel(ui, model, self));
+        let device = self.gamepads.active().is_some();
+        let controls = egui::CollapsingHeader::new("Controls")
+            .id_salt("controls")
+            .default_open(device)
+            .show(ui, |ui| input_panel::input_panel(ui, self));
+        self.record_rect("controls-header", controls.header_response.rect);
         egui::CollapsingHeader::new("Teach")
             .default_open(self.teach)
             .open(self.teach.then_some(true))
@@ -301,6 +377,18 @@ impl Workbench {
         if let Some(e) = &self.error {
             ui.colored_label(Color32::from_rgb(255, 140, 110), e);
         }
+    }
+}
+
+/// A device's name without the browser's vendor and product codes ("Xbox 360 Controller
+/// (XInput STANDARD GAMEPAD)" → "Xbox 360 Controller"), at most 28 characters.
+fn short_device_name(name: &str) -> String {
+    let name = name.split(" (").next().unwrap_or(name).trim();
+    let name = if name.is_empty() { "gamepad" } else { name };
+    if name.chars().count() > 28 {
+        format!("{}…", name.chars().take(27).collect::<String>())
+    } else {
+        name.to_string()
     }
 }
 

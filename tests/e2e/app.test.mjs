@@ -6,7 +6,8 @@
 // button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
 // notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
 // resize in a loop; (WebGL2) a lost context is rebuilt without losing the flight; and (issue 17)
-// a ULog dropped on the page is replayed, the views following it, and a bad file is a notice.
+// a ULog dropped on the page is replayed, the views following it, and a bad file is a notice;
+// (issue 18) a gamepad, through a fake Gamepad API, flies a pull-up, a figure, and a take-over.
 import fs from 'node:fs';
 import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
   assert, EXPECTED_BACKEND } from './lib.mjs';
@@ -107,6 +108,56 @@ try {
     const path = switches.map((s) => s.to).join(' ');
     assert(path.startsWith('zenith euler nadir'), `switch log ${path}`);
     assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+  });
+
+  await check('a gamepad (a fake navigator.getGamepads) flies a pull-up, starts a figure and takes over', async () => {
+    // The page's Gamepad API answers with window.__pads, which the test moves like a pilot.
+    const init = () => {
+      const button = (pressed) => ({ pressed, touched: pressed, value: pressed ? 1 : 0 });
+      window.__pads = [];
+      window.__setPad = (axes, pressed = [], mapping = 'standard', id = 'Xbox 360 Controller (XInput STANDARD GAMEPAD)') => {
+        window.__pads = [{ id, index: 0, connected: true, mapping, timestamp: performance.now(), axes,
+          buttons: Array.from({ length: 17 }, (_, i) => button(pressed.includes(i))) }];
+      };
+      navigator.getGamepads = () => window.__pads;
+    };
+    const p = await openPage(browser, `${base}/index.html`, {}, init);
+    await waitForApp(p);
+    await p.evaluate(() => window.__setPad([0, 0, 0, 0]));
+    const plugged = await until(p, (s) => s.gamepad !== null, 'the pad to be seen', 20_000);
+    assert(plugged.gamepad.name.startsWith('Xbox 360') && plugged.gamepad.mapping === 'standard',
+      `gamepad: ${JSON.stringify(plugged.gamepad)}`);
+    // Left stick pulled back: the nose comes up.
+    await p.evaluate(() => window.__setPad([0, 0.8, 0, 0]));
+    const pulled = await until(p, (s) => s.euler_deg[1] > plugged.euler_deg[1] + 20,
+      'θ to rise 20° with the stick back', 120_000);
+    assert(pulled.phase === 'manual', `phase ${pulled.phase}`);
+    await shot(p, '12-gamepad-pull-up');
+    const device = await widget(p, 'device');
+    assert(device.w > 20, 'the device is named in the top bar');
+    // Centred, then X: the hammerhead; then B: the pilot has it again.
+    await p.evaluate(() => window.__setPad([0, 0, 0, 0]));
+    await p.waitForTimeout(300);
+    await p.evaluate(() => window.__setPad([0, 0, 0, 0], [2]));
+    await until(p, (s) => s.maneuver === 'hammerhead', 'X to start the hammerhead', 20_000);
+    await p.evaluate(() => window.__setPad([0, 0, 0, 0]));
+    await p.waitForTimeout(300);
+    await p.evaluate(() => window.__setPad([0, 0, 0, 0], [1]));
+    await until(p, (s) => s.maneuver === null, 'B to take over from the autopilot', 20_000);
+    // Unplugged mid-flight: the flight goes on.
+    const before = await state(p);
+    await p.evaluate(() => { window.__pads = []; });
+    const gone = await until(p, (s) => s.gamepad === null && s.t > before.t + 0.5, 'the flight to go on unplugged', 60_000);
+    assert(gone.halt === null, `halted: ${gone.halt}`);
+    // A broken driver: one axis, NaN on it. A notice names it; nothing stops.
+    await p.evaluate(() => window.__setPad([NaN], [], '', 'Broken Wheel'));
+    await until(p, (s) => s.gamepad !== null, 'the odd device', 20_000);
+    await p.waitForTimeout(500);
+    const notices = await p.evaluate(() => JSON.parse(window.stereoflight.notices()));
+    assert(notices.some((n) => n.key.includes('Broken Wheel') && n.message.includes('NaN')),
+      `notices: ${JSON.stringify(notices)}`);
+    assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+    await p.context().close();
   });
 
   if (variant === 'webgl') {

@@ -130,7 +130,7 @@ fn ensure_components() -> Result<(), String> {
 }
 
 /// Debian packages the tests need, with why, and a file that shows each is installed.
-const SYSTEM_PACKAGES: [(&str, &str, &str); 3] = [
+const SYSTEM_PACKAGES: [(&str, &str, &str); 5] = [
     (
         "libvulkan1",
         "the Vulkan loader, for the offscreen rendering tests",
@@ -145,6 +145,16 @@ const SYSTEM_PACKAGES: [(&str, &str, &str); 3] = [
         "curl",
         "downloads the published egui-wgpu to check vendor/ against its patch",
         "/usr/bin/curl",
+    ),
+    (
+        "libudev-dev",
+        "the native app reads gamepads through libudev (gilrs), so it links against it",
+        "/usr/include/libudev.h",
+    ),
+    (
+        "pkg-config",
+        "finds libudev for the gamepad crate's build",
+        "/usr/bin/pkg-config",
     ),
 ];
 

@@ -1,0 +1,143 @@
+//! Flying by gamepad and joystick through the whole app (headless): a fake device's axes and
+//! buttons, read the way the platform's are, fly the aircraft, start and leave figures, and
+//! unplugging it mid-flight keeps the flight.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use eframe::egui;
+use stereoflight::autopilot::Figure;
+use stereoflight::ui::gamepad::DeviceReading;
+use stereoflight::ui::headless::HeadlessApp;
+
+/// A standard pad with these axes and these buttons down.
+fn pad(axes: [f64; 4], buttons: &[usize]) -> DeviceReading {
+    let mut pressed = vec![false; 17];
+    for b in buttons {
+        pressed[*b] = true;
+    }
+    DeviceReading {
+        key: "0".into(),
+        name: "Xbox 360 Controller (XInput STANDARD GAMEPAD)".into(),
+        mapping: "standard".into(),
+        axes: axes.to_vec(),
+        buttons: pressed,
+    }
+}
+
+/// The app with a device socket the test fills.
+fn app() -> (HeadlessApp, Rc<RefCell<Vec<DeviceReading>>>) {
+    let (mut app, notices) = HeadlessApp::new("", egui::vec2(1280.0, 720.0));
+    assert!(notices.is_empty());
+    let socket = Rc::new(RefCell::new(Vec::new()));
+    let plugged = socket.clone();
+    app.bench
+        .gamepads
+        .set_source(Box::new(move || Ok(plugged.borrow().clone())));
+    (app, socket)
+}
+
+#[test]
+fn the_left_stick_pulled_back_pitches_the_nose_up() {
+    let (mut app, socket) = app();
+    app.idle(10);
+    let level = app.model.readout().euler_deg[1];
+    socket.borrow_mut().push(pad([0.0, 0.7, 0.0, 0.0], &[]));
+    app.idle(90);
+    let pulled = app.model.readout().euler_deg[1];
+    assert!(
+        pulled > level + 15.0,
+        "θ {level:.1}° → {pulled:.1}° after 1.5 s of back stick"
+    );
+    assert!(app.rects().iter().any(|(name, _)| name == "device"));
+    // Pushed forward it comes down again.
+    socket.borrow_mut()[0] = pad([0.0, -0.7, 0.0, 0.0], &[]);
+    app.idle(60);
+    assert!(app.model.readout().euler_deg[1] < pulled - 10.0);
+}
+
+#[test]
+fn buttons_start_a_figure_and_take_over_from_it() {
+    let (mut app, socket) = app();
+    socket.borrow_mut().push(pad([0.0; 4], &[]));
+    app.idle(2);
+    socket.borrow_mut()[0] = pad([0.0; 4], &[2]);
+    app.idle(2);
+    assert_eq!(app.model.readout().maneuver, Some(Figure::Hammerhead), "X");
+    socket.borrow_mut()[0] = pad([0.0; 4], &[]);
+    app.idle(60);
+    assert_eq!(
+        app.model.readout().maneuver,
+        Some(Figure::Hammerhead),
+        "centred: the autopilot flies on"
+    );
+    socket.borrow_mut()[0] = pad([0.0; 4], &[1]);
+    app.idle(2);
+    assert_eq!(app.model.readout().maneuver, None, "B: the pilot has it");
+    socket.borrow_mut()[0] = pad([0.0; 4], &[9]);
+    app.idle(2);
+    assert!(app.model.paused(), "Start pauses");
+}
+
+#[test]
+fn a_device_unplugged_mid_flight_leaves_the_flight_flying() {
+    let (mut app, socket) = app();
+    socket.borrow_mut().push(pad([0.0, 0.3, 0.0, 0.0], &[]));
+    app.idle(30);
+    socket.borrow_mut().clear();
+    app.idle(1);
+    let t = app.model.readout().t;
+    assert!(
+        app.bench
+            .notices
+            .iter()
+            .any(|n| n.message.contains("unplugged")),
+        "{:?}",
+        app.bench.notices
+    );
+    app.idle(60);
+    assert!(app.model.readout().t > t + 0.9, "the flight goes on");
+    assert!(app.model.sim().halt().is_none());
+    // Plugged in again, it flies again.
+    socket.borrow_mut().push(pad([0.0; 4], &[]));
+    app.idle(1);
+    assert!(app.bench.gamepads.active().is_some());
+}
+
+#[test]
+fn a_sprung_throttle_stick_moves_the_throttle_and_letting_go_keeps_it() {
+    let (mut app, socket) = app();
+    socket.borrow_mut().push(pad([0.0; 4], &[]));
+    app.idle(2);
+    let before = app.model.sim().inputs().throttle;
+    // Right stick pushed up (−1 on axis 3) for half a second: +0.25 at the + key's rate.
+    socket.borrow_mut()[0] = pad([0.0, 0.0, 0.0, -1.0], &[]);
+    app.idle(30);
+    let pushed = app.model.sim().inputs().throttle;
+    assert!(
+        (pushed - (before + 0.25).min(1.0)).abs() < 0.02,
+        "{before} → {pushed}"
+    );
+    socket.borrow_mut()[0] = pad([0.0; 4], &[]);
+    app.idle(30);
+    assert_eq!(app.model.sim().inputs().throttle, pushed);
+}
+
+#[test]
+fn the_controls_panel_shows_the_device_and_its_settings() {
+    let (mut app, socket) = app();
+    socket.borrow_mut().push(DeviceReading {
+        key: "3".into(),
+        name: "Thrustmaster T.16000M".into(),
+        mapping: String::new(),
+        axes: vec![0.0, 0.0, 0.0, 1.0, f64::NAN],
+        buttons: vec![false; 16],
+    });
+    app.idle(3);
+    assert!(app.rects().iter().any(|(n, _)| n == "controls-header"));
+    let active = app.bench.gamepads.active().unwrap();
+    // The joystick layout: the lever on axis 3, pulled back (+1) is idle; axis 4 is bound to
+    // nothing, so its NaN goes unsaid.
+    assert_eq!(active.controls.throttle, Some(0.0));
+    assert!(app.bench.notices.is_empty(), "{:?}", app.bench.notices);
+}
