@@ -10,6 +10,7 @@ use std::rc::Rc;
 use eframe::egui;
 
 use crate::app_model::AppModel;
+use crate::input_mapping::InputSettings;
 use crate::options::{AppOptions, Notice};
 use crate::ui::Workbench;
 use crate::ui::atlas::GpuViews;
@@ -158,16 +159,10 @@ impl StereoflightApp {
                 s.samples = gpu.samples();
             }
             s.egui_ctx = Some(cc.egui_ctx.clone());
-            if let Some(text) = cc.storage.and_then(|st| st.get_string(INPUT_SETTINGS_KEY)) {
-                match serde_json::from_str(&text) {
-                    Ok(settings) => s.bench.gamepads.settings = settings,
-                    Err(e) => s.bench.notices.push(Notice {
-                        key: "controls".into(),
-                        message: format!(
-                            "the saved gamepad settings cannot be read ({e}); using the defaults"
-                        ),
-                    }),
-                }
+            match cc.storage.map(load_input_settings) {
+                Some(Ok(Some(settings))) => s.bench.gamepads.settings = settings,
+                Some(Err(notice)) => s.bench.notices.push(notice),
+                _ => {}
             }
         }
         Self { shared, gpu }
@@ -235,6 +230,21 @@ impl eframe::App for StereoflightApp {
     }
 }
 
+/// The gamepad settings saved by an earlier run, if any; a notice when they cannot be read (from
+/// another version, or edited by hand), and the defaults are used.
+fn load_input_settings(storage: &dyn eframe::Storage) -> Result<Option<InputSettings>, Notice> {
+    let Some(text) = storage.get_string(INPUT_SETTINGS_KEY) else {
+        return Ok(None);
+    };
+    serde_json::from_str(&text).map(Some).map_err(|e| Notice {
+        key: "controls".into(),
+        message: format!(
+            "the saved gamepad settings ('{}') cannot be read ({e}); using the defaults",
+            crate::options::quoted(&text)
+        ),
+    })
+}
+
 fn save_input_settings(storage: &mut dyn eframe::Storage, bench: &Workbench) {
     if let Ok(text) = serde_json::to_string(&bench.gamepads.settings) {
         storage.set_string(INPUT_SETTINGS_KEY, text);
@@ -268,4 +278,46 @@ pub fn run_native(options: AppOptions, notices: Vec<Notice>) -> Result<(), Strin
         Box::new(move |cc| Ok(Box::new(StereoflightApp::new(cc, shared)))),
     )
     .map_err(|e| format!("cannot open the window: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use eframe::Storage;
+    use std::collections::HashMap;
+
+    #[derive(Default)]
+    struct Memory(HashMap<String, String>);
+
+    impl eframe::Storage for Memory {
+        fn get_string(&self, key: &str) -> Option<String> {
+            self.0.get(key).cloned()
+        }
+        fn set_string(&mut self, key: &str, value: String) {
+            self.0.insert(key.into(), value);
+        }
+        fn remove_string(&mut self, key: &str) {
+            self.0.remove(key);
+        }
+        fn flush(&mut self) {}
+    }
+
+    #[test]
+    fn gamepad_settings_are_kept_and_bad_ones_are_a_notice() {
+        let mut storage = Memory::default();
+        assert_eq!(load_input_settings(&storage), Ok(None));
+        let (options, _) = AppOptions::from_query("");
+        let mut bench = Workbench::new(&options, vec![]);
+        bench.gamepads.settings.gamepad.pitch =
+            Some(crate::input_mapping::AxisBinding::inverted(1));
+        save_input_settings(&mut storage, &bench);
+        assert_eq!(
+            load_input_settings(&storage),
+            Ok(Some(bench.gamepads.settings))
+        );
+        storage.set_string(INPUT_SETTINGS_KEY, "{\"gamepad\": 3}".into());
+        let notice = load_input_settings(&storage).unwrap_err();
+        assert!(notice.message.contains("{\"gamepad\": 3}"), "{notice}");
+        assert!(notice.message.ends_with("using the defaults"), "{notice}");
+    }
 }

@@ -135,6 +135,10 @@ try {
     await shot(p, '12-gamepad-pull-up');
     const device = await widget(p, 'device');
     assert(device.w > 20, 'the device is named in the top bar');
+    const header = await widget(p, 'controls-header');
+    await p.mouse.click(header.x + header.w / 2, header.y + header.h / 2);
+    await p.waitForTimeout(500);
+    await shot(p, '13-controls-panel');
     // Centred, then X: the hammerhead; then B: the pilot has it again.
     await p.evaluate(() => window.__setPad([0, 0, 0, 0]));
     await p.waitForTimeout(300);
@@ -346,6 +350,35 @@ try {
     await shot(phone, '8-phone-landscape');
     assert(phone.errors.length === 0, `console errors: ${phone.errors.join(' | ')}`);
     await phone.context().close();
+  });
+
+  await check('saved gamepad settings are read at load (inverted pitch), and unreadable ones are a notice', async () => {
+    const padInit = (saved) => {
+      localStorage.setItem('stereoflight.input', saved);
+      window.__pads = [];
+      navigator.getGamepads = () => window.__pads;
+      window.__pull = (y) => {
+        window.__pads = [{ id: 'Test Pad (STANDARD GAMEPAD)', index: 0, connected: true, mapping: 'standard',
+          axes: [0, y, 0, 0], buttons: Array.from({ length: 17 }, () => ({ pressed: false, value: 0 })) }];
+      };
+    };
+    const pad = (pitch) => ({ pitch, roll: { axis: 0, invert: false }, yaw: { axis: 2, invert: false },
+      throttle: { axis: 3, invert: true }, shape: { dead_zone: 0.08, expo: 0.3 }, throttle_mode: 'Rate' });
+    const saved = JSON.stringify({ gamepad: pad({ axis: 1, invert: true }), joystick: pad({ axis: 1, invert: false }) });
+    const q = await openPage(browser, `${base}/index.html`, {}, `(${padInit})(${JSON.stringify(saved)})`);
+    await waitForApp(q);
+    const start = await state(q);
+    await q.evaluate(() => window.__pull(0.8));
+    await until(q, (s) => s.euler_deg[1] < start.euler_deg[1] - 15, 'the nose to go down: pitch is inverted', 120_000);
+    assert((await q.evaluate(() => JSON.parse(window.stereoflight.notices()))).length === 0, 'no notice');
+    await q.context().close();
+    const r = await openPage(browser, `${base}/index.html`, {}, `(${padInit})(${JSON.stringify('{"gamepad": 3}')})`);
+    await waitForApp(r);
+    await r.waitForTimeout(500);
+    const notices = await r.evaluate(() => JSON.parse(window.stereoflight.notices()));
+    assert(notices.some((n) => n.key === 'controls' && n.message.includes('using the defaults')),
+      `notices: ${JSON.stringify(notices)}`);
+    await r.context().close();
   });
 
   await check('a ULog dropped on the page is replayed: the views follow the log, and back to live', async () => {
