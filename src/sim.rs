@@ -381,7 +381,12 @@ impl Simulation {
     /// Flies on from `state` with `surfaces` (a figure's trimmed entry) without losing the
     /// history or the clock; the switch log starts again.
     pub fn restart_from(&mut self, state: FlightState, surfaces: Surfaces) {
-        let t = self.t();
+        self.restart_at(state, surfaces, self.t());
+    }
+
+    /// [`Self::restart_from`] with the clock set to `t` (a recorded flight's replay starts at
+    /// the recording's time, so its rows read the same).
+    pub fn restart_at(&mut self, state: FlightState, surfaces: Surfaces, t: f64) {
         self.integrator.reset(state, t);
         self.surfaces = surfaces;
         self.inputs = surfaces.to_inputs(&self.aircraft.controls);

@@ -20,6 +20,7 @@ use crate::aircraft::{Aircraft, ControlInputs, builtin_names};
 use crate::attitude::{Attitude, Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;
 use crate::options::{AppOptions, AppView, Notice};
+use crate::recorder::FlightRecording;
 use crate::sim::{START_ALTITUDE, SimConfig, Simulation};
 use history_memo::Memo;
 
@@ -62,6 +63,8 @@ pub struct AppModel {
     twin_plot_memo: Memo<PlotPoint>,
     /// A flight log shown instead of the live flight (which waits, paused).
     replay: Option<Replay>,
+    /// Every step of the live flight since the start or the last reset.
+    recording: FlightRecording,
 }
 
 fn notice(key: &str, message: String) -> Notice {
@@ -130,6 +133,7 @@ impl AppModel {
             plot_memo: Memo::new(),
             twin_plot_memo: Memo::new(),
             replay: None,
+            recording: FlightRecording::default(),
         };
         if let Some(euler) = options.attitude {
             model.set_attitude(euler);
@@ -264,7 +268,15 @@ impl AppModel {
         if let Some(twin) = &mut self.twin {
             twin.advance(real_dt);
         }
-        self.sim.advance(real_dt)
+        self.recording.before_steps(&self.sim);
+        let steps = self.sim.advance(real_dt);
+        self.recording.after_steps(&self.sim);
+        steps
+    }
+
+    /// The live flight's recording: every step since the start or the last reset.
+    pub fn recording(&self) -> &FlightRecording {
+        &self.recording
     }
 
     /// One step of both runs (the single-step button), from wherever the scrub stands.
@@ -274,7 +286,9 @@ impl AppModel {
         }
         self.resume_here();
         self.pause();
+        self.recording.before_steps(&self.sim);
         self.each_sim(Simulation::step);
+        self.recording.after_steps(&self.sim);
     }
 
     pub fn pause(&mut self) {
@@ -329,6 +343,8 @@ impl AppModel {
         }
         self.each_sim(Simulation::reset);
         self.after_restart();
+        // A new flight: its own recording.
+        self.recording = FlightRecording::default();
     }
 
     /// Starts a figure from trimmed level flight at its entry speed, where the aircraft is and

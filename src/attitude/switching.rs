@@ -91,6 +91,23 @@ impl SwitchingConfig {
         })
     }
 
+    /// Θ and h in radians, as [`Self::threshold`] and [`Self::hysteresis`] give them (a saved
+    /// configuration read back to the bit), within the ranges of [`Self::from_degrees`].
+    pub fn from_radians(threshold: f64, hysteresis: f64) -> Result<Self, ConfigError> {
+        let thresholds =
+            Self::THRESHOLD_MIN_DEG.to_radians()..=Self::THRESHOLD_MAX_DEG.to_radians();
+        if !thresholds.contains(&threshold) {
+            return Err(ConfigError::Threshold(threshold.to_degrees()));
+        }
+        if !(0.0..=Self::HYSTERESIS_MAX_DEG.to_radians()).contains(&hysteresis) {
+            return Err(ConfigError::Hysteresis(hysteresis.to_degrees()));
+        }
+        Ok(Self {
+            threshold,
+            hysteresis,
+        })
+    }
+
     /// Θ in radians.
     pub fn threshold(&self) -> f64 {
         self.threshold

@@ -40,6 +40,9 @@ enum Attitude {
     Matrix([usize; 9]),
 }
 
+/// The most comment lines passed over above a header.
+const MAX_COMMENT_LINES: usize = 64;
+
 /// Reads a CSV log: the format from its header, unless `mapping` says where the columns are.
 pub fn read(
     name: &str,
@@ -49,13 +52,22 @@ pub fn read(
     // The header line (at most 1 MiB of it) decides the delimiter, then goes back in front.
     let mut buffered = BufReader::with_capacity(1 << 16, reader);
     let mut first_line = Vec::new();
-    (&mut buffered)
-        .take(1 << 20)
-        .read_until(b'\n', &mut first_line)
-        .map_err(|e| LogError::Io {
-            name: name.to_string(),
-            message: e.to_string(),
-        })?;
+    // Comment lines above the header ('#': a flight recording's description) are passed over.
+    let mut comments = Vec::new();
+    loop {
+        first_line.clear();
+        (&mut buffered)
+            .take(1 << 20)
+            .read_until(b'\n', &mut first_line)
+            .map_err(|e| LogError::Io {
+                name: name.to_string(),
+                message: e.to_string(),
+            })?;
+        if first_line.first() != Some(&b'#') || comments.len() >= MAX_COMMENT_LINES {
+            break;
+        }
+        comments.push(String::from_utf8_lossy(&first_line).trim_end().to_string());
+    }
     if std::str::from_utf8(&first_line).is_err() {
         return Err(LogError::UnknownFormat(name.to_string()));
     }
@@ -103,7 +115,7 @@ pub fn read(
     };
     let mut series = AttitudeSeries::default();
     let mut side = Side::new(&columns);
-    let mut row = if has_header { 1 } else { 0 };
+    let mut row = comments.len() as u64 + u64::from(has_header);
     let mut take = |record: &csv::ByteRecord, row: u64| -> Result<(), LogError> {
         let values = match values_of(record, &columns) {
             Ok(v) => v,
@@ -149,7 +161,15 @@ pub fn read(
         }),
         start_time_s: t0,
         skipped: skipped.into_vec(),
-        notes: Vec::new(),
+        notes: if comments.first().map(String::as_str) == Some(crate::recorder::MAGIC) {
+            vec![
+                "a stereoflight flight recording: every step of the flight, with its controls \
+                 (the app flies it again from them to check its states)"
+                    .to_string(),
+            ]
+        } else {
+            Vec::new()
+        },
     };
     let side = side.finish(&columns, &header);
     Ok(FlightLog::new(source, t, attitude, side))

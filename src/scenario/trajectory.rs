@@ -41,7 +41,8 @@ pub struct TrajectoryRow {
     pub aileron_deg: f64,
     pub rudder_deg: f64,
     pub throttle: f64,
-    pub phase: &'static str,
+    /// The autopilot's phase, or "manual" (a flight recording's own, read from its file).
+    pub phase: std::borrow::Cow<'static, str>,
     /// Geodesic distance between the chart attitude and the shadow quaternion, rad.
     pub shadow_error: f64,
 }
@@ -82,13 +83,14 @@ impl TrajectoryRow {
             aileron_deg: surfaces.aileron.to_degrees(),
             rudder_deg: surfaces.rudder.to_degrees(),
             throttle: surfaces.throttle,
-            phase: sim.phase(),
+            phase: sim.phase().into(),
             shadow_error: s.shadow_error(),
         }
     }
 }
 
-const CSV_HEADER: &str = "t,north_m,east_m,down_m,altitude_m,v_north,v_east,v_down,airspeed,alpha_deg,beta_deg,psi_deg,theta_deg,phi_deg,chart,chart_1,chart_2,chart_3,chart_4,qw,qx,qy,qz,p,q,r,elevator_deg,aileron_deg,rudder_deg,throttle,phase,shadow_error";
+/// The header line of the CSV (`simulate`'s, and the first columns of a flight recording).
+pub const CSV_HEADER: &str = "t,north_m,east_m,down_m,altitude_m,v_north,v_east,v_down,airspeed,alpha_deg,beta_deg,psi_deg,theta_deg,phi_deg,chart,chart_1,chart_2,chart_3,chart_4,qw,qx,qy,qz,p,q,r,elevator_deg,aileron_deg,rudder_deg,throttle,phase,shadow_error";
 
 /// CSV with a header; `chart_1…chart_4` are the active chart's coordinates (`chart_4` only for
 /// the quaternion).
@@ -104,6 +106,12 @@ pub fn write_csv_header(out: &mut (impl Write + ?Sized)) -> io::Result<()> {
 
 /// One CSV row, for writing a flight as it is flown.
 pub fn write_csv_row(out: &mut (impl Write + ?Sized), r: &TrajectoryRow) -> io::Result<()> {
+    write_csv_fields(out, r)?;
+    writeln!(out)
+}
+
+/// One CSV row's fields, without the line's end (a flight recording adds its own columns).
+pub fn write_csv_fields(out: &mut (impl Write + ?Sized), r: &TrajectoryRow) -> io::Result<()> {
     let c = &r.chart_coordinates;
     let coordinate = |i: usize| c.get(i).map_or(String::new(), |v| format!("{v:?}"));
     let numbers = [
@@ -143,7 +151,7 @@ pub fn write_csv_row(out: &mut (impl Write + ?Sized), r: &TrajectoryRow) -> io::
             .collect::<Vec<_>>()
             .join(",")
     };
-    writeln!(
+    write!(
         out,
         "{},{},{},{},{},{},{},{},{}",
         join(&numbers),
