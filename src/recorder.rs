@@ -66,7 +66,8 @@ impl Segment {
     /// The phase of step `i`.
     fn phase(&self, i: usize) -> &str {
         let at = self.phases.partition_point(|(first, _)| *first <= i);
-        at.checked_sub(1).map_or("manual", |k| self.phases[k].1.as_str())
+        at.checked_sub(1)
+            .map_or("manual", |k| self.phases[k].1.as_str())
     }
 }
 
@@ -184,7 +185,9 @@ impl FlightRecording {
             return false;
         };
         if segment.phases.last().map(|(_, p)| p.as_str()) != Some(phase) {
-            segment.phases.push((segment.inputs.len(), phase.to_string()));
+            segment
+                .phases
+                .push((segment.inputs.len(), phase.to_string()));
         }
         segment.inputs.push(inputs);
         true
@@ -339,6 +342,7 @@ impl FlightRecording {
             name: name.to_string(),
             message,
         };
+        let line_count = text.lines().count();
         let mut lines = text.lines().enumerate();
         match lines.next() {
             Some((_, first)) if first.trim_end() == MAGIC => {}
@@ -393,6 +397,16 @@ impl FlightRecording {
                     });
                 };
                 last_line = i + 1;
+                if i + 1 == line_count && !text.ends_with('\n') {
+                    // A last line cut off part-way: the file was cut short.
+                    return Err(RecordingError::Truncated {
+                        name: name.to_string(),
+                        segment: k,
+                        found,
+                        expected,
+                        line: last_line,
+                    });
+                }
                 let fields: Vec<&str> = line.trim_end().rsplitn(6, ',').collect();
                 let bad = |what: &str| damaged(format!("line {}: {what}", i + 1));
                 if fields.len() != 6 {

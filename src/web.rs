@@ -128,6 +128,7 @@ impl WebHandle {
                 "duration_s": replay.log().duration(),
                 "time_scale": replay.time_scale(),
                 "drift_progress": replay.drift_progress(),
+                "notes": replay.log().source.notes,
             })
         });
         // The gamepad or joystick flying, or null.

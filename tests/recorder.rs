@@ -106,7 +106,7 @@ fn a_state_changed_in_the_file_is_found_to_the_column() {
     let altitude: f64 = fields[4].parse().unwrap();
     fields[4] = format!("{:?}", f64::from_bits(altitude.to_bits() + 1));
     lines[199] = fields.join(",");
-    let (read, rows) = FlightRecording::read("flight.csv", &lines.join("\n")).unwrap();
+    let (read, rows) = FlightRecording::read("flight.csv", &(lines.join("\n") + "\n")).unwrap();
     match read.verify(&rows).unwrap() {
         Verdict::Differs { line, column, .. } => {
             assert_eq!((line, column.as_str()), (200, "altitude_m"))
@@ -202,4 +202,49 @@ fn a_reset_starts_a_new_recording() {
     // Half a second asks for 120 steps; one advance takes at most 64.
     assert_eq!(model.recording().steps(), 64);
     assert_eq!(model.recording().segments.len(), 1);
+}
+
+#[test]
+fn a_saved_flight_opened_in_the_app_is_replayed_and_checked() {
+    use stereoflight::ui::headless::HeadlessApp;
+    use stereoflight::ui::log_panel::LogRequest;
+    let (mut app, _) = HeadlessApp::new("maneuver=hammerhead", eframe::egui::vec2(1280.0, 720.0));
+    app.idle(120);
+    let text = file_of(app.model.recording());
+    let steps = app.model.recording().steps();
+    assert!(steps >= 119 * 4, "two seconds at 240 Hz: {steps}");
+    app.bench
+        .open_log(&LogRequest::Bytes {
+            name: "friend.csv".into(),
+            bytes: text.clone().into_bytes(),
+        })
+        .unwrap();
+    app.idle(2);
+    let replay = app
+        .model
+        .replay()
+        .expect("the recording is replayed like a log");
+    assert_eq!(replay.log().len(), steps);
+    let notes = &replay.log().source.notes;
+    assert!(
+        notes.iter().any(|n| n
+            == &format!("flown again from its controls: all {steps} states equal to the last bit")),
+        "{notes:?}"
+    );
+    // Cut short in transit: replayed as far as it goes, and said so.
+    let cut = &text[..text.len() * 2 / 3];
+    app.bench
+        .open_log(&LogRequest::Bytes {
+            name: "cut.csv".into(),
+            bytes: cut.as_bytes().to_vec(),
+        })
+        .unwrap();
+    app.idle(2);
+    let notes = &app.model.replay().unwrap().log().source.notes;
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.starts_with("not flown again: cut.csv is truncated")),
+        "{notes:?}"
+    );
 }

@@ -70,6 +70,76 @@ pub fn flight_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) 
         "stick: pitch {:+.2} roll {:+.2} rudder {:+.2}",
         inputs.pitch, inputs.roll, inputs.yaw
     ));
+    recorder_row(ui, model, bench);
+}
+
+/// The recorder: how much of the flight it holds, and saving it.
+fn recorder_row(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    let recording = model.recording();
+    let steps = recording.steps();
+    let seconds = steps as f64 * model.sim().config().dt;
+    ui.horizontal_wrapped(|ui| {
+        let segments = recording
+            .segments
+            .iter()
+            .filter(|s| !s.inputs.is_empty())
+            .count();
+        ui.label(format!(
+            "recorded {}{}",
+            duration_text(seconds),
+            match segments {
+                0 | 1 => String::new(),
+                n => format!(" in {n} stretches"),
+            }
+        ))
+        .on_hover_text(
+            "Every step since the start or the last reset: the controls and the states. A \
+             jump (a figure's entry, teach mode, a change of scheme, a look back) starts a \
+             new stretch.",
+        );
+        if recording.full {
+            ui.colored_label(
+                egui::Color32::from_rgb(255, 180, 120),
+                "full (20 min): reset to record again",
+            );
+        }
+    });
+    ui.horizontal(|ui| {
+        let enabled = steps > 0;
+        let save = ui
+            .add_enabled(enabled, egui::Button::new("Save flight…"))
+            .on_hover_text(
+                "A file of every step with its controls: open it again (Open log…) to replay \
+                 it, and the app flies it again from its controls to check every state",
+            );
+        bench.record_rect("save-flight", save.rect);
+        let export = ui
+            .add_enabled(enabled, egui::Button::new("Export CSV…"))
+            .on_hover_text("The states of every step, as `stereoflight simulate` writes them");
+        bench.record_rect("export-csv", export.rect);
+        if save.clicked() {
+            bench.save_recording(ui.ctx(), model, false);
+        }
+        if export.clicked() {
+            bench.save_recording(ui.ctx(), model, true);
+        }
+    });
+    if let Some(outcome) = bench.save_status.get() {
+        match outcome {
+            Ok(text) => ui.label(egui::RichText::new(text).small()),
+            Err(e) => ui.colored_label(egui::Color32::from_rgb(255, 140, 110), e),
+        };
+    }
+}
+
+/// "12.5 s", "3 min 04 s".
+fn duration_text(seconds: f64) -> String {
+    if seconds < 60.0 {
+        format!("{seconds:.1} s")
+    } else {
+        let whole = seconds.round() as u64;
+        format!("{} min {:02} s", whole / 60, whole % 60)
+    }
 }
 
 pub fn figures_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {

@@ -14,6 +14,7 @@ use super::Workbench;
 use crate::app_model::{AppModel, Command};
 use crate::log::{FlightLog, LogError, ReadOptions};
 use crate::options::Notice;
+use crate::recorder::{FlightRecording, MAGIC, Verdict};
 
 /// A log to open, as the picker or a drop delivers it.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,6 +49,52 @@ impl LogRequest {
                 message: message.clone(),
             }),
         }
+    }
+}
+
+impl LogRequest {
+    /// For a flight recording: its states checked against the same controls flown again, as a
+    /// sentence for the Log panel; `None` for any other log.
+    fn recording_check(&self) -> Option<String> {
+        let (name, text) = match self {
+            LogRequest::Path(path) => {
+                let mut start = [0u8; MAGIC.len()];
+                let mut file = std::fs::File::open(path).ok()?;
+                std::io::Read::read_exact(&mut file, &mut start).ok()?;
+                if start != MAGIC.as_bytes() {
+                    return None;
+                }
+                (
+                    path.display().to_string(),
+                    std::fs::read_to_string(path).ok()?,
+                )
+            }
+            LogRequest::Bytes { name, bytes } => {
+                if !bytes.starts_with(MAGIC.as_bytes()) {
+                    return None;
+                }
+                (name.clone(), String::from_utf8_lossy(bytes).into_owned())
+            }
+            LogRequest::Unreadable { .. } => return None,
+        };
+        Some(match FlightRecording::read(&name, &text) {
+            Err(e) => format!("not flown again: {e}"),
+            Ok((recording, rows)) => match recording.verify(&rows) {
+                Ok(Verdict::Same { steps }) => format!(
+                    "flown again from its controls: all {steps} states equal to the last bit"
+                ),
+                Ok(Verdict::Differs {
+                    line,
+                    column,
+                    recorded,
+                    flown,
+                }) => format!(
+                    "flown again from its controls, it differs first at line {line}, {column}: \
+                     recorded {recorded}, flown {flown} (another build or version recorded it)"
+                ),
+                Err(e) => format!("not flown again: {e}"),
+            },
+        })
     }
 }
 
@@ -91,7 +138,10 @@ impl Workbench {
     /// Reads and queues one log (the JS API's `loadLog` comes here too). Returns the error.
     pub fn open_log(&mut self, request: &LogRequest) -> Result<(), LogError> {
         match request.read() {
-            Ok(log) => {
+            Ok(mut log) => {
+                if let Some(verdict) = request.recording_check() {
+                    log.source.notes.push(verdict);
+                }
                 let skipped: usize = log.source.skipped.iter().map(|s| s.count).sum();
                 if skipped > 0 {
                     let reasons: Vec<String> =

@@ -21,6 +21,7 @@ pub mod log_panel;
 mod overlays;
 pub mod plots;
 pub mod readouts;
+pub mod save_file;
 pub mod teach;
 pub mod time;
 pub mod view_widget;
@@ -67,6 +68,8 @@ pub struct Workbench {
     pub log_inbox: log_panel::LogInbox,
     /// Gamepads and joysticks, and the user's axis settings for them.
     pub gamepads: gamepad::Gamepads,
+    /// How the last save of a file went.
+    pub save_status: save_file::SaveStatus,
 }
 
 impl Workbench {
@@ -90,6 +93,7 @@ impl Workbench {
             rects: HashMap::new(),
             log_inbox: log_panel::LogInbox::default(),
             gamepads: gamepad::Gamepads::default(),
+            save_status: save_file::SaveStatus::default(),
         }
     }
 
@@ -318,6 +322,45 @@ impl Workbench {
                 None => self.open_log_button(ui),
             }
         });
+    }
+
+    /// Saves the live flight's recording (its own file, or `export`ed as simulate's CSV).
+    pub fn save_recording(&mut self, ctx: &egui::Context, model: &AppModel, export: bool) {
+        let recording = model.recording().clone();
+        let stem = format!("stereoflight-{}", model.sim().aircraft().name);
+        let (file_name, bytes): (String, save_file::MakeBytes) = if export {
+            (
+                format!("{stem}-states.csv"),
+                Box::new(move || {
+                    let mut out = Vec::new();
+                    recording
+                        .write_simulate_csv(&mut out)
+                        .map(|()| out)
+                        .map_err(|e| format!("cannot write the CSV: {e}"))
+                }),
+            )
+        } else {
+            (
+                format!("{stem}-flight.csv"),
+                Box::new(move || {
+                    let mut out = Vec::new();
+                    recording
+                        .write(&mut out, |_, _| {})
+                        .map(|()| out)
+                        .map_err(|e| format!("cannot write the recording: {e}"))
+                }),
+            )
+        };
+        save_file::save(
+            save_file::SaveRequest {
+                file_name,
+                kind: ("CSV", "csv"),
+                mime: "text/csv",
+                bytes,
+            },
+            self.save_status.clone(),
+            ctx.clone(),
+        );
     }
 
     /// The gamepad or joystick flying, or the one just unplugged.

@@ -164,6 +164,38 @@ try {
     await p.context().close();
   });
 
+  await check('a flown hammerhead saved as a file, dropped on another page, replays and flies again to the bit', async () => {
+    const p = await openPage(browser, `${base}/index.html?maneuver=hammerhead`, { acceptDownloads: true });
+    await waitForApp(p);
+    await until(p, (s) => s.t > 3, 'three seconds of the hammerhead', 120_000);
+    await p.evaluate(() => window.stereoflight.pause());
+    const save = await widget(p, 'save-flight');
+    const [download] = await Promise.all([
+      p.waitForEvent('download', { timeout: 30_000 }),
+      p.mouse.click(save.x + save.w / 2, save.y + save.h / 2),
+    ]);
+    const path = `${shots}/${variant}-flight.csv`;
+    await download.saveAs(path);
+    const absolute = fs.realpathSync(path);
+    assert(download.suggestedFilename() === 'stereoflight-extra300-flight.csv', download.suggestedFilename());
+    const text = fs.readFileSync(path, 'utf8');
+    assert(text.startsWith('# stereoflight flight recording\n'), text.slice(0, 80));
+    const rows = text.trimEnd().split('\n').length - 3;
+    await shot(p, '14-saved');
+    await p.context().close();
+    // The friend's page: the file dropped on it.
+    const q = await openPage(browser, `${base}/index.html`);
+    await waitForApp(q);
+    await dropFile(q, absolute, 'flight.csv');
+    const opened = await until(q, (s) => s.log !== null, 'the recording to open', 60_000);
+    assert(opened.log.samples === rows, `${opened.log.samples} samples for ${rows} rows`);
+    assert(opened.log.notes.includes(`flown again from its controls: all ${rows} states equal to the last bit`),
+      `notes: ${JSON.stringify(opened.log.notes)}`);
+    await shot(q, '15-friend-replays');
+    assert(q.errors.length === 0, `console errors: ${q.errors.join(' | ')}`);
+    await q.context().close();
+  });
+
   if (variant === 'webgl') {
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
       const before = await state(page);
