@@ -7,7 +7,8 @@
 use std::fmt;
 
 use crate::aircraft::builtin_names;
-use crate::attitude::{Euler, SwitchingConfig};
+use crate::app_model::FigureEntry;
+use crate::attitude::{Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;
 use crate::named_enum::named_enum;
 
@@ -80,7 +81,20 @@ pub struct AppOptions {
     /// A flight log to replay at the start: a path natively, a URL in the browser (which the
     /// page's script fetches; the log never leaves the user's machine otherwise).
     pub log: Option<String>,
+    /// How the attitude is integrated (three-regime unless set).
+    pub scheme: Option<Scheme>,
+    /// The switching hysteresis, degrees.
+    pub hysteresis_deg: f64,
+    /// Seconds into the figure (`maneuver`) to fly before showing it, paused there when
+    /// `autoplay=0`: a shared link's moment.
+    pub figure_time: Option<f64>,
+    /// Where and when the figure was entered (heading, altitude, north, east, clock), instead of
+    /// from the start of the flight.
+    pub entry: Option<FigureEntry>,
 }
+
+/// The longest `t` a link may ask the app to fly before it shows: 5 minutes of steps.
+pub const MAX_FIGURE_TIME_S: f64 = 300.0;
 
 impl Default for AppOptions {
     fn default() -> Self {
@@ -93,12 +107,16 @@ impl Default for AppOptions {
             autoplay: true,
             aircraft: "extra300".into(),
             log: None,
+            scheme: None,
+            hysteresis_deg: 0.0,
+            figure_time: None,
+            entry: None,
         }
     }
 }
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 8] = [
+pub const KEYS: [&str; 12] = [
     "maneuver",
     "view",
     "threshold",
@@ -107,6 +125,10 @@ pub const KEYS: [&str; 8] = [
     "autoplay",
     "aircraft",
     "log",
+    "scheme",
+    "hysteresis",
+    "t",
+    "entry",
 ];
 
 /// The most characters of a value a notice quotes; a 100 kB value once filled the window.
@@ -276,6 +298,62 @@ impl AppOptions {
                 }
                 self.aircraft = value.into();
             }
+            "scheme" => self.scheme = Some(one_of(key, value, &Scheme::ALL, Scheme::name)?),
+            "hysteresis" => {
+                let deg: f64 = value.parse().map_err(|_| {
+                    notice(format!(
+                        "'{}' is not a number (valid: 0 to 10 degrees); using 0",
+                        quoted(value)
+                    ))
+                })?;
+                SwitchingConfig::from_degrees(SwitchingConfig::THRESHOLD_DEFAULT_DEG, deg)
+                    .map_err(|e| notice(format!("{e}; using 0")))?;
+                self.hysteresis_deg = deg;
+            }
+            "t" => {
+                let t: f64 = value.parse().map_err(|_| {
+                    notice(format!(
+                        "'{}' is not a time in seconds (valid: 0 to {MAX_FIGURE_TIME_S}); the figure starts at its beginning",
+                        quoted(value)
+                    ))
+                })?;
+                if !(0.0..=MAX_FIGURE_TIME_S).contains(&t) {
+                    return Err(notice(format!(
+                        "{} s is out of range (valid: 0 to {MAX_FIGURE_TIME_S} s into the figure); the figure starts at its beginning",
+                        quoted(value)
+                    )));
+                }
+                self.figure_time = Some(t);
+            }
+            "entry" => {
+                let bad = || {
+                    notice(format!(
+                        "'{}' is not heading°,altitude m,north m,east m,clock s (e.g. 90,1500,0,0,0; altitude {}–{} m); the figure starts where the flight is",
+                        quoted(value),
+                        FigureEntry::ALTITUDES.start(),
+                        FigureEntry::ALTITUDES.end()
+                    ))
+                };
+                let n: Vec<f64> = value
+                    .split(',')
+                    .map(|v| v.trim().parse::<f64>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| bad())?;
+                let [heading_deg, altitude, north, east, clock] = n[..] else {
+                    return Err(bad());
+                };
+                let entry = FigureEntry {
+                    heading: heading_deg.to_radians(),
+                    altitude,
+                    north,
+                    east,
+                    clock,
+                };
+                if !entry.is_valid() {
+                    return Err(bad());
+                }
+                self.entry = Some(entry);
+            }
             "log" => {
                 if value.trim().is_empty() {
                     return Err(notice(
@@ -411,5 +489,54 @@ mod tests {
         assert_eq!(percent_decode("a+b"), "a b");
         assert_eq!(percent_decode("100%"), "100%");
         assert_eq!(percent_decode("%zz"), "%zz");
+    }
+
+    #[test]
+    fn a_links_moment_options_are_read_and_bad_ones_named() {
+        let (o, notices) = AppOptions::from_query(
+            "maneuver=loop&t=6.5&entry=90,1500,10,-20,3.25&scheme=quaternion&hysteresis=2",
+        );
+        assert!(notices.is_empty(), "{notices:?}");
+        assert_eq!(o.figure_time, Some(6.5));
+        let e = o.entry.unwrap();
+        assert_eq!(
+            (e.heading, e.altitude, e.north, e.east, e.clock),
+            (90f64.to_radians(), 1500.0, 10.0, -20.0, 3.25)
+        );
+        assert_eq!(
+            (o.scheme, o.hysteresis_deg),
+            (Some(Scheme::Quaternion), 2.0)
+        );
+        let (o, notices) =
+            AppOptions::from_query("t=-1&entry=90,50,0,0,0&scheme=rk4&hysteresis=45");
+        let text: Vec<String> = notices.iter().map(ToString::to_string).collect();
+        assert_eq!(text.len(), 4, "{text:?}");
+        assert!(
+            text[0].starts_with("t: -1 s is out of range (valid: 0 to 300 s"),
+            "{}",
+            text[0]
+        );
+        assert!(
+            text[1].starts_with("entry: '90,50,0,0,0' is not heading°,altitude m"),
+            "{}",
+            text[1]
+        );
+        assert!(
+            text[2].starts_with(
+                "scheme: unknown value 'rk4' (valid: three-regime, two-regime, euler, quaternion)"
+            ),
+            "{}",
+            text[2]
+        );
+        assert!(
+            text[3].starts_with("hysteresis: hysteresis 45° is out of range"),
+            "{}",
+            text[3]
+        );
+        assert_eq!(
+            o,
+            AppOptions::default(),
+            "every bad value keeps its default"
+        );
     }
 }

@@ -42,11 +42,19 @@ impl WebHandle {
     pub fn new(query: &str) -> Self {
         let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
         let (options, notices) = AppOptions::from_query(query);
-        Self {
+        let shared = Shared::new(&options, notices);
+        let handle = Self {
             runner: RefCell::new(eframe::WebRunner::new()),
-            shared: Rc::new(RefCell::new(Shared::new(&options, notices))),
+            shared: Rc::new(RefCell::new(shared)),
             canvas: RefCell::new(None),
+        };
+        // The page itself, until the page says otherwise.
+        if let Some(location) = web_sys::window().map(|w| w.location())
+            && let (Ok(origin), Ok(path)) = (location.origin(), location.pathname())
+        {
+            handle.set_link_base(&format!("{origin}{path}"));
         }
+        handle
     }
 
     /// Starts drawing on `canvas`. Fails (with a readable message) when the browser has
@@ -146,6 +154,28 @@ impl WebHandle {
             map.insert("gamepad".into(), gamepad.unwrap_or_default());
         }
         state.to_string()
+    }
+
+    /// The page options that show this moment again (without `?`): the figure, its entry and
+    /// how far into it, or the attitude; the view, Θ, the scheme; paused.
+    #[wasm_bindgen(js_name = momentQuery)]
+    pub fn moment_query(&self) -> String {
+        let shared = self.shared.borrow();
+        shared
+            .model
+            .moment_query(shared.bench.view, shared.bench.mode)
+    }
+
+    /// A link to this moment (what "Copy link" copies): `base` with the moment's options.
+    pub fn link(&self) -> String {
+        let shared = self.shared.borrow();
+        shared.bench.share_link(&shared.model)
+    }
+
+    /// The page a link opens (an embed's: the web app's `index.html` beside its script).
+    #[wasm_bindgen(js_name = setLinkBase)]
+    pub fn set_link_base(&self, base: &str) {
+        self.shared.borrow_mut().bench.link_base = Some(base.to_string());
     }
 
     /// The switch log: `[{"t", "from", "to", "theta_deg"}]`.

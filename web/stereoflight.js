@@ -149,6 +149,8 @@ export class Instance {
     if (options.width) host.style.width = cssLength(options.width);
     if (options.height) host.style.height = cssLength(options.height);
     this.handle = new WebHandle(queryOf(this.options));
+    // A link from an instance opens the whole app, beside this script.
+    this.handle.setLinkBase(new URL('./index.html', import.meta.url).href);
     // The notices are shown here, in the page's own small box, not by the app as well.
     this.showNotices(JSON.parse(this.handle.takeNotices()));
     this.acceptDrops();
@@ -266,6 +268,12 @@ export class Instance {
       const file = event.dataTransfer.files[0];
       if (file) this.loadLog(file).catch(() => {});
     }, true);
+  }
+
+  /// A link to this moment in the whole app (`index.html` beside this script, with the
+  /// options that show it again, paused): what its "Copy link" copies.
+  link() {
+    return this.call('link', () => this.handle.link());
   }
 
   /// The attitude in every chart, the active chart, the phase and t, now.

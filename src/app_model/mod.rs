@@ -13,6 +13,7 @@ pub mod history_memo;
 pub mod readout;
 pub mod replay;
 mod settings;
+pub mod share;
 
 use nalgebra::Vector2;
 
@@ -65,6 +66,58 @@ pub struct AppModel {
     replay: Option<Replay>,
     /// Every step of the live flight since the start or the last reset.
     recording: FlightRecording,
+    /// The figure the autopilot flies and where it was entered, until the pilot takes over.
+    figure_flight: Option<FigureFlight>,
+}
+
+/// Where and when a figure was entered: with the figure, all a replay needs to fly it again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FigureEntry {
+    /// Of the trimmed entry, rad.
+    pub heading: f64,
+    /// m
+    pub altitude: f64,
+    /// m, NED.
+    pub north: f64,
+    pub east: f64,
+    /// The simulation clock at the entry, s.
+    pub clock: f64,
+}
+
+impl FigureEntry {
+    /// The altitudes a figure is entered at (outside, it starts at the flight's start altitude).
+    pub const ALTITUDES: std::ops::RangeInclusive<f64> = 200.0..=6000.0;
+    /// The farthest a link's entry may be from the start, m, and its latest clock, s.
+    const FARTHEST: f64 = 1e7;
+
+    /// Finite, at a figure's altitude, and not absurdly far or late.
+    pub fn is_valid(&self) -> bool {
+        self.heading.is_finite()
+            && Self::ALTITUDES.contains(&self.altitude)
+            && self.north.abs() <= Self::FARTHEST
+            && self.east.abs() <= Self::FARTHEST
+            && (0.0..=Self::FARTHEST).contains(&self.clock)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FigureFlight {
+    figure: Figure,
+    entry: FigureEntry,
+}
+
+/// A moment of the live flight, as a shared link gives it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Moment {
+    /// `steps` of `dt` into `figure`, entered at `entry`.
+    Figure {
+        figure: Figure,
+        entry: FigureEntry,
+        steps: u64,
+        dt: f64,
+    },
+    /// Not in a figure: the attitude.
+    Attitude(Euler),
 }
 
 fn notice(key: &str, message: String) -> Notice {
@@ -96,9 +149,9 @@ impl AppModel {
         let mut settings = AppSettings {
             aircraft: aircraft.name.clone(),
             trim_speed: aircraft.speeds.trim,
-            scheme: Scheme::ThreeRegime,
+            scheme: options.scheme.unwrap_or(Scheme::ThreeRegime),
             threshold_deg: options.threshold_deg,
-            hysteresis_deg: 0.0,
+            hysteresis_deg: options.hysteresis_deg,
             // The compare view flies the plain-Euler twin from the start, at a step where the
             // difference shows.
             compare: options.view == AppView::Compare,
@@ -111,6 +164,15 @@ impl AppModel {
         if let Err(n) = settings.switching_or_notice() {
             notices.push(n);
             settings.threshold_deg = SwitchingConfig::THRESHOLD_DEFAULT_DEG;
+            settings.hysteresis_deg = 0.0;
+        }
+        if settings.compare && settings.scheme == Scheme::EulerOnly {
+            notices.push(notice(
+                "scheme",
+                "euler is the compare view's twin; the run it is compared with flies three-regime"
+                    .to_string(),
+            ));
+            settings.scheme = Scheme::ThreeRegime;
         }
         let dt = if settings.compare {
             settings.compare_dt
@@ -134,12 +196,31 @@ impl AppModel {
             twin_plot_memo: Memo::new(),
             replay: None,
             recording: FlightRecording::default(),
+            figure_flight: None,
         };
         if let Some(euler) = options.attitude {
             model.set_attitude(euler);
         }
-        if let Some(figure) = options.maneuver {
-            model.start_figure(figure);
+        match (options.maneuver, options.entry) {
+            (Some(figure), Some(entry)) => model.start_figure_at(figure, entry),
+            (Some(figure), None) => model.start_figure(figure),
+            (None, entry) => {
+                for (key, given) in [
+                    ("entry", entry.is_some()),
+                    ("t", options.figure_time.is_some()),
+                ] {
+                    if given {
+                        notices.push(notice(
+                            key,
+                            "says where in a figure to start, but no maneuver is given; ignored"
+                                .to_string(),
+                        ));
+                    }
+                }
+            }
+        }
+        if let (Some(_), Some(t)) = (options.maneuver, options.figure_time) {
+            model.fly_for(t);
         }
         if !options.autoplay {
             model.pause();
@@ -243,6 +324,7 @@ impl AppModel {
 
     fn after_restart(&mut self) {
         self.scrub = None;
+        self.figure_flight = None;
         self.manual_base = *self.sim.inputs();
         self.throttle = self.manual_base.throttle;
     }
@@ -350,37 +432,82 @@ impl AppModel {
     /// Starts a figure from trimmed level flight at its entry speed, where the aircraft is and
     /// on its heading (a figure entered from an arbitrary attitude would not be that figure).
     pub fn start_figure(&mut self, figure: Figure) {
+        let state = *self.sim.state();
+        let nose = state.attitude.earth_from_body().column(0).into_owned();
+        let heading = if nose.x.hypot(nose.y) > 1e-6 {
+            nose.y.atan2(nose.x)
+        } else {
+            state.attitude.to_euler().psi
+        };
+        let altitude = if FigureEntry::ALTITUDES.contains(&state.altitude()) {
+            state.altitude()
+        } else {
+            START_ALTITUDE
+        };
+        let entry = FigureEntry {
+            heading,
+            altitude,
+            north: state.position_ned.x,
+            east: state.position_ned.y,
+            clock: self.scrub.map_or(self.sim.t(), |i| self.sim.history()[i].t),
+        };
+        self.start_figure_at(figure, entry);
+    }
+
+    /// Starts a figure from its trimmed entry at `entry` (a shared link's): the same entry
+    /// and the same steps fly the same figure, state for state.
+    pub fn start_figure_at(&mut self, figure: Figure, entry: FigureEntry) {
         self.close_log();
         self.resume_here();
         let restart = |sim: &mut Simulation| {
             let aircraft = sim.aircraft().clone();
-            let state = *sim.state();
-            let nose = state.attitude.earth_from_body().column(0).into_owned();
-            let heading = if nose.x.hypot(nose.y) > 1e-6 {
-                nose.y.atan2(nose.x)
-            } else {
-                state.attitude.to_euler().psi
-            };
-            let altitude = if (200.0..6000.0).contains(&state.altitude()) {
-                state.altitude()
-            } else {
-                START_ALTITUDE
-            };
-            if let Ok(trim) = aircraft.trim(figure.entry_speed(&aircraft), altitude, heading) {
-                let mut entry = trim.state;
-                entry.position_ned.x = state.position_ned.x;
-                entry.position_ned.y = state.position_ned.y;
-                sim.restart_from(entry, trim.surfaces);
+            if let Ok(trim) =
+                aircraft.trim(figure.entry_speed(&aircraft), entry.altitude, entry.heading)
+            {
+                let mut start = trim.state;
+                start.position_ned.x = entry.north;
+                start.position_ned.y = entry.east;
+                sim.restart_at(start, trim.surfaces, entry.clock);
             }
             sim.start_figure(figure);
         };
         self.each_sim(restart);
+        self.figure_flight = Some(FigureFlight { figure, entry });
+    }
+
+    /// What a shared link needs to show this moment again: the figure, its entry and how far
+    /// into it (while the autopilot flies it), else the attitude.
+    pub fn moment(&self) -> Moment {
+        let (t, state) = match self.scrub {
+            Some(i) => (self.sim.history()[i].t, self.sim.history()[i].state),
+            None => (self.sim.t(), *self.sim.state()),
+        };
+        match self.figure_flight {
+            Some(f) if t >= f.entry.clock => Moment::Figure {
+                figure: f.figure,
+                entry: f.entry,
+                steps: ((t - f.entry.clock) / self.sim.config().dt).round() as u64,
+                dt: self.sim.config().dt,
+            },
+            _ => Moment::Attitude(state.attitude.to_euler()),
+        }
+    }
+
+    /// Flies `seconds` of steps at once (a link's moment in its figure), each recorded.
+    pub fn fly_for(&mut self, seconds: f64) {
+        let steps = (seconds / self.sim.config().dt).round() as u64;
+        self.recording.before_steps(&self.sim);
+        for _ in 0..steps {
+            self.each_sim(Simulation::step);
+            self.recording.after_steps(&self.sim);
+        }
     }
 
     /// Keyboard flying: `stick` is the keys' deflection about the trim of the moment they took
     /// over (pitch, roll, yaw in −1…1); `throttle_delta` moves the throttle.
     pub fn fly_manual(&mut self, stick: ControlInputs, throttle_delta: f64) {
         if self.sim.maneuver().is_some() {
+            self.figure_flight = None;
             self.manual_base = *self.sim.inputs();
             self.throttle = self.manual_base.throttle;
         }
@@ -398,6 +525,7 @@ impl AppModel {
     pub fn set_attitude(&mut self, euler: Euler) {
         self.close_log();
         self.resume_here();
+        self.figure_flight = None;
         self.each_sim(|sim| {
             let attitude = Attitude::Euler(euler);
             sim.set_attitude(attitude);

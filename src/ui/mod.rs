@@ -70,6 +70,11 @@ pub struct Workbench {
     pub gamepads: gamepad::Gamepads,
     /// How the last save of a file went.
     pub save_status: save_file::SaveStatus,
+    /// The page a shared link opens (the web app's `index.html`); natively a link is the
+    /// `stereoflight app` command line.
+    pub link_base: Option<String>,
+    /// When the last link was copied (the top bar says so for a moment), s ago.
+    link_copied: Option<f64>,
 }
 
 impl Workbench {
@@ -94,6 +99,8 @@ impl Workbench {
             log_inbox: log_panel::LogInbox::default(),
             gamepads: gamepad::Gamepads::default(),
             save_status: save_file::SaveStatus::default(),
+            link_base: None,
+            link_copied: None,
         }
     }
 
@@ -305,6 +312,9 @@ impl Workbench {
             if ui.button("?").on_hover_text("Keys (H)").clicked() {
                 self.help_open = !self.help_open;
             }
+            if model.replay().is_none() {
+                self.copy_link_button(ui, model);
+            }
             self.device_label(ui);
             ui.separator();
             match model.replay() {
@@ -322,6 +332,38 @@ impl Workbench {
                 None => self.open_log_button(ui),
             }
         });
+    }
+
+    /// A link to this moment: the page with the options that show it again (natively, the
+    /// command that opens it).
+    pub fn share_link(&self, model: &AppModel) -> String {
+        let query = model.moment_query(self.view, self.mode);
+        match &self.link_base {
+            Some(base) => format!("{base}?{query}"),
+            None => format!("stereoflight app \"{query}\""),
+        }
+    }
+
+    /// "Copy link": the moment's link to the clipboard.
+    fn copy_link_button(&mut self, ui: &mut egui::Ui, model: &AppModel) {
+        let copy = ui.button("Copy link").on_hover_text(
+            "A link that opens this moment again, paused: the figure and how far into it (or \
+             the attitude), the view, Θ and the scheme",
+        );
+        self.record_rect("copy-link", copy.rect);
+        if copy.clicked() {
+            ui.ctx().copy_text(self.share_link(model));
+            self.link_copied = Some(0.0);
+        }
+        if let Some(age) = &mut self.link_copied {
+            *age += f64::from(ui.input(|i| i.unstable_dt));
+            if *age < 3.0 {
+                ui.label(RichText::new("copied").small());
+                ui.ctx().request_repaint();
+            } else {
+                self.link_copied = None;
+            }
+        }
     }
 
     /// Saves the live flight's recording (its own file, or `export`ed as simulate's CSV).

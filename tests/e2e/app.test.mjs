@@ -196,6 +196,39 @@ try {
     await q.context().close();
   });
 
+  await check('a link copied in one page shows the same moment, to the digit, in another', async () => {
+    const a = await openPage(browser, `${base}/index.html?maneuver=hammerhead&view=overview&threshold=55`);
+    await waitForApp(a);
+    await until(a, (s) => s.t > 4, 'four seconds of the hammerhead', 120_000);
+    await a.evaluate(() => window.stereoflight.pause());
+    await a.waitForTimeout(200);
+    const here = await state(a);
+    const link = await a.evaluate(() => window.stereoflight.link());
+    assert(link.startsWith(`${base}/index.html?maneuver=hammerhead&t=`) && link.includes('view=overview')
+      && link.includes('threshold=55') && link.includes('autoplay=0'), link);
+    const copy = await widget(a, 'copy-link');
+    assert(copy.w > 20, 'the Copy link button');
+    await a.context().close();
+    const b = await openPage(browser, link);
+    await waitForApp(b);
+    await b.waitForTimeout(500);
+    const there = await state(b);
+    for (const key of ['t', 'chart', 'euler_deg', 'nadir', 'zenith', 'quaternion', 'phase', 'maneuver', 'paused']) {
+      assert(JSON.stringify(there[key]) === JSON.stringify(here[key]),
+        `${key}: ${JSON.stringify(here[key])} there ${JSON.stringify(there[key])}`);
+    }
+    await shot(b, '16-link-opened');
+    assert((await b.evaluate(() => JSON.parse(window.stereoflight.notices()))).length === 0, 'no notice');
+    await b.context().close();
+    // A link with a moment out of range: a notice, and the figure from its start.
+    const c = await openPage(browser, `${base}/index.html?maneuver=loop&t=9999&entry=0,50,0,0,0`);
+    await waitForApp(c);
+    const notices = await c.evaluate(() => JSON.parse(window.stereoflight.notices()));
+    assert(notices.some((n) => n.key === 't') && notices.some((n) => n.key === 'entry'), JSON.stringify(notices));
+    assert((await state(c)).maneuver === 'loop', 'the loop flies anyway');
+    await c.context().close();
+  });
+
   if (variant === 'webgl') {
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
       const before = await state(page);
