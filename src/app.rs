@@ -12,8 +12,8 @@ use eframe::egui;
 use crate::app_model::AppModel;
 use crate::input_mapping::InputSettings;
 use crate::options::{AppOptions, Notice};
-use crate::ui::Workbench;
 use crate::ui::atlas::GpuViews;
+use crate::ui::{SnapshotFor, Workbench};
 
 /// Where the user's gamepad and joystick settings are kept (eframe's storage: the browser's
 /// local storage, natively a file in the user's data folder).
@@ -107,6 +107,12 @@ pub struct Shared {
     /// devicePixelRatio and the canvas's real pixel size disagree (seen in emulated devices),
     /// the UI is scaled to the real one, so one egui point is always one CSS pixel.
     pub canvas_pixel_ratio: Option<Box<dyn Fn() -> Option<f32>>>,
+    /// The page's last `snapshot()`: the PNG, or why there is none (taken by the page).
+    pub snapshot_result: Option<Result<Vec<u8>, String>>,
+    /// Who the picture being taken is for.
+    snapshot_for: Option<SnapshotFor>,
+    /// Where egui's screenshot callback leaves the picture.
+    snapshot_slot: crate::ui::snapshot::PictureSlot,
 }
 
 impl Shared {
@@ -123,6 +129,9 @@ impl Shared {
             samples: 0,
             egui_ctx: None,
             canvas_pixel_ratio: None,
+            snapshot_result: None,
+            snapshot_for: None,
+            snapshot_slot: Default::default(),
         }
     }
 }
@@ -196,10 +205,43 @@ impl eframe::App for StereoflightApp {
             model,
             bench,
             stats,
+            snapshot_result,
+            snapshot_for,
+            snapshot_slot,
             ..
         } = &mut *shared;
         let start = now_ms();
+        if let Some(purpose) = *snapshot_for
+            && let Some(png) = snapshot_slot.lock().ok().and_then(|mut s| s.take())
+        {
+            *snapshot_for = None;
+            if let Some(for_page) = bench.snapshot_taken(ui.ctx(), purpose, png) {
+                *snapshot_result = Some(for_page);
+            }
+        }
         bench.ui(ui, model, self.gpu.as_mut(), dt);
+        if let Some(purpose) = bench.snapshot_wanted.take()
+            && snapshot_for.is_none()
+        {
+            // The next painted frame, cut to where the views are (labels and overlays with
+            // them), as a PNG.
+            *snapshot_for = Some(purpose);
+            let slot = snapshot_slot.clone();
+            let views = bench.views_rect();
+            let ppp = ui.ctx().pixels_per_point();
+            let ctx = ui.ctx().clone();
+            ui.ctx().request_screenshot(move |image| {
+                let png = match views {
+                    Some(rect) => crate::ui::snapshot::views_png(&image, rect, ppp),
+                    None => Err("no view is shown now".to_string()),
+                };
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some(png);
+                }
+                ctx.request_repaint();
+            });
+            ui.ctx().request_repaint();
+        }
         if let Some(gpu) = &mut self.gpu {
             gpu.hand_to_egui(ui.ctx());
         }

@@ -172,6 +172,28 @@ impl WebHandle {
         shared.bench.share_link(&shared.model)
     }
 
+    /// Asks for a picture of the views (the next frame's); [`Self::take_snapshot`] gives it.
+    #[wasm_bindgen(js_name = requestSnapshot)]
+    pub fn request_snapshot(&self) {
+        let mut shared = self.shared.borrow_mut();
+        shared.snapshot_result = None;
+        shared.bench.snapshot_wanted = Some(crate::ui::SnapshotFor::Page);
+        if let Some(ctx) = &shared.egui_ctx {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The requested picture as PNG bytes once taken (undefined until then); throws why
+    /// there is none.
+    #[wasm_bindgen(js_name = takeSnapshot)]
+    pub fn take_snapshot(&self) -> Result<Option<Vec<u8>>, JsValue> {
+        match self.shared.borrow_mut().snapshot_result.take() {
+            None => Ok(None),
+            Some(Ok(png)) => Ok(Some(png)),
+            Some(Err(e)) => Err(JsValue::from_str(&e)),
+        }
+    }
+
     /// The page a link opens (an embed's: the web app's `index.html` beside its script).
     #[wasm_bindgen(js_name = setLinkBase)]
     pub fn set_link_base(&self, base: &str) {

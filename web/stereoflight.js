@@ -276,6 +276,25 @@ export class Instance {
     return this.call('link', () => this.handle.link());
   }
 
+  /// The views as they are shown now (with their labels and overlays), as a PNG Blob. Rejects
+  /// with an Error when the instance is not drawn (off screen, or parked for want of GPU
+  /// contexts: scroll it into view first).
+  async snapshot() {
+    this.call('snapshot', () => {
+      if (!this.isLive) {
+        throw new Error('stereoflight: snapshot() needs the instance drawn, and it is off screen or parked; scroll it into view first');
+      }
+      this.handle.requestSnapshot();
+    });
+    const start = performance.now();
+    while (performance.now() - start < 10_000) {
+      await new Promise((resolve) => requestAnimationFrame(resolve));
+      const png = this.call('snapshot', () => this.handle.takeSnapshot());
+      if (png) return new Blob([png], { type: 'image/png' });
+    }
+    throw new Error('stereoflight: snapshot() got no frame within 10 s');
+  }
+
   /// The attitude in every chart, the active chart, the phase and t, now.
   state() {
     return this.call('state', () => JSON.parse(this.handle.state()));

@@ -22,6 +22,7 @@ mod overlays;
 pub mod plots;
 pub mod readouts;
 pub mod save_file;
+pub mod snapshot;
 pub mod teach;
 pub mod time;
 pub mod view_widget;
@@ -75,6 +76,17 @@ pub struct Workbench {
     pub link_base: Option<String>,
     /// When the last link was copied (the top bar says so for a moment), s ago.
     link_copied: Option<f64>,
+    /// A picture of the views asked for this frame, and who wants it.
+    pub snapshot_wanted: Option<SnapshotFor>,
+}
+
+/// Who asked for a picture of the views.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SnapshotFor {
+    /// "Save picture…": the save dialog, or a download.
+    Save,
+    /// The page's `snapshot()`.
+    Page,
 }
 
 impl Workbench {
@@ -101,6 +113,7 @@ impl Workbench {
             save_status: save_file::SaveStatus::default(),
             link_base: None,
             link_copied: None,
+            snapshot_wanted: None,
         }
     }
 
@@ -315,6 +328,13 @@ impl Workbench {
             if model.replay().is_none() {
                 self.copy_link_button(ui, model);
             }
+            let picture = ui
+                .button("Save picture…")
+                .on_hover_text("The views as they are now, as one PNG");
+            self.record_rect("save-picture", picture.rect);
+            if picture.clicked() {
+                self.snapshot_wanted = Some(SnapshotFor::Save);
+            }
             self.device_label(ui);
             ui.separator();
             match model.replay() {
@@ -362,6 +382,41 @@ impl Workbench {
                 ui.ctx().request_repaint();
             } else {
                 self.link_copied = None;
+            }
+        }
+    }
+
+    /// Where the views were laid out this frame, together (points).
+    pub fn views_rect(&self) -> Option<egui::Rect> {
+        self.rects
+            .iter()
+            .filter(|(name, _)| name.starts_with("view:"))
+            .map(|(_, r)| *r)
+            .reduce(|a, b| a.union(b))
+    }
+
+    /// Hands a finished picture of the views to whoever asked: the save dialog (or a
+    /// download), or the page (returned).
+    pub fn snapshot_taken(
+        &mut self,
+        ctx: &egui::Context,
+        purpose: SnapshotFor,
+        png: Result<Vec<u8>, String>,
+    ) -> Option<Result<Vec<u8>, String>> {
+        match purpose {
+            SnapshotFor::Page => Some(png),
+            SnapshotFor::Save => {
+                save_file::save(
+                    save_file::SaveRequest {
+                        file_name: "stereoflight-views.png".into(),
+                        kind: ("PNG", "png"),
+                        mime: "image/png",
+                        bytes: Box::new(move || png),
+                    },
+                    self.save_status.clone(),
+                    ctx.clone(),
+                );
+                None
             }
         }
     }

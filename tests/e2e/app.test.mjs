@@ -197,7 +197,8 @@ try {
   });
 
   await check('a link copied in one page shows the same moment, to the digit, in another', async () => {
-    const a = await openPage(browser, `${base}/index.html?maneuver=hammerhead&view=overview&threshold=55`);
+    const a = await openPage(browser, `${base}/index.html?maneuver=hammerhead&view=overview&threshold=55`,
+      { acceptDownloads: true });
     await waitForApp(a);
     await until(a, (s) => s.t > 4, 'four seconds of the hammerhead', 120_000);
     await a.evaluate(() => window.stereoflight.pause());
@@ -208,6 +209,18 @@ try {
       && link.includes('threshold=55') && link.includes('autoplay=0'), link);
     const copy = await widget(a, 'copy-link');
     assert(copy.w > 20, 'the Copy link button');
+    // Save picture: a PNG of the views, downloaded.
+    const picture = await widget(a, 'save-picture');
+    const [download] = await Promise.all([
+      a.waitForEvent('download', { timeout: 30_000 }),
+      a.mouse.click(picture.x + picture.w / 2, picture.y + picture.h / 2),
+    ]);
+    const png = `${shots}/${variant}-views.png`;
+    await download.saveAs(png);
+    const bytes = fs.readFileSync(png);
+    assert(download.suggestedFilename() === 'stereoflight-views.png'
+      && bytes.subarray(1, 4).toString() === 'PNG' && bytes.length > 20_000,
+    `${download.suggestedFilename()}: ${bytes.length} bytes`);
     await a.context().close();
     const b = await openPage(browser, link);
     await waitForApp(b);

@@ -7,6 +7,7 @@
 // path works; the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds; and (issue 17) the
 // lesson's real flight replays from its `log` attribute, and loadLog takes URLs, bytes, Files
 // and drops, with 'loaded' and 'error' events.
+import fs from 'node:fs';
 import { launch, newContext, openPage, pixelStats, suite, assert, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('embed.test.mjs', 'embed ');
@@ -118,6 +119,41 @@ try {
       return v.handle.paused();
     });
     assert(paused, 'pause()');
+  });
+
+  await check('snapshot() gives a PNG Blob of the views, and link() a link that shows the moment', async () => {
+    await bringIntoView(page, '#fig1');
+    await until(page, live, 'fig1', '#fig1 to draw');
+    const got = await page.evaluate(async () => {
+      const v = document.getElementById('fig1').instance;
+      const blob = await v.snapshot();
+      const bytes = new Uint8Array(await blob.arrayBuffer());
+      const view = new DataView(bytes.buffer);
+      const rect = v.host.getBoundingClientRect();
+      return {
+        type: blob.type, size: blob.size, signature: Array.from(bytes.slice(1, 4)),
+        width: view.getUint32(16), height: view.getUint32(20),
+        cssWidth: rect.width, cssHeight: rect.height, dpr: window.devicePixelRatio, link: v.link(),
+        bytes: Array.from(bytes),
+      };
+    });
+    fs.writeFileSync(`${shots}/${variant}-snapshot.png`, Buffer.from(got.bytes));
+    assert(got.type === 'image/png' && String.fromCharCode(...got.signature) === 'PNG', JSON.stringify(got));
+    // The instance is all view (ui minimal or none): the picture is its canvas, at device pixels.
+    assert(Math.abs(got.width - got.cssWidth * got.dpr) <= 2 && Math.abs(got.height - got.cssHeight * got.dpr) <= 2,
+      `picture ${got.width}×${got.height} for an instance of ${got.cssWidth}×${got.cssHeight} CSS px at DPR ${got.dpr}`);
+    assert(got.size > 5_000, `a PNG of ${got.size} bytes looks empty`);
+    assert(got.link.includes('/index.html?') && got.link.includes('autoplay=0'), got.link);
+    // Parked (no GPU context), it says what to do.
+    const error = await page.evaluate(async () => {
+      const v = document.getElementById('fig1').instance;
+      v.park();
+      let message = null;
+      try { await v.snapshot(); } catch (e) { message = e.message; }
+      v.wake(true);
+      return message;
+    });
+    assert(error && error.includes('scroll it into view'), `parked: ${error}`);
   });
 
   await check('a real flight replays from its log attribute; loadLog takes a URL, bytes, a File and a drop', async () => {
