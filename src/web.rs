@@ -48,6 +48,11 @@ impl WebHandle {
             shared: Rc::new(RefCell::new(shared)),
             canvas: RefCell::new(None),
         };
+        // A device whose pointer is a finger gets the touch controls from the start.
+        let coarse = web_sys::window()
+            .and_then(|w| w.match_media("(pointer: coarse)").ok().flatten())
+            .is_some_and(|m| m.matches());
+        handle.shared.borrow_mut().bench.touch.shown = coarse;
         // The page itself, until the page says otherwise.
         if let Some(location) = web_sys::window().map(|w| w.location())
             && let (Ok(origin), Ok(path)) = (location.origin(), location.pathname())
@@ -152,6 +157,12 @@ impl WebHandle {
             map.insert("halt".into(), serde_json::Value::from(halt));
             map.insert("log".into(), log.unwrap_or_default());
             map.insert("gamepad".into(), gamepad.unwrap_or_default());
+            // The touch controls: shown, and how many fingers they hold.
+            let touch = &shared.bench.touch;
+            map.insert(
+                "touch".into(),
+                serde_json::json!({"shown": touch.shown, "fingers": touch.fingers()}),
+            );
         }
         state.to_string()
     }

@@ -141,3 +141,75 @@ fn the_controls_panel_shows_the_device_and_its_settings() {
     assert_eq!(active.controls.throttle, Some(0.0));
     assert!(app.bench.notices.is_empty(), "{:?}", app.bench.notices);
 }
+
+/// A finger at `pos` (points), as a phone's touch screen reports it.
+fn touch(id: u64, phase: egui::TouchPhase, pos: egui::Pos2) -> egui::Event {
+    egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(id),
+        phase,
+        pos,
+        force: None,
+    }
+}
+
+#[test]
+fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 800.0));
+    app.bench.touch.shown = true;
+    app.idle(3);
+    let rect = |app: &HeadlessApp, name: &str| {
+        app.rects()
+            .into_iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("no {name}"))
+            .1
+    };
+    let stick = rect(&app, "touch-stick");
+    let view = rect(&app, "view:main");
+    assert!(
+        view.contains_rect(stick),
+        "the stick lies over the flight view"
+    );
+    let level = app.model.readout().euler_deg[1];
+    let centre = stick.center();
+    app.run(vec![touch(7, egui::TouchPhase::Start, centre)]);
+    // Pulled toward the pilot, two thirds of the travel.
+    let pulled = centre + egui::vec2(0.0, stick.height() / 3.0);
+    app.run(vec![touch(7, egui::TouchPhase::Move, pulled)]);
+    app.idle(90);
+    let up = app.model.readout().euler_deg[1];
+    assert!(up > level + 15.0, "θ {level:.1}° → {up:.1}°");
+    let held_pitch = app.model.sim().inputs().pitch;
+    // A second finger on the throttle while the stick is held: near idle.
+    let throttle = rect(&app, "touch-throttle");
+    let low = egui::pos2(
+        throttle.center().x,
+        throttle.bottom() - 0.1 * throttle.height(),
+    );
+    app.run(vec![touch(8, egui::TouchPhase::Start, low)]);
+    app.idle(2);
+    let set = app.model.sim().inputs().throttle;
+    assert!((set - 0.1).abs() < 0.02, "throttle {set}");
+    app.run(vec![
+        touch(8, egui::TouchPhase::End, low),
+        touch(7, egui::TouchPhase::End, pulled),
+    ]);
+    app.idle(30);
+    assert_eq!(app.model.sim().inputs().throttle, set, "the throttle stays");
+    assert!(
+        app.model.sim().inputs().pitch < held_pitch - 0.5,
+        "the stick springs back: {held_pitch} → {}",
+        app.model.sim().inputs().pitch
+    );
+    // A key hides them.
+    app.run(vec![egui::Event::Key {
+        key: egui::Key::ArrowUp,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    }]);
+    app.idle(1);
+    assert!(!app.rects().iter().any(|(n, _)| n == "touch-stick"));
+}

@@ -25,6 +25,7 @@ pub mod save_file;
 pub mod snapshot;
 pub mod teach;
 pub mod time;
+pub mod touch_controls;
 pub mod view_widget;
 
 use std::collections::HashMap;
@@ -78,6 +79,8 @@ pub struct Workbench {
     link_copied: Option<f64>,
     /// A picture of the views asked for this frame, and who wants it.
     pub snapshot_wanted: Option<SnapshotFor>,
+    /// The on-screen stick, rudder and throttle of phones and tablets.
+    pub touch: touch_controls::TouchControls,
 }
 
 /// Who asked for a picture of the views.
@@ -114,6 +117,7 @@ impl Workbench {
             link_base: None,
             link_copied: None,
             snapshot_wanted: None,
+            touch: touch_controls::TouchControls::default(),
         }
     }
 
@@ -217,6 +221,23 @@ impl Workbench {
                 });
             }
         }
+        if model.replay().is_none() {
+            let view = self.rects.get("view:main").copied();
+            if let Some(layout) = self
+                .touch
+                .draw(ui.ctx(), view, model.sim().inputs().throttle)
+            {
+                self.record_rect(
+                    "touch-stick",
+                    egui::Rect::from_center_size(
+                        layout.stick_centre,
+                        egui::Vec2::splat(2.0 * layout.stick_radius),
+                    ),
+                );
+                self.record_rect("touch-throttle", layout.throttle);
+                self.record_rect("touch-rudder", layout.rudder);
+            }
+        }
         self.halt_overlay(ui.ctx(), model);
         self.drop_hint(ui.ctx());
         self.notices_overlay(ui.ctx());
@@ -260,40 +281,45 @@ impl Workbench {
                 }
             }
         }
-        // A held key, or a stick out of its dead zone, takes the controls from a figure; the
-        // keys' stick springing back after a release only moves the controls of a manual
-        // flight (not a figure just started), and so does a centred pad.
+        let touch = self.touch.read(ctx, self.gamepads.active().is_some());
+        // A held key, a stick out of its dead zone or a finger on the touch stick takes the
+        // controls from a figure; the keys' stick springing back after a release only moves
+        // the controls of a manual flight (not a figure just started), and so does a centred
+        // pad or touch stick.
         let manual = model.sim().maneuver().is_none();
-        let pad_flies = pad.controls.is_some_and(|c| c.deflected());
+        let zero = ControlInputs::default();
+        let pad_stick = pad.controls.map(|c| c.over(zero));
+        let deflected = |c: &ControlInputs| c.pitch != 0.0 || c.roll != 0.0 || c.yaw != 0.0;
+        let device_flies = pad.controls.is_some_and(|c| c.deflected())
+            || touch.stick.as_ref().is_some_and(deflected)
+            || touch.throttle.is_some();
+        let device_present = pad.controls.is_some() || touch.stick.is_some();
         if !(self.stick.held
-            || pad_flies
-            || ((self.stick.active || was_active || pad.controls.is_some()) && manual))
+            || device_flies
+            || ((self.stick.active || was_active || device_present) && manual))
         {
             return;
         }
-        let (stick, throttle) = match pad.controls {
-            Some(c) => {
-                // The pad's deflection is the control's whole travel, the keys' on top of it.
-                let zero = ControlInputs::default();
-                let deflection = c.over(zero);
-                let both = |a: f64, b: f64| (a + b).clamp(-1.0, 1.0);
-                let stick = ControlInputs {
-                    pitch: both(deflection.pitch, stick.pitch),
-                    roll: both(deflection.roll, stick.roll),
-                    yaw: both(deflection.yaw, stick.yaw),
-                    throttle: 0.0,
-                };
-                let lever = c
-                    .throttle
-                    .map_or(0.0, |t| t - model.sim().inputs().throttle);
-                (
-                    stick,
-                    throttle + lever + c.throttle_push * THROTTLE_RATE * dt,
-                )
-            }
-            None => (stick, throttle),
+        // A pad's or the touch stick's deflection is the control's whole travel, the keys' on
+        // top of it.
+        let both = |a: f64, b: f64, c: f64| (a + b + c).clamp(-1.0, 1.0);
+        let (p, t) = (pad_stick.unwrap_or(zero), touch.stick.unwrap_or(zero));
+        let deflection = ControlInputs {
+            pitch: both(stick.pitch, p.pitch, t.pitch),
+            roll: both(stick.roll, p.roll, t.roll),
+            yaw: both(stick.yaw, p.yaw, t.yaw),
+            throttle: 0.0,
         };
-        model.fly_manual(stick, throttle);
+        let now = model.sim().inputs().throttle;
+        let mut throttle = throttle;
+        if let Some(c) = pad.controls {
+            throttle +=
+                c.throttle.map_or(0.0, |lever| lever - now) + c.throttle_push * THROTTLE_RATE * dt;
+        }
+        if let Some(slider) = touch.throttle {
+            throttle = slider - now;
+        }
+        model.fly_manual(deflection, throttle);
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui, model: &AppModel, narrow: bool) {

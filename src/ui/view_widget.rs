@@ -90,7 +90,14 @@ pub fn show(
         settings.orbit = Some(orbit);
     }
     if response.hovered() {
-        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        // A finger on a touch control and one here are no pinch.
+        let pinch_free = !super::touch_controls::holds_a_finger(ui.ctx());
+        let (scroll, pinch) = ui.input(|i| {
+            (
+                i.smooth_scroll_delta.y,
+                if pinch_free { i.zoom_delta() } else { 1.0 },
+            )
+        });
         if scroll != 0.0 || pinch != 1.0 {
             orbit = orbit.scrolled(scroll, pinch);
             settings.orbit = Some(orbit);

@@ -242,6 +242,49 @@ try {
     await c.context().close();
   });
 
+  await check('on a phone the touch stick pitches up, and a pinch on a plane view still zooms', async () => {
+    // At a device scale of 1: under Chromium's emulation of a higher one the app scales its UI
+    // to the canvas's real pixels, and eframe then places every touch and click that many
+    // times too far (a real phone's canvas matches its pixel ratio, and is not scaled).
+    const p = await openPage(browser, `${base}/index.html`,
+      { viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
+    await waitForApp(p);
+    const cdp = await p.context().newCDPSession(p);
+    const touches = (type, points) => cdp.send('Input.dispatchTouchEvent', {
+      type, touchPoints: points.map(([x, y, id]) => ({ x, y, id, radiusX: 2, radiusY: 2, force: 1 })),
+    });
+    const stick = await widget(p, 'touch-stick');
+    const start = await state(p);
+    const [cx, cy] = [stick.x + stick.w / 2, stick.y + stick.h / 2];
+    await touches('touchStart', [[cx, cy, 1]]);
+    await touches('touchMove', [[cx, cy + stick.h / 3, 1]]);
+    const up = await until(p, (s) => s.euler_deg[1] > start.euler_deg[1] + 15, 'θ to rise 15° with the touch stick pulled', 120_000);
+    assert(up.phase === 'manual', `phase ${up.phase}`);
+    await shot(p, '17-phone-touch-stick');
+    await touches('touchEnd', []);
+    await p.evaluate(() => window.stereoflight.pause());
+    // Two fingers spread on the nadir plane: it zooms (the picture there changes), the flight
+    // stays paused.
+    const nadir = await widget(p, 'view:nadir');
+    const y = Math.min(nadir.y + nadir.h / 2, 820);
+    const x = nadir.x + nadir.w / 2;
+    await p.waitForTimeout(300);
+    const region = { x: nadir.x, y: nadir.y, width: nadir.w, height: Math.min(nadir.h, 844 - nadir.y) };
+    const before = await p.screenshot({ clip: region });
+    await touches('touchStart', [[x - 20, y, 2], [x + 20, y, 3]]);
+    for (let k = 1; k <= 8; k++) {
+      await touches('touchMove', [[x - 20 - 6 * k, y, 2], [x + 20 + 6 * k, y, 3]]);
+      await p.waitForTimeout(30);
+    }
+    await touches('touchEnd', []);
+    await p.waitForTimeout(400);
+    const after = await p.screenshot({ clip: region });
+    assert(Buffer.compare(before, after) !== 0, 'the pinch did not change the nadir view');
+    assert((await state(p)).paused, 'the pinch started the flight');
+    assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+    await p.context().close();
+  });
+
   if (variant === 'webgl') {
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
       const before = await state(page);
