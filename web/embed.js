@@ -13,6 +13,8 @@
 //   { stereoflight: 1, id?, call: 'state' }
 //   { stereoflight: 1, id?, call: 'loadLog', url: 'flight.ulg' }   (or bytes: an ArrayBuffer)
 //   { stereoflight: 1, id?, call: 'closeLog' }
+//   { stereoflight: 1, id?, call: 'link' }       (result: a link to this moment in the app)
+//   { stereoflight: 1, id?, call: 'snapshot' }   (result: a PNG Blob of the views)
 // Replies and events from the frame, to the parent:
 //   { stereoflight: 1, id, ok: true, result? } | { stereoflight: 1, id, ok: false, error }
 //   { stereoflight: 1, event: 'state', state }   (at most 10 a second while running)
@@ -58,6 +60,8 @@ const CALLS = {
   state: { args: [], run: (v) => v.state() },
   loadLog: { args: [], run: (v, m) => v.loadLog(m.bytes instanceof ArrayBuffer ? m.bytes : m.url) },
   closeLog: { args: [], run: (v) => v.closeLog() },
+  link: { args: [], run: (v) => v.link() },
+  snapshot: { args: [], run: (v) => v.snapshot() },
 };
 
 function post(message) {

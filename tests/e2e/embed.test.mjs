@@ -273,7 +273,9 @@ try {
       const seen = { replies: [], states: 0 };
       window.addEventListener('message', (e) => {
         if (e.source !== frame.contentWindow || !e.data || e.data.stereoflight !== 1) return;
-        if (e.data.id !== undefined) seen.replies.push(e.data);
+        // A Blob (the snapshot's) as what it is, for the test to read.
+        const blob = e.data.result instanceof Blob ? { size: e.data.result.size, type: e.data.result.type } : null;
+        if (e.data.id !== undefined) seen.replies.push(blob ? { ...e.data, result: blob } : e.data);
         if (e.data.event === 'state') seen.states += 1;
       });
       const send = (m) => frame.contentWindow.postMessage(m, '*');
@@ -284,13 +286,20 @@ try {
         send({ stereoflight: 1, id: 'fly', call: 'runManeuver', name: 'hammerhead' });
         send({ stereoflight: 1, id: 'bad-name', call: 'runManeuver', name: 'barrel-roll' });
         setTimeout(() => send({ stereoflight: 1, id: 'state', call: 'state' }), 3000);
-        setTimeout(() => resolve(seen), 4500);
+        setTimeout(() => send({ stereoflight: 1, id: 'link', call: 'link' }), 3100);
+        setTimeout(() => send({ stereoflight: 1, id: 'snapshot', call: 'snapshot' }), 3200);
+        setTimeout(() => resolve(seen), 5500);
       };
       // The frame may still be loading its module.
       setTimeout(start, 2500);
     }));
     const ids = got.replies.map((r) => r.id).sort().join(',');
-    assert(ids === 'bad-name,fly,state', `replies ${JSON.stringify(got.replies)}`);
+    assert(ids === 'bad-name,fly,link,snapshot,state', `replies ${JSON.stringify(got.replies)}`);
+    const link = got.replies.find((r) => r.id === 'link');
+    assert(link.ok && link.result.includes('/index.html?maneuver=hammerhead&t='), `link reply ${JSON.stringify(link)}`);
+    const snapshot = got.replies.find((r) => r.id === 'snapshot');
+    assert(snapshot.ok && snapshot.result.size > 5000
+      && snapshot.result.type === 'image/png', `snapshot reply ${JSON.stringify(snapshot)} (${snapshot.result?.size} bytes)`);
     const fly = got.replies.find((r) => r.id === 'fly');
     assert(fly.ok === true, `runManeuver reply ${JSON.stringify(fly)}`);
     const bad = got.replies.find((r) => r.id === 'bad-name');
