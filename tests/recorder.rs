@@ -231,6 +231,7 @@ fn a_saved_flight_opened_in_the_app_is_replayed_and_checked() {
             == &format!("flown again from its controls: all {steps} states equal to the last bit")),
         "{notes:?}"
     );
+    assert!(app.bench.notices.is_empty(), "{:?}", app.bench.notices);
     // Cut short in transit: replayed as far as it goes, and said so.
     let cut = &text[..text.len() * 2 / 3];
     app.bench
@@ -246,5 +247,14 @@ fn a_saved_flight_opened_in_the_app_is_replayed_and_checked() {
             .iter()
             .any(|n| n.starts_with("not flown again: cut.csv is truncated")),
         "{notes:?}"
+    );
+    // Said out loud too, unlike a recording that checks out.
+    assert!(
+        app.bench
+            .notices
+            .iter()
+            .any(|n| n.key == "recording" && n.message.contains("truncated")),
+        "{:?}",
+        app.bench.notices
     );
 }

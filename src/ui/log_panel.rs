@@ -54,8 +54,9 @@ impl LogRequest {
 
 impl LogRequest {
     /// For a flight recording: its states checked against the same controls flown again, as a
-    /// sentence for the Log panel; `None` for any other log.
-    fn recording_check(&self) -> Option<String> {
+    /// sentence for the Log panel, and whether it is trouble (not checked, or different);
+    /// `None` for any other log.
+    fn recording_check(&self) -> Option<(String, bool)> {
         let (name, text) = match self {
             LogRequest::Path(path) => {
                 let mut start = [0u8; MAGIC.len()];
@@ -78,21 +79,28 @@ impl LogRequest {
             LogRequest::Unreadable { .. } => return None,
         };
         Some(match FlightRecording::read(&name, &text) {
-            Err(e) => format!("not flown again: {e}"),
+            Err(e) => (format!("not flown again: {e}"), true),
             Ok((recording, rows)) => match recording.verify(&rows) {
-                Ok(Verdict::Same { steps }) => format!(
-                    "flown again from its controls: all {steps} states equal to the last bit"
+                Ok(Verdict::Same { steps }) => (
+                    format!(
+                        "flown again from its controls: all {steps} states equal to the last bit"
+                    ),
+                    false,
                 ),
                 Ok(Verdict::Differs {
                     line,
                     column,
                     recorded,
                     flown,
-                }) => format!(
-                    "flown again from its controls, it differs first at line {line}, {column}: \
-                     recorded {recorded}, flown {flown} (another build or version recorded it)"
+                }) => (
+                    format!(
+                        "flown again from its controls, it differs first at line {line}, \
+                         {column}: recorded {recorded}, flown {flown} (another build or version \
+                         recorded it)"
+                    ),
+                    true,
                 ),
-                Err(e) => format!("not flown again: {e}"),
+                Err(e) => (format!("not flown again: {e}"), true),
             },
         })
     }
@@ -139,7 +147,14 @@ impl Workbench {
     pub fn open_log(&mut self, request: &LogRequest) -> Result<(), LogError> {
         match request.read() {
             Ok(mut log) => {
-                if let Some(verdict) = request.recording_check() {
+                if let Some((verdict, trouble)) = request.recording_check() {
+                    if trouble {
+                        // A recording that cannot be checked, or differs: said out loud too.
+                        self.notices.push(Notice {
+                            key: "recording".into(),
+                            message: format!("{}: {verdict}", log.source.name),
+                        });
+                    }
                     log.source.notes.push(verdict);
                 }
                 let skipped: usize = log.source.skipped.iter().map(|s| s.count).sum();
