@@ -15,6 +15,9 @@ use serde::{Deserialize, Serialize};
 use crate::aircraft::ControlInputs;
 use crate::autopilot::Figure;
 
+/// Beyond this a stick control's axis does not rest at its centre (it is a trigger).
+const REST_LIMIT: f64 = 0.9;
+
 /// The largest dead zone: half the travel.
 pub const MAX_DEAD_ZONE: f64 = 0.5;
 
@@ -115,7 +118,7 @@ pub enum ThrottleMode {
 pub const THROTTLE_RATE: f64 = 0.5;
 
 /// What was wrong with a device's axes this time (each said once by the UI, not every frame).
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AxisProblem {
     /// A control bound to an axis the device does not have.
     #[error("{control} is set to axis {axis}, but the device has {}; it reads as centred", axes_text(*.axes))]
@@ -126,6 +129,19 @@ pub enum AxisProblem {
         axis: usize,
         /// How many the device has.
         axes: usize,
+    },
+    /// A stick control's axis that rests at an end when the device appears: a trigger (or a
+    /// lever) reported as an axis, which would hold the control fully over.
+    #[error(
+        "{control} is set to axis {axis}, which rests at {value:+.2} (a trigger reported as an axis?); it is left out until you choose its axis in the Controls panel"
+    )]
+    OffCentre {
+        /// The control.
+        control: &'static str,
+        /// Its axis.
+        axis: usize,
+        /// What it read.
+        value: f64,
     },
     /// An axis that reported NaN or infinity (a broken driver).
     #[error("axis {axis} reads {value}, not a number in −1…1; it reads as centred")]
@@ -192,6 +208,27 @@ impl StickMapping {
     /// the keyboard (a two-axis stick flies pitch and roll only).
     pub fn for_device(mapping: &str, axes: usize) -> Self {
         InputSettings::default().for_device(mapping, axes)
+    }
+
+    /// The stick controls (pitch, roll, yaw) whose axis reads beyond ±0.9 now: read when a
+    /// device appears, where a stick rests at its centre and a trigger at an end.
+    pub fn off_centre(&self, axes: &[f64]) -> Vec<AxisProblem> {
+        [
+            ("pitch", self.pitch),
+            ("roll", self.roll),
+            ("yaw", self.yaw),
+        ]
+        .into_iter()
+        .filter_map(|(control, binding)| {
+            let b = binding?;
+            let value = *axes.get(b.axis)?;
+            (value.is_finite() && value.abs() > REST_LIMIT).then_some(AxisProblem::OffCentre {
+                control,
+                axis: b.axis,
+                value,
+            })
+        })
+        .collect()
     }
 
     /// The controls the device's `axes` ask for, and what was wrong with them. A control with
@@ -468,6 +505,29 @@ mod tests {
         // A joystick's lever is a position: forward (−1) is full, back idle.
         let (lever, _) = StickMapping::joystick().read(&[0.0, 0.0, 0.0, -1.0]);
         assert_eq!((lever.throttle, lever.throttle_push), (Some(1.0), 0.0));
+    }
+
+    #[test]
+    fn a_trigger_reported_as_an_axis_is_found_at_rest() {
+        // A pad without the standard mapping (Firefox on Linux): LT on axis 2 rests at −1.
+        let found = StickMapping::joystick().off_centre(&[0.01, -0.02, -1.0, 0.3, 0.0, -1.0]);
+        assert_eq!(
+            found,
+            vec![AxisProblem::OffCentre {
+                control: "yaw",
+                axis: 2,
+                value: -1.0
+            }]
+        );
+        assert!(found[0].to_string().starts_with(
+            "yaw is set to axis 2, which rests at -1.00 (a trigger reported as an axis?)"
+        ));
+        assert!(
+            StickMapping::standard_gamepad()
+                .off_centre(&[0.0, 0.0, 0.0, -1.0])
+                .is_empty(),
+            "the throttle may rest anywhere"
+        );
     }
 
     #[test]

@@ -11,7 +11,9 @@
 
 use std::collections::HashSet;
 
-use crate::input_mapping::{ButtonAction, ButtonMapping, InputSettings, MappedControls};
+use crate::input_mapping::{
+    AxisProblem, ButtonAction, ButtonMapping, InputSettings, MappedControls,
+};
 use crate::options::Notice;
 
 /// How long the top bar still says a device was unplugged, s.
@@ -39,6 +41,9 @@ pub type DeviceSource = Box<dyn FnMut() -> Result<Vec<DeviceReading>, String>>;
 pub struct ActiveDevice {
     pub reading: DeviceReading,
     pub controls: MappedControls,
+    /// Axes left out: bound to a stick control, they rested at an end when the device
+    /// appeared (triggers reported as axes).
+    pub suspended: Vec<usize>,
 }
 
 /// What the pilot's device asks for this frame.
@@ -61,6 +66,8 @@ pub struct Gamepads {
     pub settings: InputSettings,
     /// The settings changed this frame (the app saves them).
     pub settings_changed: bool,
+    /// The settings changed since the last read (the left-out axes are the user's to choose).
+    pub settings_seen: bool,
     active: Option<ActiveDevice>,
     /// (device, problem) pairs already said.
     said: HashSet<(String, String)>,
@@ -127,10 +134,39 @@ impl Gamepads {
             self.unplugged = None;
         }
         let before: &[bool] = same.map_or(&[], |p| p.reading.buttons.as_slice());
-        let mapping = self
+        let mut mapping = self
             .settings
             .for_device(&reading.mapping, reading.axes.len());
-        let (controls, problems) = mapping.read(&reading.axes);
+        // Outside the standard layout, stick axes resting at an end when the device appears
+        // (triggers) are left out until the user chooses in the Controls panel (a change of
+        // settings clears this).
+        let mut problems = Vec::new();
+        let settings_changed = std::mem::take(&mut self.settings_seen);
+        let suspended = match same {
+            Some(p) if !settings_changed => p.suspended.clone(),
+            Some(_) => Vec::new(),
+            // The standard layout has its triggers as buttons; elsewhere they may be axes.
+            None if reading.mapping == "standard" => Vec::new(),
+            None => {
+                let found = mapping.off_centre(&reading.axes);
+                let axes = found
+                    .iter()
+                    .filter_map(|p| match p {
+                        AxisProblem::OffCentre { axis, .. } => Some(*axis),
+                        _ => None,
+                    })
+                    .collect();
+                problems.extend(found);
+                axes
+            }
+        };
+        for (_, binding) in mapping.bindings_mut() {
+            if binding.is_some_and(|b| suspended.contains(&b.axis)) {
+                *binding = None;
+            }
+        }
+        let (controls, read_problems) = mapping.read(&reading.axes);
+        problems.extend(read_problems);
         for problem in problems {
             let text = problem.to_string();
             if self.said.insert((reading.name.clone(), text.clone())) {
@@ -146,7 +182,11 @@ impl Gamepads {
                 ButtonMapping::for_device(&reading.mapping).pressed(before, &reading.buttons);
         }
         frame.controls = Some(controls);
-        self.active = Some(ActiveDevice { reading, controls });
+        self.active = Some(ActiveDevice {
+            reading,
+            controls,
+            suspended,
+        });
         frame
     }
 }
@@ -380,6 +420,32 @@ mod tests {
         assert!(first.notices[0].message.contains("NaN"));
         assert_eq!(first.controls.unwrap(), MappedControls::default());
         assert!(g.poll(0.016).notices.is_empty(), "said once");
+    }
+
+    #[test]
+    fn a_trigger_on_a_stick_axis_is_left_out_until_the_user_chooses() {
+        // An Xbox pad without the standard mapping: LT (axis 2, yaw in the joystick layout)
+        // rests at −1.
+        let devices = Rc::new(RefCell::new(vec![DeviceReading {
+            mapping: String::new(),
+            name: "Microsoft X-Box 360 pad".into(),
+            axes: vec![0.0, 0.0, -1.0, 0.0, 0.0, -1.0],
+            ..pad(&[], &[])
+        }]));
+        let mut g = gamepads(devices);
+        let first = g.poll(0.016);
+        assert_eq!(first.controls.unwrap().yaw, None, "no full left rudder");
+        assert!(
+            first.notices[0]
+                .message
+                .contains("trigger reported as an axis")
+        );
+        assert_eq!(g.active().unwrap().suspended, vec![2]);
+        assert_eq!(g.poll(0.016).controls.unwrap().yaw, None, "still left out");
+        // The user chooses (here: keeps axis 2 on purpose).
+        g.settings_seen = true;
+        assert_eq!(g.poll(0.016).controls.unwrap().yaw, Some(-1.0));
+        assert!(g.active().unwrap().suspended.is_empty());
     }
 
     #[test]

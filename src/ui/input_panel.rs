@@ -103,6 +103,21 @@ pub fn input_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
     }
     if bench.gamepads.settings != before {
         bench.gamepads.settings_changed = true;
+        bench.gamepads.settings_seen = true;
+    }
+    if !active.suspended.is_empty() {
+        ui.colored_label(
+            Color32::from_rgb(255, 180, 120),
+            format!(
+                "left out: axis {} (rests at an end: a trigger?); choose the axes above",
+                active
+                    .suspended
+                    .iter()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        );
     }
 
     ui.add_space(4.0);
