@@ -5,7 +5,9 @@
 //! cargo bench --bench flight        (or: cargo xtask bench)
 //!
 //! After criterion's report it prints steps per second and the ratio
-//! "three-regime 6-DOF step / quaternion 6-DOF step", both measured in this run.
+//! "three-regime 6-DOF step / quaternion 6-DOF step", both measured in this run; and the flight
+//! recorder's cost: writing a minute of a recorded hammerhead to its file (the flight flown
+//! again from its controls) and reading and checking it, per step and per minute of flight.
 
 mod support;
 
@@ -16,6 +18,7 @@ use stereoflight::aircraft::Aircraft;
 use stereoflight::attitude::{Scheme, SwitchingConfig};
 use stereoflight::autopilot::Figure;
 use stereoflight::dynamics::RigidBodyIntegrator;
+use stereoflight::recorder::FlightRecording;
 use stereoflight::sim::{DEFAULT_DT, SimConfig, Simulation};
 use support::{mean_seconds, names, timed};
 
@@ -74,6 +77,41 @@ fn bench_simulation(c: &mut Criterion) {
     group.finish();
 }
 
+/// Steps in a minute of flight at the default step.
+const MINUTE_STEPS: usize = 240 * 60;
+
+fn bench_recorder(c: &mut Criterion) {
+    let aircraft = Aircraft::builtin("extra300").unwrap();
+    let speed = Figure::Hammerhead.entry_speed(&aircraft);
+    let mut sim = Simulation::trimmed(aircraft, speed, SimConfig::default()).unwrap();
+    sim.start_figure(Figure::Hammerhead);
+    let mut recording = FlightRecording::start(&sim);
+    for _ in 0..MINUTE_STEPS {
+        sim.step();
+        recording.record_step(&sim);
+    }
+    let mut file = Vec::new();
+    recording.write(&mut file, |_, _| {}).unwrap();
+    let text = String::from_utf8(file).unwrap();
+    println!("a minute's recording: {:.1} MB", text.len() as f64 / 1e6);
+    let mut group = c.benchmark_group("recorder_minute");
+    group.sample_size(10);
+    group.bench_function("write", |b| {
+        timed(b, "recorder: write a minute", || {
+            let mut out = Vec::with_capacity(text.len());
+            recording.write(&mut out, |_, _| {}).unwrap();
+            black_box(out);
+        })
+    });
+    group.bench_function("read_and_verify", |b| {
+        timed(b, "recorder: read and verify a minute", || {
+            let (read, rows) = FlightRecording::read("minute.csv", &text).unwrap();
+            black_box(read.verify(&rows).unwrap());
+        })
+    });
+    group.finish();
+}
+
 fn print_summary() {
     let names = names();
     if names.is_empty() {
@@ -83,6 +121,8 @@ fn print_summary() {
     for name in names {
         let per_iteration = if name.starts_with("simulation") {
             1.0
+        } else if name.starts_with("recorder") {
+            MINUTE_STEPS as f64
         } else {
             f64::from(LOOP_STEPS)
         };
@@ -105,6 +145,7 @@ fn main() {
     let mut criterion = Criterion::default().configure_from_args();
     bench_rigid_body(&mut criterion);
     bench_simulation(&mut criterion);
+    bench_recorder(&mut criterion);
     criterion.final_summary();
     print_summary();
 }

@@ -80,6 +80,8 @@ pub struct FlightRecording {
     last: Option<(f64, FlightState, Surfaces)>,
     /// Stopped at [`MAX_STEPS`].
     pub full: bool,
+    /// Steps in all segments.
+    total: usize,
 }
 
 /// A recording's file that cannot be used, and why.
@@ -163,7 +165,7 @@ impl FlightRecording {
 
     /// Steps recorded, in all segments.
     pub fn steps(&self) -> usize {
-        self.segments.iter().map(|s| s.inputs.len()).sum()
+        self.total
     }
 
     /// Records the step `sim` has just taken (call after each [`Simulation::step`]).
@@ -441,11 +443,13 @@ impl FlightRecording {
                 i + 1
             )));
         }
+        let total = segments.iter().map(|s| s.inputs.len()).sum();
         Ok((
             Self {
                 segments,
                 last: None,
                 full: false,
+                total,
             },
             rows,
         ))
