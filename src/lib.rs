@@ -141,6 +141,7 @@ pub mod autopilot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
+pub mod goals;
 pub mod input_mapping;
 pub mod log;
 mod named_enum;

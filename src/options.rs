@@ -91,6 +91,8 @@ pub struct AppOptions {
     /// Where and when the figure was entered (heading, altitude, north, east, clock), instead of
     /// from the start of the flight.
     pub entry: Option<FigureEntry>,
+    /// Exercises, as the goals' JSON (`goals='[…]'`): read by [`crate::goals::Lesson::parse`].
+    pub goals: Option<String>,
 }
 
 /// The longest `t` a link may ask the app to fly before it shows: 5 minutes of steps.
@@ -111,12 +113,13 @@ impl Default for AppOptions {
             hysteresis_deg: 0.0,
             figure_time: None,
             entry: None,
+            goals: None,
         }
     }
 }
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 12] = [
+pub const KEYS: [&str; 13] = [
     "maneuver",
     "view",
     "threshold",
@@ -129,6 +132,7 @@ pub const KEYS: [&str; 12] = [
     "hysteresis",
     "t",
     "entry",
+    "goals",
 ];
 
 /// The most characters of a value a notice quotes; a 100 kB value once filled the window.
@@ -354,6 +358,8 @@ impl AppOptions {
                 }
                 self.entry = Some(entry);
             }
+            // Read (and its problems said) where the lesson is made.
+            "goals" => self.goals = Some(value.to_string()),
             "log" => {
                 if value.trim().is_empty() {
                     return Err(notice(

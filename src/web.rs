@@ -205,6 +205,46 @@ impl WebHandle {
         }
     }
 
+    /// Replaces the page's exercises with `goals` (their JSON: a list of goals, or
+    /// `{title, goals, chained}`); returns the notices for the goals that could not be used,
+    /// `[{"key", "message"}]` (the others still work).
+    #[wasm_bindgen(js_name = setGoals)]
+    pub fn set_goals(&self, goals: &str) -> String {
+        let notices = self.shared.borrow_mut().bench.set_goals(goals);
+        let list: Vec<_> = notices
+            .iter()
+            .map(|n| serde_json::json!({"key": n.key, "message": n.message}))
+            .collect();
+        serde_json::to_string(&list).unwrap_or_default()
+    }
+
+    /// The lesson followed: `{title, goals: [{id, prompt, hint, done, open}]}`, or null.
+    pub fn goals(&self) -> String {
+        let shared = self.shared.borrow();
+        let bench = &shared.bench;
+        let lesson = bench.lesson.and_then(|i| bench.lessons.get(i)).map(|l| {
+            serde_json::json!({
+                "title": l.title,
+                "goals": l.goals.iter().enumerate().map(|(i, g)| serde_json::json!({
+                    "id": g.id, "prompt": g.prompt, "hint": g.hint,
+                    "done": l.is_done(i), "open": l.is_open(i),
+                })).collect::<Vec<_>>(),
+            })
+        });
+        lesson.unwrap_or_default().to_string()
+    }
+
+    /// The goals done since the last call: `[{lesson, index, id, prompt}]`.
+    #[wasm_bindgen(js_name = takeGoalsDone)]
+    pub fn take_goals_done(&self) -> String {
+        let done = std::mem::take(&mut self.shared.borrow_mut().bench.goals_done);
+        let list: Vec<_> = done
+            .iter()
+            .map(|g| serde_json::json!({"lesson": g.lesson, "index": g.index, "id": g.id, "prompt": g.prompt}))
+            .collect();
+        serde_json::to_string(&list).unwrap_or_default()
+    }
+
     /// The page a link opens (an embed's: the web app's `index.html` beside its script).
     #[wasm_bindgen(js_name = setLinkBase)]
     pub fn set_link_base(&self, base: &str) {

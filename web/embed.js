@@ -15,12 +15,14 @@
 //   { stereoflight: 1, id?, call: 'closeLog' }
 //   { stereoflight: 1, id?, call: 'link' }       (result: a link to this moment in the app)
 //   { stereoflight: 1, id?, call: 'snapshot' }   (result: a PNG Blob of the views)
+//   { stereoflight: 1, id?, call: 'setGoals', goals: [...] }   (exercises; see the JS API)
 // Replies and events from the frame, to the parent:
 //   { stereoflight: 1, id, ok: true, result? } | { stereoflight: 1, id, ok: false, error }
 //   { stereoflight: 1, event: 'state', state }   (at most 10 a second while running)
 //   { stereoflight: 1, event: 'switch', switch: { t, from, to, theta_deg } }
 //   { stereoflight: 1, event: 'loaded', log: { source, summary } }
 //   { stereoflight: 1, event: 'error', error }
+//   { stereoflight: 1, event: 'goal', goal: { lesson, index, id, prompt } }
 //   { stereoflight: 1, event: 'ready' }
 import { load, Instance, quoted } from './stereoflight.js';
 
@@ -62,6 +64,7 @@ const CALLS = {
   closeLog: { args: [], run: (v) => v.closeLog() },
   link: { args: [], run: (v) => v.link() },
   snapshot: { args: [], run: (v) => v.snapshot() },
+  setGoals: { args: [], run: (v, m) => v.setGoals(m.goals) },
 };
 
 function post(message) {
@@ -96,6 +99,7 @@ instance.on('state', (state) => {
 instance.on('switch', (s) => post({ event: 'switch', switch: s }));
 instance.on('loaded', (log) => post({ event: 'loaded', log }));
 instance.on('error', (error) => post({ event: 'error', error }));
+instance.on('goal', (goal) => post({ event: 'goal', goal }));
 
 window.addEventListener('message', (event) => {
   if (originProblem || event.source !== window.parent) return;

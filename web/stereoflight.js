@@ -27,8 +27,8 @@ import init, { WebHandle } from './pkg/stereoflight.js';
 export const MAX_LIVE = 8;
 
 const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
-  'log', 'width', 'height'];
-const EVENTS = ['state', 'switch', 'loaded', 'error'];
+  'log', 'scheme', 'hysteresis', 't', 'entry', 'goals', 'width', 'height'];
+const EVENTS = ['state', 'switch', 'loaded', 'error', 'goal'];
 const GLOBAL_ATTRIBUTES = new Set(['id', 'class', 'style', 'title', 'lang', 'dir', 'hidden',
   'tabindex', 'slot', 'part', 'role', 'translate', 'inert']);
 
@@ -74,7 +74,9 @@ function queryOf(options) {
   const params = new URLSearchParams();
   for (const [key, value] of Object.entries(options)) {
     if (value === undefined || value === null) continue;
-    params.set(key, key === 'attitude' && typeof value === 'object' ? attitudeString(value) : String(value));
+    const text = key === 'attitude' && typeof value === 'object' ? attitudeString(value)
+      : key === 'goals' && typeof value === 'object' ? JSON.stringify(value) : String(value);
+    params.set(key, text);
   }
   return params.toString();
 }
@@ -270,6 +272,25 @@ export class Instance {
     }, true);
   }
 
+  /// Replaces the exercises with `goals` (a list of goals, `{title, goals, chained}`, or their
+  /// JSON text). A goal that cannot be used is shown as a notice and thrown as one Error naming
+  /// every such goal, after the others are set (they still work).
+  setGoals(goals) {
+    this.call('setGoals', () => {
+      const text = typeof goals === 'string' ? goals : JSON.stringify(goals ?? null);
+      const notices = JSON.parse(this.handle.setGoals(text));
+      if (notices.length) {
+        this.showNotices(notices);
+        throw new Error(notices.map((n) => n.message).join('; '));
+      }
+    });
+  }
+
+  /// The exercises followed: `{title, goals: [{id, prompt, hint, done, open}]}`, or null.
+  goals() {
+    return this.call('goals', () => JSON.parse(this.handle.goals()));
+  }
+
   /// A link to this moment in the whole app (`index.html` beside this script, with the
   /// options that show it again, paused): what its "Copy link" copies.
   link() {
@@ -303,7 +324,7 @@ export class Instance {
   /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
   /// 'switch' (each chart switch: t, from, to, theta_deg), 'loaded' (a log opened: its source
   /// and summary), 'error' (a log that could not be read, a GPU or start failure, or an internal
-  /// error that stopped the instance).
+  /// error that stopped the instance), 'goal' (an exercise done: lesson, index, id, prompt).
   /// Returns a function that removes the listener.
   on(event, callback) {
     const set = this.listeners.get(event);
@@ -369,6 +390,8 @@ export class Instance {
       this.wake(true);
       return;
     }
+    const done = JSON.parse(this.handle.takeGoalsDone());
+    for (const goal of done) this.emit('goal', goal);
     const running = !this.handle.paused();
     if (running && this.listeners.get('state').size) this.emit('state', this.state());
     if (this.listeners.get('switch').size) {
@@ -541,6 +564,7 @@ export class StereoFlightElement extends HTMLElement {
         return;
       }
       if (name === 'threshold' && value) return i.setThreshold(value);
+      if (name === 'goals') return i.setGoals(value ?? '[]');
       if (name === 'attitude' && value) {
         const parts = value.split(',');
         if (parts.length !== 3) {

@@ -17,6 +17,7 @@ pub mod headless;
 pub mod input_panel;
 pub mod keys;
 mod layout;
+pub mod lessons_panel;
 pub mod log_panel;
 mod overlays;
 pub mod plots;
@@ -81,6 +82,12 @@ pub struct Workbench {
     pub snapshot_wanted: Option<SnapshotFor>,
     /// The on-screen stick, rudder and throttle of phones and tablets.
     pub touch: touch_controls::TouchControls,
+    /// The page's exercises (first, when given) and the app's own lessons.
+    pub lessons: Vec<crate::goals::Lesson>,
+    /// The lesson followed, if any.
+    pub lesson: Option<usize>,
+    /// Goals done since the page last asked.
+    pub goals_done: Vec<lessons_panel::GoalDone>,
 }
 
 /// Who asked for a picture of the views.
@@ -93,8 +100,24 @@ pub enum SnapshotFor {
 }
 
 impl Workbench {
-    pub fn new(options: &AppOptions, notices: Vec<Notice>) -> Self {
+    pub fn new(options: &AppOptions, mut notices: Vec<Notice>) -> Self {
+        let mut lessons = crate::goals::builtin_lessons();
+        let mut lesson = None;
+        if let Some(text) = &options.goals {
+            let (own, errors) = crate::goals::Lesson::parse(text);
+            notices.extend(errors.into_iter().map(|e| Notice {
+                key: "goals".into(),
+                message: format!("{e}; the other goals still work"),
+            }));
+            if !own.goals.is_empty() {
+                lessons.insert(0, own);
+                lesson = Some(0);
+            }
+        }
         Self {
+            lessons,
+            lesson,
+            goals_done: Vec::new(),
             view: options.view,
             mode: options.ui,
             notices,
@@ -160,12 +183,53 @@ impl Workbench {
         self.take_logs(ui.ctx());
         self.read_keys(ui.ctx(), model, dt);
         model.advance(dt);
+        self.check_goals(model, dt);
         self.layout(ui, model, gpu);
         if !self.commands.is_empty() {
             self.apply_commands(model);
             // Show what changed even when the simulation is paused.
             ui.ctx().request_repaint();
         }
+    }
+
+    /// The lesson's goals against this frame's state, held over the frame's `dt` of wall
+    /// time (in teach mode the flight is paused while the student holds the sliders there).
+    fn check_goals(&mut self, model: &AppModel, dt: f64) {
+        let Some(lesson) = self.lesson.and_then(|i| self.lessons.get_mut(i)) else {
+            return;
+        };
+        let r = model.readout();
+        for index in lesson.update(&r, dt) {
+            let goal = &lesson.goals[index];
+            self.goals_done.push(lessons_panel::GoalDone {
+                lesson: lesson.title.clone(),
+                index,
+                id: goal.id.clone(),
+                prompt: goal.prompt.clone(),
+            });
+        }
+    }
+
+    /// Replaces the page's exercises with `text` (the goals' JSON); returns the goals that
+    /// could not be used, by name (the others still work).
+    pub fn set_goals(&mut self, text: &str) -> Vec<Notice> {
+        let (own, errors) = crate::goals::Lesson::parse(text);
+        let builtin = crate::goals::builtin_lessons().len();
+        if self.lessons.len() > builtin {
+            self.lessons.remove(0);
+        }
+        self.lesson = None;
+        if !own.goals.is_empty() {
+            self.lessons.insert(0, own);
+            self.lesson = Some(0);
+        }
+        errors
+            .into_iter()
+            .map(|e| Notice {
+                key: "goals".into(),
+                message: format!("{e}; the other goals still work"),
+            })
+            .collect()
     }
 
     /// Lays out every panel and view for the UI mode, reading the model.
@@ -512,6 +576,11 @@ impl Workbench {
                 .default_open(true)
                 .show(ui, |ui| log_panel::log_panel(ui, model, self));
         }
+        let lesson_open = self.lesson.is_some();
+        egui::CollapsingHeader::new("Lessons")
+            .id_salt("lessons")
+            .default_open(lesson_open)
+            .show(ui, |ui| lessons_panel::lessons_panel(ui, self));
         egui::CollapsingHeader::new("Figures")
             .default_open(true)
             .show(ui, |ui| flight::figures_panel(ui, model, self));
