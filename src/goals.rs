@@ -424,6 +424,8 @@ pub fn builtin_lessons() -> Vec<Lesson> {
 #[derive(Debug, Clone, Default, PartialEq)]
 struct Progress {
     held_s: f64,
+    /// The condition held at the last check (the hold is running).
+    holding: bool,
     done: bool,
     /// Each `then`'s step reached, in the order they are met walking the condition.
     stages: Vec<usize>,
@@ -511,6 +513,12 @@ impl Lesson {
         self.progress.get(i).map_or(0.0, |p| p.held_s)
     }
 
+    /// Whether a goal's condition holds and its hold is still running: the app must keep
+    /// drawing frames (even paused) to finish it.
+    pub fn holding(&self) -> bool {
+        self.progress.iter().any(|p| p.holding && !p.done)
+    }
+
     /// How many goals are done.
     pub fn done_count(&self) -> usize {
         self.progress.iter().filter(|p| p.done).count()
@@ -538,7 +546,8 @@ impl Lesson {
             let goal = &self.goals[i];
             let progress = &mut self.progress[i];
             let mut slot = 0;
-            if holds(&goal.when, r, &mut progress.stages, &mut slot) {
+            progress.holding = holds(&goal.when, r, &mut progress.stages, &mut slot);
+            if progress.holding {
                 progress.held_s += dt;
                 if progress.held_s >= goal.hold_s {
                     progress.done = true;

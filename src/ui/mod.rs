@@ -184,6 +184,14 @@ impl Workbench {
         self.read_keys(ui.ctx(), model, dt);
         model.advance(dt);
         self.check_goals(model, dt);
+        if self
+            .lesson
+            .and_then(|i| self.lessons.get(i))
+            .is_some_and(crate::goals::Lesson::holding)
+        {
+            // A goal's hold runs on frames, which a paused flight does not otherwise ask for.
+            ui.ctx().request_repaint();
+        }
         self.layout(ui, model, gpu);
         if !self.commands.is_empty() {
             self.apply_commands(model);

@@ -15,47 +15,52 @@ impl Workbench {
             .corner_radius(6.0)
             .inner_margin(6.0)
             .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    readouts::chart_indicator(ui, r.chart);
-                    time::play_pause(ui, model, self);
-                    let e = r.euler_deg;
-                    ui.label(
-                        RichText::new(format!("ψ {:+.1}° θ {:+.1}° φ {:+.1}°", e[0], e[1], e[2]))
-                            .monospace()
-                            .color(Color32::from_gray(230)),
-                    );
-                    if let Some(replay) = model.replay() {
-                        let name = super::short_name(&replay.log().source.name);
+                ui.vertical(|ui| {
+                    ui.horizontal(|ui| {
+                        readouts::chart_indicator(ui, r.chart);
+                        time::play_pause(ui, model, self);
+                        let e = r.euler_deg;
                         ui.label(
                             RichText::new(format!(
-                                "log {name}: t = {:.1} of {:.1} s",
-                                r.t,
-                                replay.log().duration()
+                                "ψ {:+.1}° θ {:+.1}° φ {:+.1}°",
+                                e[0], e[1], e[2]
                             ))
-                            .color(Color32::from_rgb(140, 200, 255)),
+                            .monospace()
+                            .color(Color32::from_gray(230)),
                         );
-                    } else if let Some((name, _)) = model.sim().maneuver() {
-                        ui.label(
-                            RichText::new(format!("{name}: {}", r.phase))
-                                .color(Color32::from_gray(200)),
-                        );
+                        if let Some(replay) = model.replay() {
+                            let name = super::short_name(&replay.log().source.name);
+                            ui.label(
+                                RichText::new(format!(
+                                    "log {name}: t = {:.1} of {:.1} s",
+                                    r.t,
+                                    replay.log().duration()
+                                ))
+                                .color(Color32::from_rgb(140, 200, 255)),
+                            );
+                        } else if let Some((name, _)) = model.sim().maneuver() {
+                            ui.label(
+                                RichText::new(format!("{name}: {}", r.phase))
+                                    .color(Color32::from_gray(200)),
+                            );
+                        }
+                    });
+                    // A page's exercise: the goal at hand, and how many are done.
+                    if let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)) {
+                        let done = lesson.done_count();
+                        let text = match lesson.current() {
+                            Some(i) => format!(
+                                "{done}/{} ✔  {}",
+                                lesson.goals.len(),
+                                lesson.goals[i].prompt
+                            ),
+                            None => format!("{done}/{} ✔  all done", lesson.goals.len()),
+                        };
+                        let shown =
+                            ui.label(RichText::new(text).color(Color32::from_rgb(255, 225, 160)));
+                        self.record_rect("goal", shown.rect);
                     }
                 });
-                // A page's exercise: the goal at hand, and how many are done.
-                if let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)) {
-                    let done = lesson.done_count();
-                    let text = match lesson.current() {
-                        Some(i) => format!(
-                            "{done}/{} ✔  {}",
-                            lesson.goals.len(),
-                            lesson.goals[i].prompt
-                        ),
-                        None => format!("{done}/{} ✔  all done", lesson.goals.len()),
-                    };
-                    let shown =
-                        ui.label(RichText::new(text).color(Color32::from_rgb(255, 225, 160)));
-                    self.record_rect("goal", shown.rect);
-                }
             });
     }
 

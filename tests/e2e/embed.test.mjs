@@ -156,6 +156,55 @@ try {
     assert(error && error.includes('scroll it into view'), `parked: ${error}`);
   });
 
+  await check('a student completes the page\'s exercises with the sliders: goal events and ticks, in order', async () => {
+    await bringIntoView(page, '#exercises');
+    await until(page, live, 'exercises', '#exercises to draw');
+    await page.evaluate(() => {
+      window.__goals = [];
+      document.getElementById('exercises').instance.on('goal', (g) => window.__goals.push(g.id));
+    });
+    const slide = (values) => page.evaluate((values) => {
+      const form = document.getElementById('exercise-controls');
+      for (const [name, value] of Object.entries(values)) form.elements[name].value = value;
+      form.dispatchEvent(new Event('input'));
+    }, values);
+    const ticked = (id) => page.evaluate((id) =>
+      document.querySelector(`#exercise-list [data-goal="${id}"]`).classList.contains('done'), id);
+    assert(!(await ticked('below')), 'ticked before anything was done');
+    await slide({ theta: 85 });
+    await page.waitForTimeout(800);
+    assert(!(await ticked('steep')), 'the second exercise opens only after the first');
+    await slide({ theta: -30 });
+    await until(page, () => document.querySelector('#exercise-list [data-goal="below"]').classList.contains('done'),
+      null, 'the first tick', 20_000).catch(async (e) => {
+      const v = await page.evaluate(() => { const i = document.getElementById('exercises').instance; return JSON.stringify({ g: i.goals(), s: i.state().euler_deg, live: i.isLive }); });
+      throw new Error(`${e.message} ${v}`);
+    });
+    await slide({ theta: 85 });
+    await until(page, () => window.__goals.length >= 2, null, 'the second goal', 20_000);
+    await slide({ theta: 89.9, psi: 40, phi: 10 });
+    await until(page, () => window.__goals.length >= 3, null, 'the third goal', 20_000);
+    const got = await page.evaluate(() => ({
+      events: window.__goals,
+      goals: document.getElementById('exercises').instance.goals(),
+    }));
+    assert(got.events.join(',') === 'below,steep,delta', `goal events ${JSON.stringify(got.events)}`);
+    assert(got.goals.goals.every((g) => g.done), JSON.stringify(got.goals));
+    assert(await ticked('delta'), 'the last tick');
+    await elementStats(page, '#exercises', 'exercises-done');
+    // A bad goal set from the page: the Error names it, the good one still works.
+    const error = await page.evaluate(() => {
+      const v = document.getElementById('exercises').instance;
+      try {
+        v.setGoals([{ prompt: 'bad', when: { quantity: 'colour', op: 'is', value: 'red' } },
+          { id: 'level', prompt: 'Level', when: { quantity: 'abs_theta_deg', op: '<', value: 5 } }]);
+        return null;
+      } catch (e) { return { message: e.message, goals: v.goals().goals.map((g) => g.id) }; }
+    });
+    assert(error && error.message.includes('colour') && error.message.includes('theta_deg')
+      && error.goals.join(',') === 'level', `setGoals with a bad goal: ${JSON.stringify(error)}`);
+  });
+
   await check('a real flight replays from its log attribute; loadLog takes a URL, bytes, a File and a drop', async () => {
     await bringIntoView(page, '#real-flight');
     await until(page, live, 'real-flight', '#real-flight to draw');

@@ -1,16 +1,21 @@
-// The lesson's own script: the Fig. 1 sliders drive their instance through the JS API, and the
-// hammerhead's caption lists its chart switches as they happen.
+// The lesson's own script: the Fig. 1 and exercise sliders drive their instances through the JS
+// API, the hammerhead's caption lists its chart switches as they happen, and the exercises tick
+// as their goals are done.
 const fig1 = document.getElementById('fig1');
 const controls = document.getElementById('fig1-controls');
 
-function setFromSliders() {
-  const v = (name) => Number(controls.elements[name].value);
-  for (const input of controls.querySelectorAll('input')) {
-    input.nextElementSibling.textContent = `${input.value}°`;
-  }
-  fig1.instance?.setAttitude({ psi_deg: v('psi'), theta_deg: v('theta'), phi_deg: v('phi') });
+/// Sliders ψ θ φ in `form` drive `element`'s attitude.
+function slidersDrive(form, element) {
+  form.addEventListener('input', () => {
+    const v = (name) => Number(form.elements[name].value);
+    for (const input of form.querySelectorAll('input')) {
+      input.nextElementSibling.textContent = `${input.value}°`;
+    }
+    element.instance?.setAttitude({ psi_deg: v('psi'), theta_deg: v('theta'), phi_deg: v('phi') });
+  });
 }
-controls.addEventListener('input', setFromSliders);
+slidersDrive(controls, fig1);
+slidersDrive(document.getElementById('exercise-controls'), document.getElementById('exercises'));
 
 function whenMounted(element, then) {
   const poll = () => (element.instance ? then(element.instance) : setTimeout(poll, 100));
@@ -41,4 +46,12 @@ whenMounted(document.getElementById('real-flight'), (instance) => {
   if (instance.log) show(instance.log);
   instance.on('loaded', show);
   instance.on('error', (message) => { caption.textContent = message; });
+});
+
+// The exercises: each goal done ticks its item.
+whenMounted(document.getElementById('exercises'), (instance) => {
+  const list = document.getElementById('exercise-list');
+  instance.on('goal', (goal) => {
+    list.querySelector(`[data-goal="${goal.id}"]`)?.classList.add('done');
+  });
 });
