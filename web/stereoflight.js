@@ -44,9 +44,14 @@ const STYLE = `
           background: #0b1018; border-radius: 6px; contain: layout paint; }
   .frame { position: absolute; inset: 0; }
   canvas { display: block; width: 100%; height: 100%; touch-action: none; outline: none; }
-  .shield { position: absolute; inset: 0; cursor: pointer; background: transparent; }
+  canvas:focus-visible { outline: 3px solid #ffb347; outline-offset: -3px; }
+  .shield { position: absolute; inset: 0; cursor: pointer; background: transparent; border: 0;
+          padding: 0; margin: 0; width: 100%; height: 100%; }
   .shield span { position: absolute; right: 8px; bottom: 8px; padding: 2px 8px; border-radius: 4px;
-          font: 12px system-ui, sans-serif; color: #dde3ea; background: rgba(0,0,0,0.55); }
+          font: 12px system-ui, sans-serif; color: #f2f5f8; background: rgba(0,0,0,0.75); }
+  .shield:focus-visible { outline: 3px solid #ffb347; outline-offset: -3px; }
+  .sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%);
+          white-space: nowrap; }
   .parked { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center;
           font: 14px system-ui, sans-serif; color: #9fb0c4; }
   .notice { position: absolute; left: 6px; right: 6px; top: 6px; padding: 6px 8px; border-radius: 4px;
@@ -146,8 +151,27 @@ export class Instance {
     this.lastUsed = 0;
     this.switchesSeen = 0;
     this.root = host.shadowRoot ?? host.attachShadow({ mode: 'open' });
-    this.root.innerHTML = `<style>${STYLE}</style><div class="frame"></div>`;
+    // The frame holds the canvas (or a message); the live region beside it says what a
+    // screen reader should hear: chart switches and exercises done, not every frame.
+    this.root.innerHTML = `<style>${STYLE}</style><div class="frame"></div>`
+      + '<div class="sr" role="status" aria-live="polite"></div>';
     this.frame = this.root.querySelector('.frame');
+    this.announcer = this.root.querySelector('.sr');
+    // Tab and Escape always leave the instance: caught on the way down (egui's canvas and its
+    // hidden text field never see them), so egui cannot hold the page's focus.
+    this.root.addEventListener('keydown', (event) => {
+      if (event.key !== 'Tab' && event.key !== 'Escape') return;
+      event.stopPropagation();
+      if (event.key === 'Escape') this.root.activeElement?.blur();
+    }, true);
+    this.labelled = 0;
+    // Reduced motion: nothing moves until the reader presses play.
+    if (typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches) {
+      options = { ...options, autoplay: 0 };
+      this.options.autoplay = 0;
+      this.userPaused = true;
+      this.reducedMotion = true;
+    }
     if (options.width) host.style.width = cssLength(options.width);
     if (options.height) host.style.height = cssLength(options.height);
     this.handle = new WebHandle(queryOf(this.options));
@@ -391,10 +415,14 @@ export class Instance {
       return;
     }
     const done = JSON.parse(this.handle.takeGoalsDone());
-    for (const goal of done) this.emit('goal', goal);
+    for (const goal of done) {
+      this.announce(`Exercise done: ${goal.prompt}`);
+      this.emit('goal', goal);
+    }
+    this.describe();
     const running = !this.handle.paused();
     if (running && this.listeners.get('state').size) this.emit('state', this.state());
-    if (this.listeners.get('switch').size) {
+    {
       const count = this.handle.switchCount();
       if (count !== this.switchesSeen) {
         const log = JSON.parse(this.handle.switches());
@@ -404,9 +432,30 @@ export class Instance {
         const replaying = back && JSON.parse(this.handle.state()).log !== null;
         const fresh = replaying ? [] : back ? log : log.slice(this.switchesSeen);
         this.switchesSeen = count;
-        for (const s of fresh) this.emit('switch', s);
+        for (const s of fresh) {
+          this.announce(`Switched to the ${s.to} chart at θ ${s.theta_deg.toFixed(0)}°`);
+          this.emit('switch', s);
+        }
       }
     }
+  }
+
+  /// Says `text` once through the live region (a screen reader speaks it when it can).
+  announce(text) {
+    this.announcer.textContent = text;
+  }
+
+  /// The canvas's text alternative, following the state at most once a second.
+  describe() {
+    const now = performance.now();
+    if (!this.canvas || now - this.labelled < 1000) return;
+    this.labelled = now;
+    const s = JSON.parse(this.handle.state());
+    const [psi, theta, phi] = s.euler_deg.map((a) => Math.round(a));
+    const nose = theta === 0 ? 'nose level' : `nose ${Math.abs(theta)}° ${theta > 0 ? 'up' : 'down'}`;
+    const what = s.log ? `replaying ${s.log.name}` : s.maneuver ? `flying a ${s.maneuver}` : 'flying by hand';
+    this.canvas.setAttribute('aria-label', `stereoflight, ${what}: ${nose}, heading ${psi}°, bank ${phi}°, `
+      + `held in the ${s.chart} chart${s.paused ? ', paused' : ''}`);
   }
 
   setVisible(visible) {
@@ -452,12 +501,17 @@ export class Instance {
     live.add(this);
     this.frame.innerHTML = '';
     const canvas = document.createElement('canvas');
+    canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', 'stereoflight: attitude on the sphere S and the stereographic planes');
-    // Not focusable until clicked: the page keeps its keyboard and its scrolling.
+    // Not focusable until clicked (or its button pressed): the page keeps its keyboard and its
+    // scrolling.
     canvas.tabIndex = -1;
-    const shield = document.createElement('div');
+    // A button over the picture: Tab reaches it, Enter or a click hands the instance the keys.
+    const shield = document.createElement('button');
+    shield.type = 'button';
     shield.className = 'shield';
-    shield.title = 'Click to interact';
+    shield.setAttribute('aria-label', 'Click to interact (then: Space play or pause, 1–6 figures, '
+      + 'arrows fly, Shift+arrows orbit, Page Up/Down zoom, H all keys, Tab or Escape to leave)');
     shield.innerHTML = '<span>click to interact</span>';
     shield.addEventListener('click', () => {
       shield.remove();
@@ -468,6 +522,12 @@ export class Instance {
     this.canvas = canvas;
     try {
       await this.handle.attach(canvas);
+      // eframe's hidden text field (it takes typed text and the phone keyboard's): named, and
+      // out of the Tab order (eframe focuses it itself), so Tab leaves the instance.
+      for (const input of this.root.querySelectorAll('input')) {
+        input.setAttribute('aria-label', 'stereoflight text input');
+        input.tabIndex = -1;
+      }
     } catch (e) {
       live.delete(this);
       this.showFailure(`stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`);

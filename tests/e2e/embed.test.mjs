@@ -191,6 +191,9 @@ try {
     assert(got.events.join(',') === 'below,steep,delta', `goal events ${JSON.stringify(got.events)}`);
     assert(got.goals.goals.every((g) => g.done), JSON.stringify(got.goals));
     assert(await ticked('delta'), 'the last tick');
+    const spoken = await page.evaluate(() =>
+      document.getElementById('exercises').shadowRoot.querySelector('[role=status]').textContent);
+    assert(spoken.startsWith('Exercise done: At θ = 89.9°'), `announced: ${spoken}`);
     await elementStats(page, '#exercises', 'exercises-done');
     // A bad goal set from the page: the Error names it, the good one still works.
     const error = await page.evaluate(() => {
@@ -203,6 +206,68 @@ try {
     });
     assert(error && error.message.includes('colour') && error.message.includes('theta_deg')
       && error.goals.join(',') === 'level', `setGoals with a bad goal: ${JSON.stringify(error)}`);
+  });
+
+  await check('accessibility: axe-core finds no WCAG 2.1 A/AA violation; Tab reaches, enters and leaves an instance; switches are announced', async () => {
+    // axe-core from npm, run in the page (evaluate is not subject to the page's CSP).
+    const axe = fs.readFileSync(new URL('./node_modules/axe-core/axe.min.js', import.meta.url), 'utf8');
+    await page.evaluate(axe);
+    const result = await page.evaluate(() => window.axe.run(document, {
+      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+    }));
+    const violations = result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+    assert(violations.length === 0, `axe-core: ${violations.join(' | ')}`);
+    // The keyboard: Tab to an instance's button, Enter gives it the keys, Tab leaves it.
+    await bringIntoView(page, '#fig1');
+    await until(page, live, 'fig1', '#fig1 to draw');
+    const walk = await page.evaluate(() => {
+      const host = document.getElementById('fig1');
+      const button = host.shadowRoot.querySelector('button.shield');
+      if (!button) return { error: 'no interact button (already interacted?)' };
+      button.focus();
+      const focusedButton = host.shadowRoot.activeElement === button;
+      button.click();
+      const canvas = host.shadowRoot.querySelector('canvas');
+      const focusedCanvas = host.shadowRoot.activeElement === canvas;
+      return { focusedButton, focusedCanvas, label: canvas.getAttribute('aria-label'), role: canvas.getAttribute('role') };
+    });
+    assert(walk.focusedButton && walk.focusedCanvas && walk.role === 'img', `keyboard path: ${JSON.stringify(walk)}`);
+    await page.keyboard.press('Tab');
+    const after = await page.evaluate(() => {
+      const host = document.getElementById('fig1');
+      const inner = host.shadowRoot.activeElement;
+      return { inside: inner !== null, inner: inner?.tagName, active: document.activeElement?.id || document.activeElement?.tagName };
+    });
+    assert(!after.inside, `Tab stayed inside the instance: ${JSON.stringify(after)}`);
+    // The text alternative follows the state.
+    await page.evaluate(() => document.getElementById('fig1').instance.setAttitude({ psi_deg: 15, theta_deg: 85, phi_deg: 0 }));
+    const label = await until(page, () => {
+      const text = document.getElementById('fig1').shadowRoot.querySelector('canvas').getAttribute('aria-label');
+      return text.includes('nose 85° up') && text;
+    }, null, 'the label to follow the attitude', 20_000);
+    assert(label.includes('held in the zenith chart') && label.includes('heading 15°'), label);
+    // A chart switch in flight is announced by the live region.
+    await page.evaluate(() => document.getElementById('fig1').instance.runManeuver('hammerhead'));
+    const spoken = await until(page, () => {
+      const text = document.getElementById('fig1').shadowRoot.querySelector('[role=status]').textContent;
+      return text.startsWith('Switched to the zenith chart') && text;
+    }, null, 'the switch to be announced', 300_000);
+    assert(spoken.includes('θ'), spoken);
+    await page.evaluate(() => document.getElementById('fig1').instance.pause());
+  });
+
+  await check('prefers-reduced-motion: a figure waits for play', async () => {
+    const context = await newContext(browser, { reducedMotion: 'reduce' });
+    const p = await context.newPage();
+    await p.goto(`${base}/docs/index.html`);
+    await p.evaluate(() => document.getElementById('hammerhead').scrollIntoView({ block: 'center' }));
+    await until(p, live, 'hammerhead', '#hammerhead to draw');
+    await p.waitForTimeout(1500);
+    const still = await p.evaluate(() => document.getElementById('hammerhead').instance.state());
+    assert(still.paused && still.t < 0.1, `moved under reduced motion: ${JSON.stringify({ t: still.t, paused: still.paused })}`);
+    await p.evaluate(() => document.getElementById('hammerhead').instance.play());
+    await until(p, () => document.getElementById('hammerhead').instance.state().t > 0.5, null, 'play to run it', 30_000);
+    await context.close();
   });
 
   await check('a real flight replays from its log attribute; loadLog takes a URL, bytes, a File and a drop', async () => {
