@@ -179,7 +179,7 @@ impl FlightRecording {
 
     /// Adds one step's controls to the last segment; false when the recorder is full.
     fn push(&mut self, inputs: ControlInputs, phase: &'static str) -> bool {
-        if self.steps() >= MAX_STEPS {
+        if self.total >= MAX_STEPS {
             self.full = true;
             return false;
         }
@@ -192,6 +192,7 @@ impl FlightRecording {
                 .push((segment.inputs.len(), phase.to_string()));
         }
         segment.inputs.push(inputs);
+        self.total += 1;
         true
     }
 
@@ -618,5 +619,21 @@ mod tests {
         assert_eq!(first_difference, None);
         let flown_charts: Vec<_> = sim.switches().iter().map(|w| (w.from, w.to)).collect();
         assert_eq!(charts, flown_charts);
+    }
+
+    #[test]
+    fn a_full_recorder_stops_and_says_so() {
+        let extra = Aircraft::builtin("extra300").unwrap();
+        let speed = extra.speeds.trim;
+        let sim = Simulation::trimmed(extra, speed, SimConfig::default()).unwrap();
+        let mut recording = FlightRecording::start(&sim);
+        for _ in 0..MAX_STEPS {
+            recording.record_step(&sim);
+        }
+        assert!(!recording.full);
+        assert_eq!(recording.steps(), MAX_STEPS);
+        recording.record_step(&sim);
+        assert!(recording.full, "one step past 20 minutes");
+        assert_eq!(recording.steps(), MAX_STEPS);
     }
 }
