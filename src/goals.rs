@@ -198,7 +198,7 @@ pub struct Goal {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{place}: {message}")]
 pub struct GoalError {
-    /// Which goal, and where in it ("goal 2, when.all[1]").
+    /// Which goal, and where in it (`goal 2, when.all[1]`).
     pub place: String,
     pub message: String,
 }
