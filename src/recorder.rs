@@ -251,6 +251,21 @@ impl FlightRecording {
         Ok(())
     }
 
+    /// Flies the recording again ([`Self::replay`]) and gives each step's row as `simulate`
+    /// writes it, with the recording's own phase (a replay flies as a manual pilot), its
+    /// segment and the controls it flew.
+    fn replay_rows(
+        &self,
+        mut each: impl FnMut(usize, &TrajectoryRow, &ControlInputs),
+    ) -> Result<(), String> {
+        self.replay(|k, i, sim| {
+            let segment = &self.segments[k];
+            let mut row = TrajectoryRow::from_simulation(sim);
+            row.phase = segment.phase(i).to_string().into();
+            each(k, &row, &segment.inputs[i]);
+        })
+    }
+
     /// Writes the recording's file: the header comment, then one row per step (the flight
     /// flown again from its inputs, so the rows are the states it had); `progress(done,
     /// total)` is told every 10 000 rows.
@@ -265,15 +280,11 @@ impl FlightRecording {
         let total = self.steps();
         let mut done = 0;
         let mut result = Ok(());
-        self.replay(|k, i, sim| {
+        self.replay_rows(|k, row, c| {
             if result.is_err() {
                 return;
             }
-            let segment = &self.segments[k];
-            let mut row = TrajectoryRow::from_simulation(sim);
-            row.phase = segment.phase(i).to_string().into();
-            let c = &segment.inputs[i];
-            result = write_csv_fields(out, &row).and_then(|_| {
+            result = write_csv_fields(out, row).and_then(|_| {
                 writeln!(
                     out,
                     ",{k},{:?},{:?},{:?},{:?}",
@@ -294,11 +305,9 @@ impl FlightRecording {
     pub fn write_simulate_csv(&self, out: &mut impl Write) -> io::Result<()> {
         writeln!(out, "{CSV_HEADER}")?;
         let mut result = Ok(());
-        self.replay(|k, i, sim| {
+        self.replay_rows(|_, row, _| {
             if result.is_ok() {
-                let mut row = TrajectoryRow::from_simulation(sim);
-                row.phase = self.segments[k].phase(i).to_string().into();
-                result = write_csv_fields(out, &row).and_then(|_| writeln!(out));
+                result = write_csv_fields(out, row).and_then(|_| writeln!(out));
             }
         })
         .map_err(io::Error::other)?;
@@ -390,25 +399,20 @@ impl FlightRecording {
             let expected = header.segments[k].steps;
             segment.inputs.reserve(expected);
             for found in 0..expected {
+                let truncated = |line| RecordingError::Truncated {
+                    name: name.to_string(),
+                    segment: k,
+                    found,
+                    expected,
+                    line,
+                };
                 let Some((i, line)) = lines.next() else {
-                    return Err(RecordingError::Truncated {
-                        name: name.to_string(),
-                        segment: k,
-                        found,
-                        expected,
-                        line: last_line,
-                    });
+                    return Err(truncated(last_line));
                 };
                 last_line = i + 1;
                 if i + 1 == line_count && !text.ends_with('\n') {
                     // A last line cut off part-way: the file was cut short.
-                    return Err(RecordingError::Truncated {
-                        name: name.to_string(),
-                        segment: k,
-                        found,
-                        expected,
-                        line: last_line,
-                    });
+                    return Err(truncated(last_line));
                 }
                 let fields: Vec<&str> = line.trim_end().rsplitn(6, ',').collect();
                 let bad = |what: &str| damaged(format!("line {}: {what}", i + 1));
@@ -464,20 +468,17 @@ impl FlightRecording {
         let mut n = 0;
         let mut verdict = None;
         let mut text = Vec::new();
-        self.replay(|k, i, sim| {
+        self.replay_rows(|_, row, _| {
             if verdict.is_some() {
                 return;
             }
-            let mut row = TrajectoryRow::from_simulation(sim);
             let Some((line, recorded)) = rows.lines.get(n) else {
                 return;
             };
             n += 1;
             let recorded_fields: Vec<&str> = recorded.split(',').collect();
-            // The phase is the recording's own (a replay flies as a manual pilot).
-            row.phase = self.segments[k].phase(i).to_string().into();
             text.clear();
-            let _ = write_csv_fields(&mut text, &row);
+            let _ = write_csv_fields(&mut text, row);
             let flown = String::from_utf8_lossy(&text);
             for (c, (a, b)) in recorded_fields.iter().zip(flown.split(',')).enumerate() {
                 if a != &b {
