@@ -409,15 +409,18 @@ pub struct Lesson {
 }
 
 /// The app's own lessons (assets/lessons/), in the order the Lessons panel offers them.
+pub const BUILTIN_LESSONS: [&str; 3] = [
+    include_str!("../assets/lessons/sphere-and-symbol.json"),
+    include_str!("../assets/lessons/vertical-breaks-euler.json"),
+    include_str!("../assets/lessons/hammerhead-switching.json"),
+];
+
+/// [`BUILTIN_LESSONS`], read.
 pub fn builtin_lessons() -> Vec<Lesson> {
-    [
-        include_str!("../assets/lessons/sphere-and-symbol.json"),
-        include_str!("../assets/lessons/vertical-breaks-euler.json"),
-        include_str!("../assets/lessons/hammerhead-switching.json"),
-    ]
-    .iter()
-    .map(|text| Lesson::parse(text).0)
-    .collect()
+    BUILTIN_LESSONS
+        .iter()
+        .map(|text| Lesson::parse(text).0)
+        .collect()
 }
 
 /// One goal's progress.
@@ -769,11 +772,7 @@ mod tests {
 
     #[test]
     fn the_builtin_lessons_read_whole() {
-        for text in [
-            include_str!("../assets/lessons/sphere-and-symbol.json"),
-            include_str!("../assets/lessons/vertical-breaks-euler.json"),
-            include_str!("../assets/lessons/hammerhead-switching.json"),
-        ] {
+        for text in BUILTIN_LESSONS {
             let (l, errors) = Lesson::parse(text);
             assert!(errors.is_empty(), "{errors:?}");
             assert!((3..=6).contains(&l.goals.len()) && l.title != "Exercises");

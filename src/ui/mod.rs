@@ -100,23 +100,10 @@ pub enum SnapshotFor {
 }
 
 impl Workbench {
-    pub fn new(options: &AppOptions, mut notices: Vec<Notice>) -> Self {
-        let mut lessons = crate::goals::builtin_lessons();
-        let mut lesson = None;
-        if let Some(text) = &options.goals {
-            let (own, errors) = crate::goals::Lesson::parse(text);
-            notices.extend(errors.into_iter().map(|e| Notice {
-                key: "goals".into(),
-                message: format!("{e}; the other goals still work"),
-            }));
-            if !own.goals.is_empty() {
-                lessons.insert(0, own);
-                lesson = Some(0);
-            }
-        }
-        Self {
-            lessons,
-            lesson,
+    pub fn new(options: &AppOptions, notices: Vec<Notice>) -> Self {
+        let mut bench = Self {
+            lessons: crate::goals::builtin_lessons(),
+            lesson: None,
             goals_done: Vec::new(),
             view: options.view,
             mode: options.ui,
@@ -141,7 +128,12 @@ impl Workbench {
             link_copied: None,
             snapshot_wanted: None,
             touch: touch_controls::TouchControls::default(),
+        };
+        if let Some(text) = &options.goals {
+            let said = bench.set_goals(text);
+            bench.notices.extend(said);
         }
+        bench
     }
 
     /// The camera settings of one view slot, once it has drawn.
@@ -222,8 +214,7 @@ impl Workbench {
     /// could not be used, by name (the others still work).
     pub fn set_goals(&mut self, text: &str) -> Vec<Notice> {
         let (own, errors) = crate::goals::Lesson::parse(text);
-        let builtin = crate::goals::builtin_lessons().len();
-        if self.lessons.len() > builtin {
+        if self.lessons.len() > crate::goals::BUILTIN_LESSONS.len() {
             self.lessons.remove(0);
         }
         self.lesson = None;
