@@ -408,19 +408,34 @@ pub struct Lesson {
     progress: Vec<Progress>,
 }
 
-/// The app's own lessons (assets/lessons/), in the order the Lessons panel offers them.
-pub const BUILTIN_LESSONS: [&str; 3] = [
-    include_str!("../assets/lessons/sphere-and-symbol.json"),
-    include_str!("../assets/lessons/vertical-breaks-euler.json"),
-    include_str!("../assets/lessons/hammerhead-switching.json"),
+/// The app's own lessons (assets/lessons/), in the order the Lessons panel offers them: each
+/// one's id (its file's name, what the `lesson=` option names) and its JSON.
+pub const BUILTIN_LESSONS: [(&str, &str); 3] = [
+    (
+        "sphere-and-symbol",
+        include_str!("../assets/lessons/sphere-and-symbol.json"),
+    ),
+    (
+        "vertical-breaks-euler",
+        include_str!("../assets/lessons/vertical-breaks-euler.json"),
+    ),
+    (
+        "hammerhead-switching",
+        include_str!("../assets/lessons/hammerhead-switching.json"),
+    ),
 ];
 
 /// [`BUILTIN_LESSONS`], read.
 pub fn builtin_lessons() -> Vec<Lesson> {
     BUILTIN_LESSONS
         .iter()
-        .map(|text| Lesson::parse(text).0)
+        .map(|(_, text)| Lesson::parse(text).0)
         .collect()
+}
+
+/// Where the built-in lesson `id` is in [`BUILTIN_LESSONS`].
+pub fn builtin_lesson_index(id: &str) -> Option<usize> {
+    BUILTIN_LESSONS.iter().position(|(name, _)| *name == id)
 }
 
 /// One goal's progress.
@@ -772,7 +787,11 @@ mod tests {
 
     #[test]
     fn the_builtin_lessons_read_whole() {
-        for text in BUILTIN_LESSONS {
+        for (id, text) in BUILTIN_LESSONS {
+            assert_eq!(
+                builtin_lesson_index(id).map(|i| BUILTIN_LESSONS[i].0),
+                Some(id)
+            );
             let (l, errors) = Lesson::parse(text);
             assert!(errors.is_empty(), "{errors:?}");
             assert!((3..=6).contains(&l.goals.len()) && l.title != "Exercises");

@@ -93,6 +93,9 @@ pub struct AppOptions {
     pub entry: Option<FigureEntry>,
     /// Exercises, as the goals' JSON (`goals='[…]'`): read by [`crate::goals::Lesson::parse`].
     pub goals: Option<String>,
+    /// One of the app's own lessons to follow from the start (`lesson=vertical-breaks-euler`):
+    /// its index in [`crate::goals::BUILTIN_LESSONS`].
+    pub lesson: Option<usize>,
 }
 
 /// The longest `t` a link may ask the app to fly before it shows: 5 minutes of steps.
@@ -114,12 +117,13 @@ impl Default for AppOptions {
             figure_time: None,
             entry: None,
             goals: None,
+            lesson: None,
         }
     }
 }
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 13] = [
+pub const KEYS: [&str; 14] = [
     "maneuver",
     "view",
     "threshold",
@@ -133,6 +137,7 @@ pub const KEYS: [&str; 13] = [
     "t",
     "entry",
     "goals",
+    "lesson",
 ];
 
 /// The most characters of a value a notice quotes; a 100 kB value once filled the window.
@@ -360,6 +365,16 @@ impl AppOptions {
             }
             // Read (and its problems said) where the lesson is made.
             "goals" => self.goals = Some(value.to_string()),
+            "lesson" => {
+                let ids = crate::goals::BUILTIN_LESSONS.map(|(id, _)| id);
+                self.lesson = Some(crate::goals::builtin_lesson_index(value).ok_or_else(|| {
+                    notice(format!(
+                        "unknown lesson '{}' (valid: {}); no lesson chosen",
+                        quoted(value),
+                        ids.join(", ")
+                    ))
+                })?);
+            }
             "log" => {
                 if value.trim().is_empty() {
                     return Err(notice(
@@ -487,6 +502,20 @@ mod tests {
         let e = o.attitude.expect("an attitude").canonical();
         assert_eq!(e.to_degrees()[1], -80.0);
         assert_eq!(e, Euler::from_degrees(0.0, -80.0, 80.0).canonical());
+    }
+
+    #[test]
+    fn a_builtin_lesson_is_chosen_by_its_id_and_a_bad_one_named() {
+        let (o, notices) = AppOptions::from_query("lesson=hammerhead-switching");
+        assert!(notices.is_empty(), "{notices:?}");
+        assert_eq!(o.lesson, Some(2));
+        let (o, notices) = AppOptions::from_query("lesson=loops");
+        assert_eq!(o.lesson, None);
+        let text = notices[0].to_string();
+        assert!(
+            text.starts_with("lesson: unknown lesson 'loops' (valid: sphere-and-symbol, vertical-breaks-euler, hammerhead-switching)"),
+            "{text}"
+        );
     }
 
     #[test]

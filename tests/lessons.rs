@@ -21,14 +21,18 @@ fn hold(app: &mut HeadlessApp, psi: f64, theta: f64, phi: f64) {
 
 #[test]
 fn the_vertical_lesson_is_completed_step_by_step() {
-    let mut app = app("");
+    // Chosen by the page's option, beside a page's own exercises (listed first).
+    let mut app = app(
+        "lesson=vertical-breaks-euler&goals=[{\"prompt\":\"later\",\"when\":{\"quantity\":\"t\",\"op\":\">\",\"value\":1e9}}]",
+    );
     let index = app
         .bench
-        .lessons
-        .iter()
-        .position(|l| l.title == "Why the vertical breaks Euler angles")
-        .expect("a built-in lesson");
-    app.bench.lesson = Some(index);
+        .lesson
+        .expect("the lesson= option chooses a lesson");
+    assert_eq!(
+        app.bench.lessons[index].title,
+        "Why the vertical breaks Euler angles"
+    );
     hold(&mut app, 0.0, 85.0, 0.0);
     let lesson = &app.bench.lessons[index];
     assert!(

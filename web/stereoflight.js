@@ -27,7 +27,7 @@ import init, { WebHandle } from './pkg/stereoflight.js';
 export const MAX_LIVE = 8;
 
 const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
-  'log', 'scheme', 'hysteresis', 't', 'entry', 'goals', 'width', 'height'];
+  'log', 'scheme', 'hysteresis', 't', 'entry', 'goals', 'lesson', 'width', 'height'];
 const EVENTS = ['state', 'switch', 'loaded', 'error', 'goal'];
 const GLOBAL_ATTRIBUTES = new Set(['id', 'class', 'style', 'title', 'lang', 'dir', 'hidden',
   'tabindex', 'slot', 'part', 'role', 'translate', 'inert']);

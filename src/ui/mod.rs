@@ -133,6 +133,11 @@ impl Workbench {
             let said = bench.set_goals(text);
             bench.notices.extend(said);
         }
+        // A built-in lesson asked for by name is followed, rather than the page's own goals.
+        if let Some(index) = options.lesson {
+            let own = bench.lessons.len() - crate::goals::BUILTIN_LESSONS.len();
+            bench.lesson = Some(own + index);
+        }
         bench
     }
 

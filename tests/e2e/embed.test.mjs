@@ -208,6 +208,59 @@ try {
       && error.goals.join(',') === 'level', `setGoals with a bad goal: ${JSON.stringify(error)}`);
   });
 
+  await check('a built-in lesson (lesson="vertical-breaks-euler") is completed through the JS API: events and marks in order', async () => {
+    await page.evaluate(() => {
+      const el = document.createElement('stereo-flight');
+      el.id = 'builtin-lesson';
+      el.setAttribute('lesson', 'vertical-breaks-euler');
+      el.setAttribute('attitude', '0,0,0');
+      el.setAttribute('autoplay', '0');
+      el.setAttribute('ui', 'minimal');
+      el.setAttribute('view', 'sphere');
+      document.body.append(el);
+    });
+    await bringIntoView(page, '#builtin-lesson');
+    await until(page, live, 'builtin-lesson', '#builtin-lesson to draw');
+    const marks = () => page.evaluate(() => document.getElementById('builtin-lesson').instance.goals());
+    const before = await marks();
+    assert(before.title === 'Why the vertical breaks Euler angles' && before.goals.length === 4
+      && before.goals.every((g) => !g.done) && before.goals[0].open && !before.goals[1].open,
+    `the lesson at the start: ${JSON.stringify(before)}`);
+    await page.evaluate(() => {
+      window.__builtin = [];
+      document.getElementById('builtin-lesson').instance.on('goal', (g) => window.__builtin.push(g));
+    });
+    const attitude = (psi_deg, theta_deg, phi_deg) => page.evaluate((a) =>
+      document.getElementById('builtin-lesson').instance.setAttitude(a), { psi_deg, theta_deg, phi_deg });
+    await attitude(0, 85, 0);
+    await until(page, () => window.__builtin.length >= 1, null, 'θ ≥ 80° done', 20_000);
+    const one = await marks();
+    assert(one.goals[0].done && !one.goals[1].done && one.goals[1].open, `after one: ${JSON.stringify(one)}`);
+    await attitude(0, 89.9, 0);
+    await until(page, () => window.__builtin.length >= 3, null, 'the digits and the zenith chart', 20_000);
+    await attitude(40, 89.9, 10);
+    await until(page, () => window.__builtin.length >= 4, null, 'δ = 30°', 20_000);
+    const got = await page.evaluate(() => ({
+      events: window.__builtin.map((g) => `${g.lesson}/${g.index}/${g.id}`),
+      goals: document.getElementById('builtin-lesson').instance.goals(),
+    }));
+    const lesson = 'Why the vertical breaks Euler angles';
+    assert(got.events.join(',') === ['steep', 'digits', 'zenith', 'delta'].map((id, i) => `${lesson}/${i}/${id}`).join(','),
+      `goal events ${JSON.stringify(got.events)}`);
+    assert(got.goals.goals.every((g) => g.done), JSON.stringify(got.goals));
+    const stats = await elementStats(page, '#builtin-lesson', 'builtin-lesson-done');
+    assert(stats.variance > 100, `#builtin-lesson looks blank: ${JSON.stringify(stats)}`);
+    // A lesson that does not exist: a notice naming the valid ones.
+    const notice = await page.evaluate(async () => {
+      const el = document.getElementById('builtin-lesson');
+      el.setAttribute('lesson', 'loops');
+      await new Promise((resolve) => setTimeout(resolve, 500));
+      return el.shadowRoot.querySelector('.notice')?.textContent ?? '';
+    });
+    assert(notice.includes("unknown lesson 'loops'") && notice.includes('hammerhead-switching'), `notice: ${notice}`);
+    await page.evaluate(() => document.getElementById('builtin-lesson').remove());
+  });
+
   await check('accessibility: axe-core finds no WCAG 2.1 A/AA violation; Tab reaches, enters and leaves an instance; switches are announced', async () => {
     // axe-core from npm, run in the page (evaluate is not subject to the page's CSP).
     const axe = fs.readFileSync(new URL('./node_modules/axe-core/axe.min.js', import.meta.url), 'utf8');
