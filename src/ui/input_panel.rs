@@ -72,14 +72,16 @@ pub fn input_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
             }
         });
     ui.horizontal(|ui| {
-        ui.label("dead zone");
+        let label = ui.label("dead zone");
         ui.add(
             egui::Slider::new(&mut mapping.shape.dead_zone, 0.0..=MAX_DEAD_ZONE).fixed_decimals(2),
-        );
+        )
+        .labelled_by(label.id);
     });
     ui.horizontal(|ui| {
-        ui.label("expo");
+        let label = ui.label("expo");
         ui.add(egui::Slider::new(&mut mapping.shape.expo, 0.0..=1.0).fixed_decimals(2))
+            .labelled_by(label.id)
             .on_hover_text("0 linear, 1 cubic: finer control about the centre");
     });
     ui.horizontal(|ui| {
