@@ -1,8 +1,8 @@
 // Starts the app on the page's canvas with the URL's options (maneuver, view, threshold,
 // attitude, ui, autoplay, aircraft, log). A bad value shows a notice inside the app; a browser
 // with neither WebGPU nor WebGL2 gets a readable message here instead of a blank canvas.
-import init, { WebHandle } from './pkg/stereoflight.js';
-import { logBytes } from './stereoflight.js';
+import { WebHandle } from './pkg/stereoflight.js';
+import { load, logBytes } from './stereoflight.js';
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('stereoflight-canvas');
@@ -23,9 +23,9 @@ function hasWebGl2() {
 
 async function main() {
   try {
-    await init();
+    await load();
   } catch (e) {
-    fail(`stereoflight could not load its WebAssembly module: ${e}`);
+    fail(e instanceof Error ? e.message : String(e));
     return;
   }
   const handle = new WebHandle(window.location.search);

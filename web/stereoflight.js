@@ -26,17 +26,78 @@ import init, { WebHandle } from './pkg/stereoflight.js';
 /// Instances holding a GPU context at once.
 export const MAX_LIVE = 8;
 
-const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
+/// The options (and the element's attributes), in the order the documentation lists them.
+export const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
   'log', 'scheme', 'hysteresis', 't', 'entry', 'goals', 'lesson', 'width', 'height'];
-const EVENTS = ['state', 'switch', 'loaded', 'error', 'goal'];
+/// The events `on()` takes.
+export const EVENTS = ['state', 'switch', 'loaded', 'error', 'goal'];
 const GLOBAL_ATTRIBUTES = new Set(['id', 'class', 'style', 'title', 'lang', 'dir', 'hidden',
   'tabindex', 'slot', 'part', 'role', 'translate', 'inert']);
 
+/// The WebAssembly module's subresource-integrity hash: written in by `cargo xtask dist` (empty in
+/// the repository's web/, which is served as it is built), so a package whose script tag carries
+/// an `integrity` covers the module it fetches too.
+const WASM_INTEGRITY = '';
+
+/// What to change when the WebAssembly module comes from a server that does not say it is one
+/// (it still runs, compiled after it has downloaded); null when it came as `application/wasm`.
+let serverProblem = null;
+
 let wasm = null;
-/// Loads the WebAssembly module once per page.
+/// Loads the WebAssembly module once per page. Rejects with an Error saying what to change when
+/// the page is opened from a file, the module is missing, or it is not WebAssembly.
 export function load() {
-  wasm ??= init();
+  wasm ??= start();
   return wasm;
+}
+
+async function start() {
+  const url = new URL('./pkg/stereoflight_bg.wasm', import.meta.url);
+  if (url.protocol === 'file:') {
+    throw new Error('stereoflight cannot start from a file:// page: browsers do not let a page opened '
+      + 'from disk fetch its WebAssembly module. Serve the folder over http instead, e.g. run '
+      + '`python3 -m http.server` in it and open http://localhost:8000/');
+  }
+  let response;
+  try {
+    response = await fetch(url, WASM_INTEGRITY ? { integrity: WASM_INTEGRITY } : {});
+  } catch (e) {
+    // A fetch with an integrity fails alike for a missing file and a changed one: ask again
+    // without it to tell which.
+    const plain = WASM_INTEGRITY ? await fetch(url, { method: 'HEAD' }).catch(() => null) : null;
+    if (plain?.ok) {
+      throw new Error(`stereoflight's WebAssembly module ${url.href} fails its integrity check: it is `
+        + 'not the file this stereoflight.js was packaged with. Copy the whole package again '
+        + '(stereoflight.js and pkg/ together).');
+    }
+    if (plain) response = plain;
+    else {
+      const why = e instanceof Error ? e.message : String(e);
+      throw new Error(`stereoflight cannot fetch its WebAssembly module ${url.href} (${why}); `
+        + 'it must be served from pkg/ beside stereoflight.js');
+    }
+  }
+  if (!response.ok) {
+    throw new Error(`stereoflight's WebAssembly module ${url.href} answered HTTP ${response.status}: `
+      + 'copy the package\'s pkg/ folder beside stereoflight.js');
+  }
+  const type = (response.headers.get('Content-Type') ?? '').split(';')[0].trim().toLowerCase();
+  if (type === 'application/wasm') {
+    await init({ module_or_path: response });
+    return;
+  }
+  const bytes = new Uint8Array(await response.arrayBuffer());
+  const magic = bytes.length >= 4 && bytes[0] === 0 && bytes[1] === 0x61 && bytes[2] === 0x73 && bytes[3] === 0x6d;
+  if (!magic) {
+    throw new Error(`stereoflight's WebAssembly module ${url.href} is not WebAssembly: the server sent `
+      + `${bytes.length} bytes of '${type || 'no type'}' (a page of its own for a missing file?). `
+      + 'Copy the package\'s pkg/ folder beside stereoflight.js.');
+  }
+  serverProblem = `the server sends ${url.pathname} as '${type || 'no type'}', not 'application/wasm', `
+    + 'so the browser compiles it only after it has downloaded. Give .wasm files the type '
+    + 'application/wasm (nginx: types { application/wasm wasm; }; Apache: AddType application/wasm .wasm)';
+  console.warn(`stereoflight: ${serverProblem}`);
+  await init({ module_or_path: bytes });
 }
 
 const STYLE = `
@@ -150,6 +211,9 @@ export class Instance {
     this.destroyed = false;
     this.lastUsed = 0;
     this.switchesSeen = 0;
+    // The log shown (what 'loaded' reported), null for the live flight; the notices shown last.
+    this.log = null;
+    this.notices = [];
     this.root = host.shadowRoot ?? host.attachShadow({ mode: 'open' });
     // The frame holds the canvas (or a message); the live region beside it says what a
     // screen reader should hear: chart switches and exercises done, not every frame.
@@ -178,8 +242,10 @@ export class Instance {
     // A link from an instance opens the whole app, beside this script.
     this.handle.setLinkBase(new URL('./index.html', import.meta.url).href);
     // The notices are shown here, in the page's own small box, not by the app as well.
-    this.showNotices(JSON.parse(this.handle.takeNotices()));
-    this.acceptDrops();
+    const notices = JSON.parse(this.handle.takeNotices());
+    if (serverProblem) notices.push({ key: 'server', message: serverProblem });
+    this.showNotices(notices);
+    this.#acceptDrops();
     if (this.options.log) this.loadLog(this.options.log).catch(() => {});
     this.canvas = null;
     all.add(this);
@@ -187,14 +253,13 @@ export class Instance {
       for (const entry of entries) this.setVisible(entry.isIntersecting);
     }, { rootMargin: '100px' });
     this.observer.observe(host);
-    this.tick = this.tick.bind(this);
-    this.frameRequest = requestAnimationFrame(this.tick);
+    this.frameRequest = requestAnimationFrame(this.#tick);
   }
 
   /// Runs `body` for the API method `what`: after `destroy()` it throws "this instance was
   /// destroyed" (the handle's memory is gone), and whatever it throws is an `Error` whose
   /// `message` names the bad value (the wasm side throws plain strings).
-  call(what, body) {
+  #call(what, body) {
     if (this.destroyed) throw new Error(`stereoflight: this instance was destroyed; ${what}() cannot be called`);
     try {
       return body();
@@ -205,14 +270,14 @@ export class Instance {
 
   /// Starts the simulation (and remembers that the reader wants it running).
   play() {
-    this.call('play', () => {
+    this.#call('play', () => {
       this.userPaused = false;
       this.handle.play();
     });
   }
 
   pause() {
-    this.call('pause', () => {
+    this.#call('pause', () => {
       this.userPaused = true;
       this.handle.pause();
     });
@@ -221,7 +286,7 @@ export class Instance {
   /// `{psi_deg, theta_deg, phi_deg}` (numbers, or numeric strings); throws an Error naming the
   /// bad value.
   setAttitude(attitude) {
-    this.call('setAttitude', () => {
+    this.#call('setAttitude', () => {
       if (typeof attitude !== 'object' || attitude === null) {
         throw new Error(`setAttitude needs {psi_deg, theta_deg, phi_deg}, got ${quoted(attitude)}`);
       }
@@ -232,7 +297,7 @@ export class Instance {
 
   /// A figure by name (loop, hammerhead, vertical-roll, immelmann, split-s, cuban-eight).
   runManeuver(name) {
-    this.call('runManeuver', () => {
+    this.#call('runManeuver', () => {
       this.handle.runManeuver(quoted(name));
       this.userPaused = false;
     });
@@ -240,7 +305,7 @@ export class Instance {
 
   /// Θ in degrees, 30–75.
   setThreshold(deg) {
-    this.call('setThreshold', () => {
+    this.#call('setThreshold', () => {
       this.handle.setThreshold(finiteNumber('threshold', deg, '30 to 75 degrees'));
     });
   }
@@ -253,24 +318,24 @@ export class Instance {
     if (this.destroyed) throw new Error('stereoflight: this instance was destroyed; loadLog() cannot be called');
     try {
       const { name, bytes } = await logBytes(source);
-      const result = this.call('loadLog', () => JSON.parse(this.handle.loadLog(name, bytes)));
+      const result = this.#call('loadLog', () => JSON.parse(this.handle.loadLog(name, bytes)));
       this.switchesSeen = 0;
       // The log now shown: its source and summary (null again after closeLog()).
       this.log = result;
       if (!this.userPaused && this.isLive) this.handle.play();
-      this.emit('loaded', result);
+      this.#emit('loaded', result);
       return result;
     } catch (e) {
       const error = e instanceof Error ? e : new Error(String(e));
       if (!this.destroyed) this.showNotices([{ key: 'log', message: error.message }]);
-      this.emit('error', error.message);
+      this.#emit('error', error.message);
       throw error;
     }
   }
 
   /// Back to the live flight, as it was.
   closeLog() {
-    this.call('closeLog', () => {
+    this.#call('closeLog', () => {
       this.handle.closeLog();
       this.switchesSeen = 0;
       this.log = null;
@@ -279,7 +344,7 @@ export class Instance {
 
   /// A ULog or CSV dropped anywhere on the instance is replayed (the page's own drop handling
   /// does not see it).
-  acceptDrops() {
+  #acceptDrops() {
     const wants = (event) => [...(event.dataTransfer?.types ?? [])].includes('Files');
     this.frame.addEventListener('dragover', (event) => {
       if (!wants(event)) return;
@@ -300,7 +365,7 @@ export class Instance {
   /// JSON text). A goal that cannot be used is shown as a notice and thrown as one Error naming
   /// every such goal, after the others are set (they still work).
   setGoals(goals) {
-    this.call('setGoals', () => {
+    this.#call('setGoals', () => {
       const text = typeof goals === 'string' ? goals : JSON.stringify(goals ?? null);
       const notices = JSON.parse(this.handle.setGoals(text));
       if (notices.length) {
@@ -312,20 +377,20 @@ export class Instance {
 
   /// The exercises followed: `{title, goals: [{id, prompt, hint, done, open}]}`, or null.
   goals() {
-    return this.call('goals', () => JSON.parse(this.handle.goals()));
+    return this.#call('goals', () => JSON.parse(this.handle.goals()));
   }
 
   /// A link to this moment in the whole app (`index.html` beside this script, with the
   /// options that show it again, paused): what its "Copy link" copies.
   link() {
-    return this.call('link', () => this.handle.link());
+    return this.#call('link', () => this.handle.link());
   }
 
   /// The views as they are shown now (with their labels and overlays), as a PNG Blob. Rejects
   /// with an Error when the instance is not drawn (off screen, or parked for want of GPU
   /// contexts: scroll it into view first).
   async snapshot() {
-    this.call('snapshot', () => {
+    this.#call('snapshot', () => {
       if (!this.isLive) {
         throw new Error('stereoflight: snapshot() needs the instance drawn, and it is off screen or parked; scroll it into view first');
       }
@@ -334,7 +399,7 @@ export class Instance {
     const start = performance.now();
     while (performance.now() - start < 10_000) {
       await new Promise((resolve) => requestAnimationFrame(resolve));
-      const png = this.call('snapshot', () => this.handle.takeSnapshot());
+      const png = this.#call('snapshot', () => this.handle.takeSnapshot());
       if (png) return new Blob([png], { type: 'image/png' });
     }
     throw new Error('stereoflight: snapshot() got no frame within 10 s');
@@ -342,7 +407,7 @@ export class Instance {
 
   /// The attitude in every chart, the active chart, the phase and t, now.
   state() {
-    return this.call('state', () => JSON.parse(this.handle.state()));
+    return this.#call('state', () => JSON.parse(this.handle.state()));
   }
 
   /// 'state' (every frame the simulation runs: attitude in every chart, chart, phase, t),
@@ -375,7 +440,7 @@ export class Instance {
     this.root.innerHTML = '';
   }
 
-  emit(event, value) {
+  #emit(event, value) {
     for (const callback of this.listeners.get(event)) {
       try {
         callback(value);
@@ -385,9 +450,9 @@ export class Instance {
     }
   }
 
-  tick() {
+  #tick = () => {
     if (this.destroyed || this.stopped) return;
-    this.frameRequest = requestAnimationFrame(this.tick);
+    this.frameRequest = requestAnimationFrame(this.#tick);
     if (!this.isLive) return;
     try {
       // A panic in the wasm aborts where it happens, without unwinding, and can leave the app's
@@ -396,19 +461,19 @@ export class Instance {
       // before anything else is called (a second panic would replace it).
       const panic = this.handle.panicMessage();
       if (panic) throw new Error(panic.trim());
-      this.follow();
+      this.#follow();
     } catch (e) {
       const why = e instanceof Error ? e.message : String(e);
       this.stopped = true;
       cancelAnimationFrame(this.frameRequest);
       live.delete(this);
-      this.showFailure(`stereoflight stopped on an internal error (${why}). Reload the page to start it again.`);
-      this.emit('error', why);
+      this.#showFailure(`stereoflight stopped on an internal error (${why}). Reload the page to start it again.`);
+      this.#emit('error', why);
     }
-  }
+  };
 
   /// One frame's bookkeeping: a lost device, and the 'state' and 'switch' events.
-  follow() {
+  #follow() {
     if (this.handle.gpuLost()) {
       this.park();
       this.wake(true);
@@ -416,12 +481,12 @@ export class Instance {
     }
     const done = JSON.parse(this.handle.takeGoalsDone());
     for (const goal of done) {
-      this.announce(`Exercise done: ${goal.prompt}`);
-      this.emit('goal', goal);
+      this.#announce(`Exercise done: ${goal.prompt}`);
+      this.#emit('goal', goal);
     }
-    this.describe();
+    this.#describe();
     const running = !this.handle.paused();
-    if (running && this.listeners.get('state').size) this.emit('state', this.state());
+    if (running && this.listeners.get('state').size) this.#emit('state', this.state());
     {
       const count = this.handle.switchCount();
       if (count !== this.switchesSeen) {
@@ -433,20 +498,20 @@ export class Instance {
         const fresh = replaying ? [] : back ? log : log.slice(this.switchesSeen);
         this.switchesSeen = count;
         for (const s of fresh) {
-          this.announce(`Switched to the ${s.to} chart at θ ${s.theta_deg.toFixed(0)}°`);
-          this.emit('switch', s);
+          this.#announce(`Switched to the ${s.to} chart at θ ${s.theta_deg.toFixed(0)}°`);
+          this.#emit('switch', s);
         }
       }
     }
   }
 
   /// Says `text` once through the live region (a screen reader speaks it when it can).
-  announce(text) {
+  #announce(text) {
     this.announcer.textContent = text;
   }
 
   /// The canvas's text alternative, following the state at most once a second.
-  describe() {
+  #describe() {
     const now = performance.now();
     if (!this.canvas || now - this.labelled < 1000) return;
     this.labelled = now;
@@ -482,7 +547,7 @@ export class Instance {
       const turn = wakeTurn.then(() => {
         const wanted = this.wakeForced || this.visible;
         this.wakeForced = false;
-        if (!this.isLive && !this.destroyed && wanted) attached = this.attachNow();
+        if (!this.isLive && !this.destroyed && wanted) attached = this.#attachNow();
       });
       wakeTurn = turn.then(nextFrame).then(nextFrame);
       this.waking = turn.then(() => attached).finally(() => {
@@ -492,7 +557,7 @@ export class Instance {
     return this.waking;
   }
 
-  async attachNow() {
+  async #attachNow() {
     if (live.size >= MAX_LIVE) {
       const hidden = [...live].filter((i) => !i.visible).sort((a, b) => a.lastUsed - b.lastUsed);
       const victim = hidden[0] ?? [...live].sort((a, b) => a.lastUsed - b.lastUsed)[0];
@@ -530,13 +595,13 @@ export class Instance {
       }
     } catch (e) {
       live.delete(this);
-      this.showFailure(`stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`);
-      this.emit('error', String(e));
+      this.#showFailure(`stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`);
+      this.#emit('error', String(e));
     }
   }
 
   /// Replaces the picture with a readable message.
-  showFailure(text) {
+  #showFailure(text) {
     this.frame.innerHTML = '';
     const failed = document.createElement('div');
     failed.className = 'failed';
@@ -605,7 +670,7 @@ export class StereoFlightElement extends HTMLElement {
   static observedAttributes = OPTION_KEYS;
 
   connectedCallback() {
-    this.remount();
+    this.#remount();
   }
 
   disconnectedCallback() {
@@ -637,11 +702,11 @@ export class StereoFlightElement extends HTMLElement {
       // A bad value for a live change: show it like a bad starting value.
       return i.showNotices([{ key: name, message: e instanceof Error ? e.message : String(e) }]);
     }
-    this.remount();
+    this.#remount();
   }
 
   /// The attributes as options; the page's own global attributes are not options.
-  options() {
+  #options() {
     const options = {};
     for (const { name, value } of this.attributes) {
       if (GLOBAL_ATTRIBUTES.has(name) || name.startsWith('data-') || name.startsWith('aria-')) continue;
@@ -650,13 +715,23 @@ export class StereoFlightElement extends HTMLElement {
     return options;
   }
 
-  async remount() {
+  async #remount() {
     const generation = (this.generation ?? 0) + 1;
     this.generation = generation;
-    await load();
+    try {
+      await load();
+    } catch (e) {
+      // Said inside the element (its fallback content, if any, is replaced), and in the console.
+      const message = e instanceof Error ? e.message : String(e);
+      console.error(message);
+      const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
+      root.innerHTML = `<style>${STYLE}</style><div class="failed" role="alert"></div>`;
+      root.querySelector('.failed').textContent = message;
+      return;
+    }
     if (this.generation !== generation || !this.isConnected) return;
     this.instance?.destroy();
-    this.instance = new Instance(this, this.options());
+    this.instance = new Instance(this, this.#options());
   }
 }
 

@@ -8,19 +8,9 @@
 // lesson's real flight replays from its `log` attribute, and loadLog takes URLs, bytes, Files
 // and drops, with 'loaded' and 'error' events.
 import fs from 'node:fs';
-import { launch, newContext, openPage, pixelStats, suite, assert, EXPECTED_BACKEND } from './lib.mjs';
+import { launch, newContext, openPage, pixelStats, suite, assert, until, EXPECTED_BACKEND } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('embed.test.mjs', 'embed ');
-
-/// Waits until `fn()` in the page is truthy; returns its value.
-async function until(page, fn, arg, what, timeout = 60_000) {
-  try {
-    const handle = await page.waitForFunction(fn, arg, { timeout, polling: 100 });
-    return handle.jsonValue();
-  } catch (e) {
-    throw new Error(`timed out waiting for ${what}: ${e.message.split('\n')[0]}`);
-  }
-}
 
 const live = (id) => {
   const el = document.getElementById(id);

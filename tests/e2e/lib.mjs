@@ -138,3 +138,13 @@ export function suite(script, label) {
 export function assert(condition, message) {
   if (!condition) throw new Error(message);
 }
+
+/// Waits until `fn()` in the page is truthy; returns its value.
+export async function until(page, fn, arg, what, timeout = 60_000) {
+  try {
+    const handle = await page.waitForFunction(fn, arg, { timeout, polling: 100 });
+    return handle.jsonValue();
+  } catch (e) {
+    throw new Error(`timed out waiting for ${what}: ${e.message.split('\n')[0]}`);
+  }
+}

@@ -5,11 +5,12 @@
 use std::path::PathBuf;
 use std::process::Command;
 
+use crate::dist::{assemble, copy_tree};
 use crate::web::{
     Profile, build_wasm, build_web, build_web_linted, serve_folder_in_background,
     serve_in_background,
 };
-use crate::{apt_install, root, run, run_counting, succeeds, target_dir};
+use crate::{apt_install, cargo, root, run, run_counting, succeeds, target_dir};
 
 fn e2e_dir() -> PathBuf {
     root().join("tests/e2e")
@@ -97,6 +98,11 @@ pub fn test() -> Result<(u64, u64), String> {
             ok &= success;
         }
     }
+    // The package for authors, made from the same build.
+    let (p, f, success) = dist_checks(&shots)?;
+    passed += p;
+    failed += f;
+    ok &= success;
     println!("xtask: browser screenshots are in {shots}");
     if ok {
         Ok((passed, failed))
@@ -139,5 +145,92 @@ pub fn bench() -> Result<(), String> {
         Ok(())
     } else {
         Err("the web benchmark failed".into())
+    }
+}
+
+/// The mdBook the package's example is built with: `cargo install`ed once into target/tools
+/// (without its `serve` and `watch` features, which a build does not need).
+const MDBOOK_VERSION: &str = "0.5.4";
+
+fn mdbook() -> Result<PathBuf, String> {
+    let tools = target_dir().join("tools");
+    let bin = tools.join("bin/mdbook");
+    let installed = Command::new(&bin)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(MDBOOK_VERSION));
+    if !installed {
+        let mut install = cargo();
+        install
+            .args([
+                "install",
+                "mdbook",
+                "--locked",
+                "--no-default-features",
+                "--version",
+            ])
+            .arg(MDBOOK_VERSION)
+            .arg("--root")
+            .arg(&tools);
+        run(install)?;
+    }
+    Ok(bin)
+}
+
+/// The package's own tests (dist.test.mjs on both paths), on the package made from the app
+/// built for the browser tests, in target/dist-test: its mdBook example built with the package
+/// copied into it as its README says, and its typed example with the tarball installed by npm.
+pub fn dist_checks(shots: &str) -> Result<(u64, u64, bool), String> {
+    let work = target_dir().join("dist-test");
+    if work.exists() {
+        std::fs::remove_dir_all(&work)
+            .map_err(|e| format!("cannot remove {}: {e}", work.display()))?;
+    }
+    let package = assemble(&work)?;
+    let book = work.join("book-source");
+    copy_tree(&package.dir.join("examples/mdbook"), &book)?;
+    copy_tree(&package.dir, &book.join("src/stereoflight"))?;
+    let mut build = Command::new(mdbook()?);
+    build
+        .arg("build")
+        .arg(&book)
+        .arg("--dest-dir")
+        .arg(work.join("book"));
+    run(build)?;
+    let typed = work.join("typed");
+    copy_tree(&package.dir.join("examples/typescript"), &typed)?;
+    std::fs::write(
+        typed.join("package.json"),
+        "{ \"name\": \"typed-example\", \"private\": true, \"type\": \"module\" }\n",
+    )
+    .map_err(|e| e.to_string())?;
+    let mut npm = Command::new("npm");
+    npm.args(["install", "--no-audit", "--no-fund", "--offline"])
+        .arg(&package.tarball)
+        .current_dir(&typed);
+    run(npm)?;
+    let work = work.to_string_lossy();
+    let (mut passed, mut failed, mut ok) = (0, 0, true);
+    for variant in ["webgpu", "webgl"] {
+        let (p, f, success) = run_node("dist.test.mjs", &[&work, variant, shots])?;
+        passed += p;
+        failed += f;
+        ok &= success;
+    }
+    Ok((passed, failed, ok))
+}
+
+/// `cargo xtask test-dist`: the package's tests alone, on a fresh dev build.
+pub fn test_dist() -> Result<(), String> {
+    ensure_browser()?;
+    ensure_node_modules()?;
+    build_web(Profile::Dev)?;
+    let shots = target_dir().join("e2e-shots");
+    let (passed, failed, ok) = dist_checks(&shots.to_string_lossy())?;
+    println!("xtask: the package's tests: {passed} passed, {failed} failed");
+    if ok {
+        Ok(())
+    } else {
+        Err("the package's tests failed".into())
     }
 }

@@ -4,6 +4,7 @@
 //! the npm registry, and it installs what it can (rustup components; system packages when run
 //! as root) or says exactly what is missing.
 
+mod dist;
 mod e2e;
 mod vendor;
 mod web;
@@ -25,6 +26,13 @@ tasks:
   bench-web
           the web build's gzipped size, cold load to first frame and CPU time per frame
           in headless Chromium
+  dist [--dev]
+          the package for authors: dist/stereoflight-VERSION/ (the release build, or --dev's,
+          with package.json, TypeScript declarations, integrity hashes, README, licences and
+          examples for mdBook, Sphinx and Docusaurus) and its npm tarball
+  test-dist
+          the package's tests alone (part of test): the dev build packaged in target/dist-test,
+          its mdBook example built and drawn in Chromium, tsc on its typed example
   serve [--dev] [--port N]
           build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080
   vendor [--check]
@@ -45,6 +53,8 @@ fn main() -> ExitCode {
             )),
         },
         Some("serve") => web::serve(&args[1..]),
+        Some("dist") => dist::dist(&args[1..]),
+        Some("test-dist") => e2e::test_dist(),
         Some("bench-web") => e2e::bench(),
         Some("vendor") => vendor::vendor(&args[1..]),
         Some("-h" | "--help" | "help") => {

@@ -1,0 +1,7 @@
+# A Sphinx project with a stereoflight instance in a page. Copy the stereoflight package folder
+# to _static/stereoflight/ (Sphinx copies html_static_path into the built site's _static/),
+# then `sphinx-build -b html . _build/html` and serve _build/html over http.
+project = "Flying through the vertical"
+html_static_path = ["_static"]
+# No extension is needed: the page uses the raw directive.
+extensions = []
