@@ -126,24 +126,27 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                     .map(|z| format!("{:+9.5} {:+9.5} {:+8.3}°", z[0], z[1], z[2])),
                 r.zenith_digits_lost,
             );
-            let q = r.quaternion;
-            let label = RichText::new("q w x y z").monospace();
-            ui.label(if active == Chart::Quaternion {
-                label.strong()
-            } else {
-                label
-            });
-            ui.label(
-                RichText::new(format!(
-                    "{:+.5} {:+.5} {:+.5} {:+.5}",
-                    q[0], q[1], q[2], q[3]
-                ))
-                .monospace(),
-            );
-            // A unit quaternion is conditioned alike everywhere.
-            digits_label(ui, Some(0.0));
-            ui.end_row();
         });
+    // The quaternion below the grid: its four numbers would widen the grid's middle column
+    // past the side panel, cutting off the digits-lost column (seen in a 1280-px screenshot),
+    // and a unit quaternion loses no digits anywhere.
+    let q = r.quaternion;
+    ui.horizontal(|ui| {
+        let label = RichText::new("q w x y z").monospace();
+        ui.label(if active == Chart::Quaternion {
+            label.strong()
+        } else {
+            label
+        });
+        ui.label(
+            RichText::new(format!(
+                "{:+.5} {:+.5} {:+.5} {:+.5}",
+                q[0], q[1], q[2], q[3]
+            ))
+            .monospace(),
+        )
+        .on_hover_text("A unit quaternion is conditioned alike everywhere: 0 digits lost");
+    });
 }
 
 /// Three short lines for narrow columns (compare mode): the chart in use lit.

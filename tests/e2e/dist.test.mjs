@@ -103,6 +103,13 @@ try {
     const text = await page.evaluate(shown, '#hammerhead');
     assert(/served over http|file:\/\//.test(text) && text.includes('http.server'), `a file:// page shows: ${text}`);
     await page.screenshot({ path: `${shots}/${variant}-dist-file-url.png` });
+    // The iframe's page and the whole app say it too.
+    for (const [file, selector] of [['embed.html', '#instance'], ['index.html', '#status']]) {
+      await page.goto(`file://${packageDir}/${file}`);
+      await page.waitForTimeout(1000);
+      const said = await page.evaluate(shown, selector);
+      assert(said.includes('served over http'), `${file} from a file shows: ${said}`);
+    }
     await page.context().close();
   });
 
