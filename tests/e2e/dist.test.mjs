@@ -1,10 +1,10 @@
 // Browser and build tests of the package for authors (issue 19), on one path:
 // `node dist.test.mjs WORK webgpu|webgl SHOTS`. Run by `cargo xtask test`, which first makes, in
-// WORK, the package (stereoflight-VERSION/ and its .tgz, from the dev build), the mdBook example
-// built with the package copied into it (book/), and the typed example with the tarball
-// installed by npm (typed/).
+// WORK, the package (stereoflight-VERSION/ and its .tgz, from the dev build), the mdBook and
+// Sphinx examples built with the package copied into them (book/, sphinx/), and the typed
+// example with the tarball installed by npm (typed/).
 //
-// The mdBook chapter draws; the declarations cover every export, method, attribute and event,
+// The mdBook chapter and the Sphinx page draw; the declarations cover every export, method, attribute and event,
 // and nothing more; `tsc --noEmit` passes on the typed example (and its marked mistakes are
 // errors); every hash in integrity.json is right and a changed .wasm is refused; a page opened
 // as a file, a .wasm with the wrong MIME type or none at all each say what to change.
@@ -32,6 +32,12 @@ const TYPES = {
 /// text/plain, /no-wasm/ without the .wasm (404), /tampered/ with one byte of the .wasm changed.
 const server = http.createServer((request, response) => {
   const url = new URL(request.url, 'http://x');
+  // Chromium asks a page without an icon for the site's; there is none, and that is no error.
+  if (url.pathname === '/favicon.ico') {
+    response.writeHead(204);
+    response.end();
+    return;
+  }
   const [, mode, ...rest] = url.pathname.split('/');
   const file = path.join(work, ...rest.map(decodeURIComponent));
   if (!file.startsWith(work) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
@@ -83,7 +89,7 @@ const shown = (selector) => {
 
 const browser = await launch(variant);
 try {
-  await check('the mdBook chapter, built with the package copied into the book, draws its instances', async () => {
+  await check('the mdBook chapter, built with the package copied into the book, draws its instances, and axe-core finds no A/AA violation in them', async () => {
     const page = await openPage(browser, `${origin}/ok/book/attitude.html`);
     await until(page, drawing, '#hammerhead', 'the chapter\'s hammerhead to draw');
     const stats = await elementStats(page, '#hammerhead', 'mdbook-hammerhead');
@@ -91,8 +97,26 @@ try {
     await until(page, drawing, '#lesson', 'the chapter\'s lesson to draw');
     const lesson = await page.evaluate(() => document.getElementById('lesson').instance.goals());
     assert(lesson && lesson.title === 'Why the vertical breaks Euler angles', JSON.stringify(lesson));
+    // The instances in someone else's page (mdBook's theme): axe-core finds no WCAG 2.1 A/AA
+    // violation in them.
+    await page.evaluate(fs.readFileSync(new URL('./node_modules/axe-core/axe.min.js', import.meta.url), 'utf8'));
+    const result = await page.evaluate(() => window.axe.run({ include: [['stereo-flight']] }, {
+      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+    }));
+    const violations = result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);
+    assert(violations.length === 0, `axe-core in the book: ${violations.join(' | ')}`);
+    assert(result.passes.length > 5, `axe-core checked ${result.passes.length} rules only`);
     const title = await page.title();
     assert(title.includes('Attitude through the vertical'), `mdBook's page title: ${title}`);
+    assert(page.errors.length === 0, page.errors.join('\n'));
+    await page.context().close();
+  });
+
+  await check('the Sphinx page, built with the package in _static/, draws its instance', async () => {
+    const page = await openPage(browser, `${origin}/ok/sphinx/attitude.html`);
+    await until(page, drawing, 'stereo-flight', 'the Sphinx page\'s instance to draw');
+    const stats = await elementStats(page, 'stereo-flight', 'sphinx-hammerhead');
+    assert(stats.variance > 100 && stats.colours > 30, `the Sphinx page's instance looks blank: ${JSON.stringify(stats)}`);
     assert(page.errors.length === 0, page.errors.join('\n'));
     await page.context().close();
   });

@@ -2,7 +2,7 @@
 //! chromium headless against the app served by this xtask on 127.0.0.1, on the WebGPU path
 //! (SwiftShader's Vulkan) and on the WebGL2 path.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::dist::{assemble, copy_tree};
@@ -148,6 +148,14 @@ pub fn bench() -> Result<(), String> {
     }
 }
 
+/// Whether the tool at `bin` runs and its `--version` names `version`.
+fn reports_version(bin: &Path, version: &str) -> bool {
+    Command::new(bin)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(version))
+}
+
 /// The mdBook the package's example is built with: `cargo install`ed once into target/tools
 /// (without its `serve` and `watch` features, which a build does not need).
 const MDBOOK_VERSION: &str = "0.5.4";
@@ -155,11 +163,7 @@ const MDBOOK_VERSION: &str = "0.5.4";
 fn mdbook() -> Result<PathBuf, String> {
     let tools = target_dir().join("tools");
     let bin = tools.join("bin/mdbook");
-    let installed = Command::new(&bin)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(MDBOOK_VERSION));
-    if !installed {
+    if !reports_version(&bin, MDBOOK_VERSION) {
         let mut install = cargo();
         install
             .args([
@@ -177,9 +181,42 @@ fn mdbook() -> Result<PathBuf, String> {
     Ok(bin)
 }
 
+/// The Sphinx the package's example is built with, pip-installed once into a virtual
+/// environment in target/tools/sphinx (Debian's python3 needs python3-venv for it; installed
+/// when run as root).
+const SPHINX_VERSION: &str = "9.0.4";
+
+fn sphinx_build() -> Result<PathBuf, String> {
+    let venv = target_dir().join("tools/sphinx");
+    let bin = venv.join("bin/sphinx-build");
+    if reports_version(&bin, SPHINX_VERSION) {
+        return Ok(bin);
+    }
+    let make_venv = || {
+        let mut venv_command = Command::new("python3");
+        venv_command.args(["-m", "venv", "--clear"]).arg(&venv);
+        run(venv_command)
+    };
+    if make_venv().is_err() {
+        match apt_install(&["python3-venv"]) {
+            Some(result) => result?,
+            None => {
+                return Err("the package's Sphinx example needs python3 with venv: sudo apt-get install python3-venv".into());
+            }
+        }
+        make_venv()?;
+    }
+    let mut pip = Command::new(venv.join("bin/pip"));
+    pip.args(["install", "--quiet", "--disable-pip-version-check"])
+        .arg(format!("sphinx=={SPHINX_VERSION}"));
+    run(pip)?;
+    Ok(bin)
+}
+
 /// The package's own tests (dist.test.mjs on both paths), on the package made from the app
-/// built for the browser tests, in target/dist-test: its mdBook example built with the package
-/// copied into it as its README says, and its typed example with the tarball installed by npm.
+/// built for the browser tests, in target/dist-test: its mdBook and Sphinx examples built with
+/// the package copied into them as its README says, and its typed example with the tarball
+/// installed by npm.
 pub fn dist_checks(shots: &str) -> Result<(u64, u64, bool), String> {
     let work = target_dir().join("dist-test");
     if work.exists() {
@@ -196,6 +233,15 @@ pub fn dist_checks(shots: &str) -> Result<(u64, u64, bool), String> {
         .arg(&book)
         .arg("--dest-dir")
         .arg(work.join("book"));
+    run(build)?;
+    let sphinx = work.join("sphinx-source");
+    copy_tree(&package.dir.join("examples/sphinx"), &sphinx)?;
+    copy_tree(&package.dir, &sphinx.join("_static/stereoflight"))?;
+    let mut build = Command::new(sphinx_build()?);
+    build
+        .args(["-q", "-W", "-b", "html"])
+        .arg(&sphinx)
+        .arg(work.join("sphinx"));
     run(build)?;
     let typed = work.join("typed");
     copy_tree(&package.dir.join("examples/typescript"), &typed)?;
