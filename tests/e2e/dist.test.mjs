@@ -168,7 +168,7 @@ try {
   });
 
   if (variant === 'webgpu') {
-    await check('integrity.json: every file\'s SHA-384 is right; stereoflight.js fetches the .wasm with its hash; the README quotes them', async () => {
+    await check('integrity.json: every file\'s SHA-384 is right; stereoflight.js fetches the .wasm with its hash; the README\'s snippet draws with its hash and is refused with another', async () => {
       const { algorithm, files } = JSON.parse(fs.readFileSync(path.join(packageDir, 'integrity.json'), 'utf8'));
       assert(algorithm === 'sha384', algorithm);
       const listed = Object.keys(files).sort();
@@ -191,6 +191,24 @@ try {
       assert(module.includes(`const WASM_INTEGRITY = '${files['pkg/stereoflight_bg.wasm']}';`), 'the module lacks the .wasm hash');
       const readme = fs.readFileSync(path.join(packageDir, 'README.md'), 'utf8');
       assert(readme.includes(files['stereoflight.js']) && !readme.includes('{{'), 'the README\'s hashes');
+      // The README's first snippet, as an author copies it (the package at /stereoflight/ on
+      // their site): with its integrity the instance draws; with one character of the hash
+      // changed the browser refuses the module.
+      const snippet = readme.match(/```html\n([\s\S]*?)```/)[1].replaceAll('/stereoflight/', `/ok/${packageName}/`);
+      const page = (body) => `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>SRI</title></head><body>${body}</body></html>`;
+      fs.writeFileSync(path.join(work, 'readme-snippet.html'), page(snippet));
+      const hash = files['stereoflight.js'];
+      const wrong = hash.slice(0, -2) + (hash.at(-2) === 'A' ? 'B' : 'A') + hash.at(-1);
+      fs.writeFileSync(path.join(work, 'readme-snippet-wrong.html'), page(snippet.replace(hash, wrong)));
+      const good = await openPage(browser, `${origin}/ok/readme-snippet.html`);
+      await until(good, drawing, 'stereo-flight', 'the README snippet\'s instance to draw');
+      await good.context().close();
+      const bad = await openPage(browser, `${origin}/ok/readme-snippet-wrong.html`);
+      await bad.waitForTimeout(2000);
+      const defined = await bad.evaluate(() => !!customElements.get('stereo-flight'));
+      assert(!defined && bad.errors.some((e) => e.includes('integrity')),
+        `a wrong hash: element defined ${defined}, errors ${bad.errors.join(' | ')}`);
+      await bad.context().close();
       const manifest = JSON.parse(fs.readFileSync(path.join(packageDir, 'package.json'), 'utf8'));
       assert(manifest.type === 'module' && manifest.types === './stereoflight.d.ts'
         && manifest.exports['.'].types === './stereoflight.d.ts' && manifest.exports['.'].default === './stereoflight.js'
