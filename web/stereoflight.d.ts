@@ -258,7 +258,7 @@ export declare class Instance {
   /** Back to the live flight. */
   closeLog(): void;
   /** Replaces the exercises; throws one Error naming every goal that cannot be used (the others still work). */
-  setGoals(goals: Goal[] | GoalLesson | string | null): void;
+  setGoals(goals: Goal[] | GoalLesson | string): void;
   /** The lesson followed, or null. */
   goals(): LessonProgress | null;
   /** A link to this moment in the whole app (index.html beside stereoflight.js). */
