@@ -13,9 +13,10 @@ use crate::app_model::AppModel;
 use crate::input_mapping::InputSettings;
 use crate::options::{AppOptions, Notice};
 use crate::ui::atlas::GpuViews;
+use crate::ui::saved_settings::{PlatformStore, SettingsStore};
 use crate::ui::{SnapshotFor, Workbench};
 
-/// Where the user's gamepad and joystick settings are kept (eframe's storage: the browser's
+/// Where the user's gamepad and joystick settings are kept ([`SettingsStore`]: the browser's
 /// local storage, natively a file in the user's data folder).
 const INPUT_SETTINGS_KEY: &str = "stereoflight.input";
 
@@ -168,10 +169,10 @@ impl StereoflightApp {
                 s.samples = gpu.samples();
             }
             s.egui_ctx = Some(cc.egui_ctx.clone());
-            match cc.storage.map(load_input_settings) {
-                Some(Ok(Some(settings))) => s.bench.gamepads.settings = settings,
-                Some(Err(notice)) => s.bench.notices.push(notice),
-                _ => {}
+            match load_input_settings(&PlatformStore::default()) {
+                Ok(Some(settings)) => s.bench.gamepads.settings = settings,
+                Err(notice) => s.bench.notices.push(notice),
+                Ok(None) => {}
             }
         }
         Self { shared, gpu }
@@ -247,18 +248,16 @@ impl eframe::App for StereoflightApp {
         }
         stats.push(frame.info().cpu_usage, now_ms() - start);
         if std::mem::take(&mut bench.gamepads.settings_changed)
-            && let Some(storage) = frame.storage_mut()
+            && let Err(why) = save_input_settings(&mut PlatformStore::default(), bench)
         {
-            save_input_settings(storage, bench);
-            storage.flush();
+            bench.notices.push(Notice {
+                key: "controls".into(),
+                message: format!("the gamepad settings cannot be kept for the next visit: {why}"),
+            });
         }
         if !model.paused() {
             ui.ctx().request_repaint();
         }
-    }
-
-    fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        save_input_settings(storage, &self.shared.borrow().bench);
     }
 
     /// The layout is the page's options' (an embed's `view` and `ui`), not the last visit's.
@@ -274,8 +273,8 @@ impl eframe::App for StereoflightApp {
 
 /// The gamepad settings saved by an earlier run, if any; a notice when they cannot be read (from
 /// another version, or edited by hand), and the defaults are used.
-fn load_input_settings(storage: &dyn eframe::Storage) -> Result<Option<InputSettings>, Notice> {
-    let Some(text) = storage.get_string(INPUT_SETTINGS_KEY) else {
+fn load_input_settings(store: &dyn SettingsStore) -> Result<Option<InputSettings>, Notice> {
+    let Some(text) = store.get(INPUT_SETTINGS_KEY) else {
         return Ok(None);
     };
     serde_json::from_str(&text).map(Some).map_err(|e| Notice {
@@ -287,10 +286,9 @@ fn load_input_settings(storage: &dyn eframe::Storage) -> Result<Option<InputSett
     })
 }
 
-fn save_input_settings(storage: &mut dyn eframe::Storage, bench: &Workbench) {
-    if let Ok(text) = serde_json::to_string(&bench.gamepads.settings) {
-        storage.set_string(INPUT_SETTINGS_KEY, text);
-    }
+fn save_input_settings(store: &mut dyn SettingsStore, bench: &Workbench) -> Result<(), String> {
+    let text = serde_json::to_string(&bench.gamepads.settings).map_err(|e| e.to_string())?;
+    store.set(INPUT_SETTINGS_KEY, &text)
 }
 
 /// Opens the app in a native window (`cargo run --release`).
@@ -325,23 +323,19 @@ pub fn run_native(options: AppOptions, notices: Vec<Notice>) -> Result<(), Strin
 #[cfg(test)]
 mod tests {
     use super::*;
-    use eframe::Storage;
     use std::collections::HashMap;
 
     #[derive(Default)]
     struct Memory(HashMap<String, String>);
 
-    impl eframe::Storage for Memory {
-        fn get_string(&self, key: &str) -> Option<String> {
+    impl SettingsStore for Memory {
+        fn get(&self, key: &str) -> Option<String> {
             self.0.get(key).cloned()
         }
-        fn set_string(&mut self, key: &str, value: String) {
-            self.0.insert(key.into(), value);
+        fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
+            self.0.insert(key.into(), value.into());
+            Ok(())
         }
-        fn remove_string(&mut self, key: &str) {
-            self.0.remove(key);
-        }
-        fn flush(&mut self) {}
     }
 
     #[test]
@@ -352,12 +346,12 @@ mod tests {
         let mut bench = Workbench::new(&options, vec![]);
         bench.gamepads.settings.gamepad.pitch =
             Some(crate::input_mapping::AxisBinding::inverted(1));
-        save_input_settings(&mut storage, &bench);
+        save_input_settings(&mut storage, &bench).unwrap();
         assert_eq!(
             load_input_settings(&storage),
             Ok(Some(bench.gamepads.settings))
         );
-        storage.set_string(INPUT_SETTINGS_KEY, "{\"gamepad\": 3}".into());
+        storage.set(INPUT_SETTINGS_KEY, "{\"gamepad\": 3}").unwrap();
         let notice = load_input_settings(&storage).unwrap_err();
         assert!(notice.message.contains("{\"gamepad\": 3}"), "{notice}");
         assert!(notice.message.ends_with("using the defaults"), "{notice}");

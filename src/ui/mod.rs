@@ -23,6 +23,7 @@ mod overlays;
 pub mod plots;
 pub mod readouts;
 pub mod save_file;
+pub mod saved_settings;
 pub mod snapshot;
 pub mod teach;
 pub mod time;

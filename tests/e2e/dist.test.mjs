@@ -209,6 +209,22 @@ try {
       assert(!defined && bad.errors.some((e) => e.includes('integrity')),
         `a wrong hash: element defined ${defined}, errors ${bad.errors.join(' | ')}`);
       await bad.context().close();
+      // The README's import map, before the snippet, covers the glue module too: as given it
+      // draws, and with the glue's hash changed the import is refused.
+      const importMap = readme.match(/```html\n(<script type="importmap">[\s\S]*?)```/)[1].replaceAll('/stereoflight/', `/ok/${packageName}/`);
+      const glue = files['pkg/stereoflight.js'];
+      const wrongGlue = glue.slice(0, -2) + (glue.at(-2) === 'A' ? 'B' : 'A') + glue.at(-1);
+      fs.writeFileSync(path.join(work, 'readme-import-map.html'), page(importMap + snippet));
+      fs.writeFileSync(path.join(work, 'readme-import-map-wrong.html'), page(importMap.replace(glue, wrongGlue) + snippet));
+      const mapped = await openPage(browser, `${origin}/ok/readme-import-map.html`);
+      await until(mapped, drawing, 'stereo-flight', 'the instance under the import map to draw');
+      await mapped.context().close();
+      const badMap = await openPage(browser, `${origin}/ok/readme-import-map-wrong.html`);
+      await badMap.waitForTimeout(2000);
+      const mappedDefined = await badMap.evaluate(() => !!customElements.get('stereo-flight'));
+      assert(!mappedDefined && badMap.errors.some((e) => e.includes('integrity')),
+        `a wrong glue hash in the import map: element defined ${mappedDefined}, errors ${badMap.errors.join(' | ')}`);
+      await badMap.context().close();
       const manifest = JSON.parse(fs.readFileSync(path.join(packageDir, 'package.json'), 'utf8'));
       assert(manifest.type === 'module' && manifest.types === './stereoflight.d.ts'
         && manifest.exports['.'].types === './stereoflight.d.ts' && manifest.exports['.'].default === './stereoflight.js'
