@@ -140,6 +140,8 @@ impl Shared {
 pub struct StereoflightApp {
     shared: Rc<RefCell<Shared>>,
     gpu: Option<GpuViews>,
+    /// Where the gamepad settings are read at the start and kept on each change.
+    store: PlatformStore,
 }
 
 impl StereoflightApp {
@@ -162,6 +164,7 @@ impl StereoflightApp {
             style.visuals.text_options.subpixel_binning = false;
         });
         let gpu = cc.wgpu_render_state.as_ref().map(GpuViews::new);
+        let store = PlatformStore::default();
         {
             let mut s = shared.borrow_mut();
             if let Some(gpu) = &gpu {
@@ -169,13 +172,13 @@ impl StereoflightApp {
                 s.samples = gpu.samples();
             }
             s.egui_ctx = Some(cc.egui_ctx.clone());
-            match load_input_settings(&PlatformStore::default()) {
+            match load_input_settings(&store) {
                 Ok(Some(settings)) => s.bench.gamepads.settings = settings,
                 Err(notice) => s.bench.notices.push(notice),
                 Ok(None) => {}
             }
         }
-        Self { shared, gpu }
+        Self { shared, gpu, store }
     }
 }
 
@@ -248,21 +251,20 @@ impl eframe::App for StereoflightApp {
         }
         stats.push(frame.info().cpu_usage, now_ms() - start);
         if std::mem::take(&mut bench.gamepads.settings_changed)
-            && let Err(why) = save_input_settings(&mut PlatformStore::default(), bench)
+            && let Err(why) = save_input_settings(&mut self.store, bench)
         {
-            bench.notices.push(Notice {
+            // Said once: a slider dragged changes the settings every frame.
+            let notice = Notice {
                 key: "controls".into(),
                 message: format!("the gamepad settings cannot be kept for the next visit: {why}"),
-            });
+            };
+            if !bench.notices.contains(&notice) {
+                bench.notices.push(notice);
+            }
         }
         if !model.paused() {
             ui.ctx().request_repaint();
         }
-    }
-
-    /// The layout is the page's options' (an embed's `view` and `ui`), not the last visit's.
-    fn persist_egui_memory(&self) -> bool {
-        false
     }
 
     #[cfg(target_arch = "wasm32")]
