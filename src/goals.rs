@@ -449,6 +449,10 @@ struct Progress {
     stages: Vec<usize>,
 }
 
+/// How deep serde_json reads nested JSON before it refuses (its recursion limit), which bounds
+/// the stack a page's goals can take.
+pub const MAX_JSON_DEPTH: usize = 128;
+
 impl Lesson {
     /// A lesson from JSON text: a list of goals, or `{"title", "goals": [...], "chained": bool}`. The
     /// goals that can be used are kept; each one that cannot is an error in the list (the
@@ -458,6 +462,14 @@ impl Lesson {
         let empty = |errors| (Self::new(Vec::new(), true), errors);
         let value: Value = match serde_json::from_str(text) {
             Ok(v) => v,
+            Err(e) if e.to_string().starts_with("recursion limit exceeded") => {
+                return empty(vec![GoalError {
+                    place: "goals".into(),
+                    message: format!(
+                        "JSON nested more than {MAX_JSON_DEPTH} deep ({e}); goals nest a few levels"
+                    ),
+                }]);
+            }
             Err(e) => {
                 return empty(vec![GoalError {
                     place: "goals".into(),

@@ -147,6 +147,7 @@ pub mod log;
 mod named_enum;
 pub mod number_text;
 pub mod options;
+pub mod quoted;
 pub mod recorder;
 pub mod scenario;
 pub mod sim;

@@ -45,7 +45,7 @@ macro_rules! named_enum {
                 $ty::ALL.into_iter().find(|v| v.name() == s).ok_or_else(|| {
                     format!(
                         concat!("unknown ", $what, " '{}' (valid: {})"),
-                        s,
+                        $crate::quoted::quoted(s),
                         $ty::ALL.map($ty::name).join(", ")
                     )
                 })

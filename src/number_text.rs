@@ -20,9 +20,27 @@ impl fmt::Display for Shown {
     }
 }
 
+/// `x` as a readout with `decimals` decimals shows it: a value that rounds to zero is +0, so a
+/// readout never shows "−0.000°" for an attitude a hair's breadth below level.
+pub fn zero_signless(x: f64, decimals: i32) -> f64 {
+    if (x * 10f64.powi(decimals)).round() == 0.0 {
+        0.0
+    } else {
+        x
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::Shown;
+    use super::{Shown, zero_signless};
+
+    #[test]
+    fn a_value_that_rounds_to_zero_shows_no_sign() {
+        assert_eq!(format!("{:+.3}", zero_signless(-0.0001, 3)), "+0.000");
+        assert_eq!(format!("{:+.3}", zero_signless(-0.0, 3)), "+0.000");
+        assert_eq!(format!("{:+.3}", zero_signless(-0.0006, 3)), "-0.001");
+        assert_eq!(format!("{:+.1}", zero_signless(-0.04, 1)), "+0.0");
+    }
 
     #[test]
     fn reads_as_typed_and_round_trips() {

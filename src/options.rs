@@ -140,21 +140,10 @@ pub const KEYS: [&str; 14] = [
     "lesson",
 ];
 
-/// The most characters of a value a notice quotes; a 100 kB value once filled the window.
-const QUOTED_CHARS: usize = 40;
 /// The most notices one set of options gives; more are folded into the last.
 const MAX_NOTICES: usize = 12;
 
-/// `value` as a notice quotes it: whole when short, else its start, an ellipsis and its length.
-pub fn quoted(value: &str) -> String {
-    let length = value.chars().count();
-    if length <= QUOTED_CHARS {
-        value.to_string()
-    } else {
-        let start: String = value.chars().take(QUOTED_CHARS - 8).collect();
-        format!("{start}… ({length} characters)")
-    }
-}
+pub use crate::quoted::quoted;
 
 fn one_of<T: Copy>(
     key: &str,

@@ -368,16 +368,24 @@ impl FlightRecording {
         struct Version {
             format: u32,
         }
-        let version: Version = serde_json::from_str(json)
-            .map_err(|e| damaged(format!("its header is not readable ({e})")))?;
+        let version: Version = serde_json::from_str(json).map_err(|e| {
+            damaged(format!(
+                "its header is not readable ({})",
+                crate::quoted::cut(&e.to_string(), 160)
+            ))
+        })?;
         if version.format != FORMAT {
             return Err(RecordingError::OtherVersion {
                 name: name.to_string(),
                 found: version.format,
             });
         }
-        let header: Header = serde_json::from_str(json)
-            .map_err(|e| damaged(format!("its header is not readable ({e})")))?;
+        let header: Header = serde_json::from_str(json).map_err(|e| {
+            damaged(format!(
+                "its header is not readable ({})",
+                crate::quoted::cut(&e.to_string(), 160)
+            ))
+        })?;
         let expected_columns = format!("{CSV_HEADER},{INPUT_COLUMNS}");
         match lines.next() {
             Some((_, columns)) if columns.trim_end() == expected_columns => {}
@@ -389,6 +397,17 @@ impl FlightRecording {
             }
             None => return Err(damaged("it has no column header".into())),
         }
+        // A header may claim anything: no more steps than a recording holds, and no room kept
+        // for more rows than the file has lines.
+        let claimed = header
+            .segments
+            .iter()
+            .fold(0usize, |sum, h| sum.saturating_add(h.steps));
+        if claimed > MAX_STEPS {
+            return Err(damaged(format!(
+                "its header claims {claimed} steps; a recording holds at most {MAX_STEPS}"
+            )));
+        }
         let mut segments = Vec::with_capacity(header.segments.len());
         for (k, h) in header.segments.iter().enumerate() {
             segments.push(segment_of(h).map_err(|m| damaged(format!("segment {k}: {m}")))?);
@@ -397,7 +416,7 @@ impl FlightRecording {
         let mut last_line = 3;
         for (k, segment) in segments.iter_mut().enumerate() {
             let expected = header.segments[k].steps;
-            segment.inputs.reserve(expected);
+            segment.inputs.reserve(expected.min(line_count));
             for found in 0..expected {
                 let truncated = |line| RecordingError::Truncated {
                     name: name.to_string(),
@@ -420,13 +439,21 @@ impl FlightRecording {
                     return Err(bad("too few columns"));
                 }
                 if fields[4] != k.to_string() {
-                    return Err(bad(&format!("its segment is '{}', not {k}", fields[4])));
+                    return Err(bad(&format!(
+                        "its segment is '{}', not {k}",
+                        crate::quoted::quoted(fields[4])
+                    )));
                 }
                 let number = |s: &str| {
                     s.parse::<f64>()
                         .ok()
                         .filter(|v| v.is_finite())
-                        .ok_or_else(|| bad(&format!("'{s}' is not a control's value")))
+                        .ok_or_else(|| {
+                            bad(&format!(
+                                "'{}' is not a control's value",
+                                crate::quoted::quoted(s)
+                            ))
+                        })
                 };
                 segment.inputs.push(ControlInputs {
                     pitch: number(fields[3])?,
@@ -545,7 +572,8 @@ fn segment_of(h: &SegmentHeader) -> Result<Segment, String> {
         },
         other => {
             return Err(format!(
-                "unknown chart '{other}' (valid: euler, nadir, zenith, quaternion)"
+                "unknown chart '{}' (valid: euler, nadir, zenith, quaternion)",
+                crate::quoted::quoted(other)
             ));
         }
     };

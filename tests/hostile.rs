@@ -554,3 +554,182 @@ fn bad_logs_and_log_flags_are_refused_in_one_line() {
         ],
     );
 }
+
+/// A negative number after an option that takes one reaches the option, which names what is
+/// wrong with it (clap alone asked for `-- -1`).
+#[test]
+fn a_negative_value_reaches_its_option() {
+    let dir = TempDir::new("hostile-negative-option");
+    let csv = file(&dir, "plain.csv", "a,b,c,d,e\n0,1,0,0,0\n");
+    let e = refused(&["log", &csv, "--time", "-1", "--quaternion", "b,c,d,e"]);
+    assert!(!e.contains("-- -1"), "{e}");
+    assert!(e.contains("-1"), "{e}");
+    // A flag that takes no value still leaves a negative number to the positional values.
+    let out = printed(&["convert", "--from", "euler", "--deg", "-30", "89.9", "-170"]);
+    assert!(out["quaternion"].is_array());
+}
+
+/// Every number printed is finite, or the command refuses: a plane point so far out that its
+/// square overflows is taken through the other chart, exactly.
+#[test]
+fn convert_of_a_point_at_the_edge_of_f64_is_finite_or_refused() {
+    let out = printed(&["convert", "--from", "nadir", "1e200", "0", "0"]);
+    let q = out["quaternion"].as_array().unwrap();
+    assert!(
+        q.iter().all(|c| c.as_f64().is_some_and(f64::is_finite)),
+        "{out}"
+    );
+    assert!(
+        out["nadir"].is_null(),
+        "nose up: the nadir chart is singular there: {out}"
+    );
+    assert_eq!(out["zenith"][0].as_f64(), Some(1e-200));
+    assert!(
+        (out["theta_deg"].as_f64().unwrap() - 90.0).abs() < 1e-12,
+        "{out}"
+    );
+    let out = printed(&["convert", "--from", "zenith", "-1e300", "1e300", "0"]);
+    assert!(out["zenith"].is_null() && out["nadir"].is_array(), "{out}");
+    assert!(!out.to_string().contains("null,") || out["zenith"].is_null());
+}
+
+/// A log's huge quaternion components are scaled before they are squared; a time whose
+/// distance from the first overflows is skipped with its reason.
+#[test]
+fn huge_log_values_are_normalised_exactly_or_skipped_with_a_reason() {
+    let dir = TempDir::new("hostile-huge-values");
+    let csv = file(
+        &dir,
+        "huge.csv",
+        "t,qw,qx,qy,qz\n-1.7e308,1,0,0,0\n0,3e200,0,4e200,0\n1.7e308,1,0,0,0\n",
+    );
+    let out = printed(&["log", &csv]);
+    assert_eq!(out["summary"]["samples"], 2, "{out}");
+    assert!(
+        out["summary"]["duration_s"]
+            .as_f64()
+            .is_some_and(f64::is_finite),
+        "{out}"
+    );
+    let skipped = out["source"]["skipped"].to_string();
+    assert!(skipped.contains("time-out-of-range"), "{skipped}");
+    let json = dir.join("huge.json");
+    succeeded(&["log", &csv, "--out", json.to_str().unwrap()]);
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let q = &doc["samples"][1]["quaternion"];
+    assert!((q[0].as_f64().unwrap() - 0.6).abs() < 2e-16, "{q}");
+    assert!((q[2].as_f64().unwrap() - 0.8).abs() < 2e-16, "{q}");
+}
+
+/// `--out` through a symbolic link writes the file it names and keeps the link; a device is
+/// written to, never replaced by a regular file.
+#[test]
+fn out_follows_a_link_and_writes_to_a_device_in_place() {
+    let dir = TempDir::new("hostile-out-kinds");
+    let target = dir.join("target.json");
+    std::fs::write(&target, "old").unwrap();
+    let link = dir.join("link.json");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let log = "tests/logs/ulog/loop-250hz.ulg";
+    succeeded(&["log", log, "--out", link.to_str().unwrap()]);
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    let written = std::fs::read_to_string(&target).unwrap();
+    assert!(written.starts_with('{') && written.contains("\"samples\""));
+    // A named pipe stays a pipe, and what is written reaches its reader.
+    let fifo = dir.join("pipe.csv");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read_to_string(&fifo).unwrap_or_default())
+    };
+    succeeded(&[
+        "simulate",
+        "assets/scenarios/loop.toml",
+        "--out",
+        fifo.to_str().unwrap(),
+    ]);
+    let text = reader.join().unwrap();
+    assert!(text.starts_with("t,"), "{}", &text[..text.len().min(80)]);
+    use std::os::unix::fs::FileTypeExt;
+    assert!(
+        std::fs::metadata(&fifo).unwrap().file_type().is_fifo(),
+        "the pipe was replaced"
+    );
+}
+
+/// Ctrl-C during `simulate --out` leaves no temporary file behind.
+#[test]
+fn an_interrupted_simulate_leaves_nothing_behind() {
+    let dir = TempDir::new("hostile-interrupt");
+    let scenario = file(
+        &dir,
+        "long.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"loop\"\nduration = 3000.0\ndt = 0.0005\n",
+    );
+    let out = dir.join("long.csv");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+        .args(["simulate", &scenario, "--out", out.to_str().unwrap()])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait for the temporary file to appear, then interrupt.
+    let start = std::time::Instant::now();
+    let partial = || {
+        std::fs::read_dir(dir.path())
+            .unwrap()
+            .flatten()
+            .any(|e| e.file_name().to_string_lossy().contains(".partial-"))
+    };
+    while !partial() && start.elapsed() < std::time::Duration::from_secs(30) {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(partial(), "the run never started writing");
+    // SAFETY: a signal to our own child.
+    unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) };
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    nothing_left_but(&dir, &["long.toml"]);
+}
+
+/// A figure flown to its end at a dt too fine to finish is refused at once, with the smallest
+/// dt it takes.
+#[test]
+fn a_figure_at_a_hopeless_dt_is_refused_at_once() {
+    let dir = TempDir::new("hostile-fine-dt");
+    let scenario = file(
+        &dir,
+        "fine.toml",
+        "aircraft = \"extra300\"\nmaneuver = \"hammerhead\"\ndt = 1e-8\n",
+    );
+    let start = std::time::Instant::now();
+    let e = refused(&["simulate", &scenario]);
+    assert!(
+        e.contains("the smallest dt for a figure without a duration is 6e-6 s"),
+        "{e}"
+    );
+    assert!(start.elapsed() < std::time::Duration::from_secs(20));
+}
+
+/// `stereoflight log` refuses a tampered recording as the app does.
+#[test]
+fn the_log_command_refuses_a_damaged_recording() {
+    let dir = TempDir::new("hostile-recording");
+    let header = format!(
+        "{}\n# {{\"format\":2,\"program\":\"x\",\"segments\":[]}}\n",
+        stereoflight::recorder::MAGIC
+    );
+    let path = file(&dir, "newer.csv", &header);
+    let e = refused(&["log", &path]);
+    assert!(e.contains("format 2") || e.contains("newer"), "{e}");
+}

@@ -15,6 +15,7 @@ use stereoflight::log::column_mapping::MappingFlags;
 use stereoflight::log::{
     AnalysisConfig, FlightLog, LogAnalysis, LogError, LogFormat, ReadOptions, SkipReason,
 };
+use support::ulog_records::ulog_with;
 use support::*;
 
 fn fixture(name: &str) -> PathBuf {
@@ -429,34 +430,6 @@ fn bad_rows_are_skipped_and_counted_with_their_first_place() {
     );
     let junk = refused("junk.csv", &[b'a', 0xc3, 0x28, b'\n']);
     assert!(junk.contains("is neither a PX4 ULog"), "{junk}");
-}
-
-/// A ULog of `topics` (name, format fields) with one data message each.
-fn ulog_with(topics: &[(&str, &str, Vec<u8>)]) -> Vec<u8> {
-    let message = |kind: u8, payload: &[u8]| {
-        let mut m = (payload.len() as u16).to_le_bytes().to_vec();
-        m.push(kind);
-        m.extend_from_slice(payload);
-        m
-    };
-    let mut out = b"ULog\x01\x12\x35\x01".to_vec();
-    out.extend_from_slice(&0u64.to_le_bytes());
-    out.extend(message(b'B', &[0u8; 40]));
-    for (name, fields, _) in topics {
-        out.extend(message(b'F', format!("{name}:{fields}").as_bytes()));
-    }
-    for (id, (name, _, _)) in topics.iter().enumerate() {
-        let mut payload = vec![0u8];
-        payload.extend_from_slice(&(id as u16).to_le_bytes());
-        payload.extend_from_slice(name.as_bytes());
-        out.extend(message(b'A', &payload));
-    }
-    for (id, (_, _, data)) in topics.iter().enumerate() {
-        let mut payload = (id as u16).to_le_bytes().to_vec();
-        payload.extend_from_slice(data);
-        out.extend(message(b'D', &payload));
-    }
-    out
 }
 
 #[test]

@@ -231,6 +231,9 @@ export declare function load(): Promise<void>;
 /** `value` as messages quote it: whole when short, else its start and its length. */
 export declare function quoted(value: unknown): string;
 /** The name and bytes of a log; an Error naming the source when it cannot be read. */
+/** The largest log a page reads, in bytes (256 MiB); a larger one is refused with a message. */
+export declare const MAX_LOG_BYTES: number;
+
 export declare function logBytes(source: LogSource): Promise<{ name: string; bytes: Uint8Array }>;
 /** Mounts an instance in `element`. */
 export declare function mount(element: HTMLElement, options?: Options): Promise<Instance>;

@@ -169,9 +169,51 @@ function finiteNumber(name, value, valid) {
   return number;
 }
 
+/// The largest log a page reads: 256 MiB. A one-hour PX4 log is 50–200 MB. The module holds a
+/// copy of the bytes beside the page's while it reads them, and a page's memory is smaller than
+/// a process's: a 400 MB file once took the page down. (The command line reads up to 768 MiB.)
+export const MAX_LOG_BYTES = 256 * 1024 * 1024;
+
+function tooLarge(what, size) {
+  return new Error(`${what} is ${size} bytes; the largest log a page reads is ${MAX_LOG_BYTES} bytes `
+    + '(256 MiB): cut it shorter, or read it with the command line (stereoflight log, up to 768 MiB)');
+}
+
+/// A response's body, read up to `MAX_LOG_BYTES` (a server that sends no length, or the wrong
+/// one, cannot make the page hold more).
+async function boundedBody(response, what) {
+  const length = Number(response.headers.get('content-length'));
+  if (Number.isFinite(length) && length > MAX_LOG_BYTES) throw tooLarge(what, length);
+  if (!response.body) return new Uint8Array(await response.arrayBuffer());
+  const reader = response.body.getReader();
+  const chunks = [];
+  let size = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    size += value.byteLength;
+    if (size > MAX_LOG_BYTES) {
+      reader.cancel().catch(() => {});
+      throw tooLarge(what, `more than ${MAX_LOG_BYTES}`);
+    }
+    chunks.push(value);
+  }
+  const bytes = new Uint8Array(size);
+  let at = 0;
+  for (const c of chunks) {
+    bytes.set(c, at);
+    at += c.byteLength;
+  }
+  return bytes;
+}
+
 /// The name and bytes of a log given as a URL (fetched), an ArrayBuffer, a typed array or a
 /// File/Blob; an Error naming the source otherwise.
 export async function logBytes(source) {
+  if (typeof source === 'string' && source.trim() === '') {
+    // new URL('') is the page itself: its HTML would be read as a CSV.
+    throw new Error("loadLog('') names no log: give the URL of a .ulg or .csv file, an ArrayBuffer, a typed array or a File");
+  }
   if (typeof source === 'string' || source instanceof URL) {
     const url = new URL(String(source), document.baseURI);
     let response;
@@ -181,15 +223,26 @@ export async function logBytes(source) {
       throw new Error(`cannot fetch log '${quoted(source)}': ${e instanceof Error ? e.message : e}`);
     }
     if (!response.ok) throw new Error(`cannot fetch log '${quoted(source)}': HTTP ${response.status}`);
-    const name = decodeURIComponent(url.pathname.split('/').pop() || 'log');
-    return { name, bytes: new Uint8Array(await response.arrayBuffer()) };
+    let name = 'log';
+    try {
+      name = decodeURIComponent(url.pathname.split('/').pop() || 'log');
+    } catch {
+      name = url.pathname.split('/').pop() || 'log';
+    }
+    return { name, bytes: await boundedBody(response, `log '${quoted(source)}'`) };
   }
-  if (source instanceof ArrayBuffer) return { name: 'log', bytes: new Uint8Array(source) };
+  if (source instanceof ArrayBuffer) {
+    if (source.byteLength > MAX_LOG_BYTES) throw tooLarge('the log', source.byteLength);
+    return { name: 'log', bytes: new Uint8Array(source) };
+  }
   if (ArrayBuffer.isView(source)) {
+    if (source.byteLength > MAX_LOG_BYTES) throw tooLarge('the log', source.byteLength);
     return { name: 'log', bytes: new Uint8Array(source.buffer, source.byteOffset, source.byteLength) };
   }
   if (typeof Blob !== 'undefined' && source instanceof Blob) {
-    return { name: source.name || 'log', bytes: new Uint8Array(await source.arrayBuffer()) };
+    const name = source.name || 'log';
+    if (source.size > MAX_LOG_BYTES) throw tooLarge(`'${quoted(name)}'`, source.size);
+    return { name, bytes: new Uint8Array(await source.arrayBuffer()) };
   }
   throw new Error(`loadLog needs a URL, an ArrayBuffer, a typed array or a File, got ${quoted(source)}`);
 }
@@ -428,16 +481,33 @@ export class Instance {
     return live.has(this);
   }
 
-  /// Stops it and frees everything; the host element is left empty.
+  /// Stops it and frees everything; the host element is left empty. Safe at any moment: while
+  /// the app is still being attached to its canvas (an async call into the module that holds
+  /// the handle), the handle is released when that call has ended, not under it — freeing it
+  /// then was "attempted to take ownership of Rust value while it was borrowed", and left the
+  /// module unusable for every later instance.
   destroy() {
     if (this.destroyed) return;
     this.destroyed = true;
     cancelAnimationFrame(this.frameRequest);
     this.observer.disconnect();
-    this.park();
     all.delete(this);
-    this.handle.free();
+    this.noticeBox = null;
     this.root.innerHTML = '';
+    const release = () => {
+      live.delete(this);
+      const canvas = this.canvas;
+      this.canvas = null;
+      try {
+        this.handle.park();
+        canvas?.getContext('webgl2')?.getExtension('WEBGL_lose_context')?.loseContext();
+        this.handle.free();
+      } catch (e) {
+        console.error('stereoflight: releasing a destroyed instance failed', e);
+      }
+    };
+    if (this.attaching) this.attaching.then(release, release);
+    else release();
   }
 
   #emit(event, value) {
@@ -528,7 +598,7 @@ export class Instance {
     if (visible) {
       this.lastUsed = performance.now();
       this.wake().then(() => {
-        if (!this.userPaused && this.visible) this.handle.play();
+        if (!this.destroyed && !this.userPaused && this.visible && this.isLive) this.handle.play();
       });
     } else if (this.isLive) {
       this.handle.pause();
@@ -586,7 +656,14 @@ export class Instance {
     this.frame.append(canvas, shield);
     this.canvas = canvas;
     try {
-      await this.handle.attach(canvas);
+      this.attaching = this.handle.attach(canvas);
+      try {
+        await this.attaching;
+      } finally {
+        this.attaching = null;
+      }
+      // Destroyed meanwhile: destroy() releases the handle once this call has ended.
+      if (this.destroyed) return;
       // eframe's hidden text field (it takes typed text and the phone keyboard's): named, and
       // out of the Tab order (eframe focuses it itself), so Tab leaves the instance.
       for (const input of this.root.querySelectorAll('input')) {
@@ -595,6 +672,7 @@ export class Instance {
       }
     } catch (e) {
       live.delete(this);
+      if (this.destroyed) return;
       this.#showFailure(`stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`);
       this.#emit('error', String(e));
     }
@@ -623,7 +701,9 @@ export class Instance {
     this.frame.innerHTML = '<div class="parked">paused — scroll here or click to resume</div>';
     this.frame.firstChild.addEventListener('click', () => {
       this.lastUsed = performance.now();
-      this.wake(true).then(() => this.handle.play());
+      this.wake(true).then(() => {
+        if (!this.destroyed && this.isLive) this.handle.play();
+      });
     });
   }
 

@@ -44,7 +44,7 @@ pub enum SettingsError {
     /// Θ or the hysteresis out of range.
     #[error(transparent)]
     Switching(#[from] ConfigError),
-    #[error("unknown aircraft '{name}' (valid: {})", .valid.join(", "))]
+    #[error("unknown aircraft '{}' (valid: {})", crate::quoted::quoted(.name), .valid.join(", "))]
     UnknownAircraft {
         name: String,
         valid: Vec<&'static str>,

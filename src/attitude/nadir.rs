@@ -129,6 +129,15 @@ impl Nadir {
                 chart: Chart::Zenith,
             });
         }
+        if !f_sq.is_finite() {
+            // |A| past 1e154: λ² overflows, but A/|A|² does not when scaled first.
+            let f = self.lambda.hypot(self.mu);
+            return Ok(Zenith::new(
+                self.lambda / f / f,
+                self.mu / f / f,
+                wrap_pi(2.0 * self.mu.atan2(self.lambda) - self.sigma),
+            ));
+        }
         Ok(Zenith::new(
             self.lambda / f_sq,
             self.mu / f_sq,

@@ -126,6 +126,15 @@ impl Zenith {
                 chart: Chart::Nadir,
             });
         }
+        if !f_sq.is_finite() {
+            // |A| past 1e154: λ² overflows, but A/|A|² does not when scaled first.
+            let f = self.lambda.hypot(self.mu);
+            return Ok(Nadir::new(
+                self.lambda / f / f,
+                self.mu / f / f,
+                wrap_pi(2.0 * self.mu.atan2(self.lambda) - self.delta),
+            ));
+        }
         Ok(Nadir::new(
             self.lambda / f_sq,
             self.mu / f_sq,

@@ -80,6 +80,31 @@ impl From<&Representations> for ConvertOutput {
     }
 }
 
+fn singular(e: crate::attitude::ChartSingular) -> CliError {
+    CliError::Usage(e.to_string())
+}
+
+impl ConvertOutput {
+    /// The name of the first number that is not finite, if any: nothing is printed then.
+    fn first_not_finite(&self) -> Option<&'static str> {
+        let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
+        [
+            (
+                "Euler angles",
+                finite(&self.euler) && finite(&self.euler_deg),
+            ),
+            ("nadir coordinates", self.nadir.is_none_or(|n| finite(&n))),
+            ("zenith coordinates", self.zenith.is_none_or(|z| finite(&z))),
+            ("quaternion", finite(&self.quaternion)),
+            ("matrix", self.matrix.iter().all(|r| finite(r))),
+            ("digits lost", self.digits_lost.euler.is_finite()),
+        ]
+        .into_iter()
+        .find(|(_, ok)| !ok)
+        .map(|(name, _)| name)
+    }
+}
+
 fn parse_values(args: &ConvertArgs) -> Result<Vec<f64>, CliError> {
     args.values
         .iter()
@@ -129,9 +154,23 @@ pub(super) fn run(args: &ConvertArgs) -> Result<String, CliError> {
         InputChart::Euler => {
             Attitude::Euler(Euler::new(angle(v[0]), angle(v[1]), angle(v[2]))).representations()
         }
-        InputChart::Nadir => Attitude::Nadir(Nadir::new(v[0], v[1], angle(v[2]))).representations(),
+        // A plane point so far out that its square overflows is the other chart's point near
+        // its centre, exactly: the attitude is taken from there.
+        InputChart::Nadir => {
+            let n = Nadir::new(v[0], v[1], angle(v[2]));
+            match n.f_squared().is_finite() {
+                true => Attitude::Nadir(n),
+                false => Attitude::Zenith(n.to_zenith().map_err(singular)?),
+            }
+            .representations()
+        }
         InputChart::Zenith => {
-            Attitude::Zenith(Zenith::new(v[0], v[1], angle(v[2]))).representations()
+            let z = Zenith::new(v[0], v[1], angle(v[2]));
+            match z.f_squared().is_finite() {
+                true => Attitude::Zenith(z),
+                false => Attitude::Nadir(z.to_nadir().map_err(singular)?),
+            }
+            .representations()
         }
         InputChart::Quaternion => {
             let q = unit_quaternion([v[0], v[1], v[2], v[3]])
@@ -145,6 +184,12 @@ pub(super) fn run(args: &ConvertArgs) -> Result<String, CliError> {
         }
     };
     let mut output = ConvertOutput::from(&representations);
+    if let Some(bad) = output.first_not_finite() {
+        return Err(CliError::Usage(format!(
+            "--from {name} {}: the attitude's {bad} is not a finite number in f64; no output",
+            args.values.join(" ")
+        )));
+    }
     if args.deg && args.from == InputChart::Euler {
         // Degrees in, degrees out exactly as typed (canonicalised in degrees, not via radians).
         output.euler_deg = Euler::canonical_degrees(v[0], v[1], v[2]);

@@ -144,6 +144,7 @@ fn advance(bar: &indicatif::ProgressBar, done: u64, total: u64, large: u64) {
 /// Reads `path` with the mapping flags, a progress bar on a terminal's stderr.
 pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, CliError> {
     let mapping = flags.mapping().map_err(CliError::Usage)?;
+    check_recording(path)?;
     let bar = progress_bar(
         "reading {msg} {bar:30} {bytes}/{total_bytes} ({eta})",
         path.display().to_string(),
@@ -154,6 +155,33 @@ pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, C
     });
     bar.finish_and_clear();
     log.map_err(|e| CliError::Usage(e.to_string()))
+}
+
+/// A flight recording (a regular file) is read as the app reads it too, so a damaged one
+/// (another format, step counts that do not match its rows, a cut file) is refused here as it is
+/// there, not read as a plain CSV.
+fn check_recording(path: &Path) -> Result<(), CliError> {
+    use std::io::Read;
+    let magic = crate::recorder::MAGIC;
+    // A pipe or FIFO can be read only once: it is read as a log, not checked first.
+    if !std::fs::metadata(path).is_ok_and(|m| m.is_file()) {
+        return Ok(());
+    }
+    let mut head = vec![0u8; magic.len()];
+    let is_recording = std::fs::File::open(path)
+        .and_then(|mut f| f.read_exact(&mut head))
+        .is_ok()
+        && head == magic.as_bytes();
+    if !is_recording {
+        return Ok(());
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(crate::log::MAX_LOG_BYTES).read_to_string(&mut text))
+        .map_err(|e| CliError::Usage(format!("cannot read '{}': {e}", path.display())))?;
+    crate::recorder::FlightRecording::read(&path.display().to_string(), &text)
+        .map(|_| ())
+        .map_err(|e| CliError::Usage(e.to_string()))
 }
 
 pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {

@@ -86,8 +86,11 @@ fn parse_scheme(s: &str) -> Result<Scheme, String> {
 fn parse_finite(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("'{s}' is not a finite number")),
-        Err(_) => Err(format!("'{s}' is not a number")),
+        Ok(_) => Err(format!(
+            "'{}' is not a finite number",
+            crate::quoted::quoted(s)
+        )),
+        Err(_) => Err(format!("'{}' is not a number", crate::quoted::quoted(s))),
     }
 }
 
@@ -106,10 +109,39 @@ pub enum CliError {
 /// (`-6.12e-17`) is full of such numbers. A finite one is respelt without an exponent, with the
 /// same value to the last bit (Rust's shortest round-trip decimal); a non-finite one is refused
 /// here, by name, since no option takes it.
+///
+/// A negative number right after an option that takes a value (`--time -1`) is joined to it
+/// (`--time=-1`), so the option gets it and says what is wrong with it, instead of clap asking
+/// for `-- -1`.
 pub fn parse_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Cli, ParseError> {
-    let mut line = Vec::new();
+    let takes_value = options_taking_values();
+    let mut subcommand = String::new();
+    let mut line: Vec<std::ffi::OsString> = Vec::new();
     let mut after_terminator = false;
     for arg in args {
+        if subcommand.is_empty()
+            && !line.is_empty()
+            && let Some(name) = arg.to_str().filter(|n| takes_value.contains_key(*n))
+        {
+            subcommand = name.to_string();
+        }
+        let negative_number = arg
+            .to_str()
+            .is_some_and(|t| t.starts_with('-') && t.trim().parse::<f64>().is_ok());
+        if !after_terminator
+            && negative_number
+            && let Some(last) = line.last_mut()
+            && last
+                .to_str()
+                .and_then(|l| l.strip_prefix("--"))
+                .is_some_and(|name| takes_value[&subcommand].contains(name))
+        {
+            let mut joined = last.clone();
+            joined.push("=");
+            joined.push(&arg);
+            *last = joined;
+            continue;
+        }
         let respelt = match arg.to_str() {
             Some(text) if !after_terminator && text.starts_with('-') && text.len() > 1 => {
                 match text.trim().parse::<f64>() {
@@ -133,6 +165,29 @@ pub fn parse_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<
     Cli::try_parse_from(line).map_err(ParseError::Clap)
 }
 
+/// For the top level (key "") and each subcommand, the long names of its options that take
+/// exactly one value.
+fn options_taking_values() -> std::collections::HashMap<String, std::collections::HashSet<String>> {
+    fn one_value(command: &clap::Command) -> std::collections::HashSet<String> {
+        command
+            .get_arguments()
+            .filter(|a| {
+                a.get_action().takes_values()
+                    && a.get_num_args().is_none_or(|n| n.max_values() == 1)
+            })
+            .filter_map(|a| a.get_long().map(str::to_string))
+            .collect()
+    }
+    let mut command = <Cli as clap::CommandFactory>::command();
+    command.build();
+    let mut names = std::collections::HashMap::new();
+    names.insert(String::new(), one_value(&command));
+    for sub in command.get_subcommands() {
+        names.insert(sub.get_name().to_string(), one_value(sub));
+    }
+    names
+}
+
 /// Why a command line did not parse.
 #[derive(Debug)]
 pub enum ParseError {
@@ -148,7 +203,10 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Ok(cli) => cli,
         Err(ParseError::Clap(e)) => return report_clap_error(e),
         Err(ParseError::NotFinite(value)) => {
-            eprintln!("error: '{value}' is not a finite number: every number must be finite");
+            eprintln!(
+                "error: '{}' is not a finite number: every number must be finite",
+                crate::quoted::quoted(&value)
+            );
             return ExitCode::from(2);
         }
     };

@@ -24,6 +24,42 @@ pub(super) fn write_streamed<T>(
     write: impl FnOnce(&mut dyn Write) -> Result<T, CliError>,
 ) -> Result<T, CliError> {
     let shown = path.display();
+    let cannot = |e: std::io::Error| CliError::Failure(format!("cannot write '{shown}': {e}"));
+    // A symbolic link is followed: the file it names is written (whole), the link kept.
+    let resolved;
+    let path = match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => {
+            resolved = std::fs::canonicalize(path).map_err(|e| {
+                CliError::Usage(format!(
+                    "--out '{shown}' is a symbolic link to a file that cannot be reached ({e})"
+                ))
+            })?;
+            resolved.as_path()
+        }
+        _ => path,
+    };
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => {
+            return Err(CliError::Failure(format!(
+                "cannot write '{shown}': it is a folder; name a file in it"
+            )));
+        }
+        // A device, a FIFO or a socket (/dev/stdout, a named pipe) is written to as it is:
+        // renaming a file over it would replace it.
+        Ok(m) if !m.is_file() => {
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(cannot)?;
+            let mut buffered = std::io::BufWriter::with_capacity(1 << 16, file);
+            let value = write(&mut buffered)?;
+            buffered
+                .flush()
+                .map_err(|e| cannot(std::io::Error::other(e.to_string())))?;
+            return Ok(value);
+        }
+        _ => {}
+    }
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -33,8 +69,8 @@ pub(super) fn write_streamed<T>(
         _ => Path::new("."),
     };
     let partial = dir.join(format!(".{name}.partial-{}", std::process::id()));
-    let cannot = |e: std::io::Error| CliError::Failure(format!("cannot write '{shown}': {e}"));
     let file = std::fs::File::create(&partial).map_err(cannot)?;
+    let _removed_on_interrupt = Partial::register(&partial);
     let mut buffered = std::io::BufWriter::with_capacity(1 << 16, file);
     let result = write(&mut buffered).and_then(|value| {
         let file = buffered
@@ -49,6 +85,44 @@ pub(super) fn write_streamed<T>(
         std::fs::remove_file(&partial).ok();
     }
     result
+}
+
+/// The temporary files being written, removed if the user interrupts the command (Ctrl-C):
+/// an interrupted run leaves nothing behind, as a failed one does.
+static PARTIALS: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// A temporary file registered for removal on interrupt while it lives.
+struct Partial(std::path::PathBuf);
+
+impl Partial {
+    fn register(path: &Path) -> Self {
+        static HANDLER: std::sync::Once = std::sync::Once::new();
+        HANDLER.call_once(|| {
+            // If no handler can be set (one is already), Ctrl-C ends the process as before.
+            ctrlc::set_handler(|| {
+                if let Ok(partials) = PARTIALS.lock() {
+                    for p in partials.iter() {
+                        std::fs::remove_file(p).ok();
+                    }
+                }
+                eprintln!("stereoflight: interrupted; no output written");
+                std::process::exit(130);
+            })
+            .ok();
+        });
+        if let Ok(mut partials) = PARTIALS.lock() {
+            partials.push(path.to_path_buf());
+        }
+        Self(path.to_path_buf())
+    }
+}
+
+impl Drop for Partial {
+    fn drop(&mut self) {
+        if let Ok(mut partials) = PARTIALS.lock() {
+            partials.retain(|p| p != &self.0);
+        }
+    }
 }
 
 /// Whether `--out` names a JSON file (else CSV): by its extension, `.csv` or `.json` in any

@@ -47,8 +47,12 @@ fn parse_view(s: &str) -> Result<crate::scene::View, String> {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let bad =
-        || format!("'{s}' is not a size: give WIDTHxHEIGHT, each 16–8192 pixels (e.g. 1280x720)");
+    let bad = || {
+        format!(
+            "'{}' is not a size: give WIDTHxHEIGHT, each 16–8192 pixels (e.g. 1280x720)",
+            crate::quoted::quoted(s)
+        )
+    };
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let (w, h): (u32, u32) = (
         w.trim().parse().map_err(|_| bad())?,

@@ -43,6 +43,11 @@ enum Attitude {
 /// The most comment lines passed over above a header.
 const MAX_COMMENT_LINES: usize = 64;
 
+/// The longest record (row) read: a log's row is a few kB even with hundreds of columns. The
+/// bound keeps the memory of one record (its bytes and the index of its fields) in proportion,
+/// whatever a file holds: without it, one 200 MB row of commas became 200 million fields.
+pub const MAX_RECORD_BYTES: usize = 1 << 20;
+
 /// Reads a CSV log: the format from its header, unless `mapping` says where the columns are.
 pub fn read(
     name: &str,
@@ -57,7 +62,7 @@ pub fn read(
     loop {
         first_line.clear();
         (&mut buffered)
-            .take(1 << 20)
+            .take(MAX_RECORD_BYTES as u64)
             .read_until(b'\n', &mut first_line)
             .map_err(|e| LogError::Io {
                 name: name.to_string(),
@@ -66,9 +71,23 @@ pub fn read(
         if first_line.first() != Some(&b'#') || comments.len() >= MAX_COMMENT_LINES {
             break;
         }
+        if first_line.len() >= MAX_RECORD_BYTES && first_line.last() != Some(&b'\n') {
+            return Err(LogError::Csv {
+                name: name.to_string(),
+                message: format!(
+                    "comment line {} is longer than {} bytes",
+                    comments.len() + 1,
+                    MAX_RECORD_BYTES
+                ),
+            });
+        }
         comments.push(String::from_utf8_lossy(&first_line).trim_end().to_string());
     }
-    if std::str::from_utf8(&first_line).is_err() {
+    // Text, unless the bytes are not UTF-8; a header cut at the bound may end inside a
+    // character, which is no sign of a binary file.
+    if let Err(e) = std::str::from_utf8(&first_line)
+        && e.error_len().is_some()
+    {
         return Err(LogError::UnknownFormat(name.to_string()));
     }
     let delimiter = [b',', b';', b'\t']
@@ -81,12 +100,25 @@ pub fn read(
         .has_headers(false)
         .flexible(true)
         .trim(csv::Trim::All)
-        .from_reader(first_line.as_slice().chain(buffered));
+        .from_reader(RecordLimit::new(
+            first_line.as_slice().chain(buffered),
+            delimiter,
+        ));
+    let too_long = csv.get_ref().too_long();
     let csv_error = |e: csv::Error| LogError::Csv {
         name: name.to_string(),
-        message: match e.position() {
-            Some(p) => format!("row {}: {e}", p.line()),
-            None => e.to_string(),
+        message: match (too_long.get(), e.position()) {
+            (Some(row), _) => format!(
+                "row {} is longer than {} bytes, more than any log's row",
+                row + comments.len() as u64,
+                MAX_RECORD_BYTES
+            ),
+            (None, Some(p)) => format!(
+                "row {}: {}",
+                p.line(),
+                crate::quoted::cut(&e.to_string(), 160)
+            ),
+            (None, None) => crate::quoted::cut(&e.to_string(), 160),
         },
     };
     let mut record = csv::ByteRecord::new();
@@ -120,7 +152,12 @@ pub fn read(
         let values = match values_of(record, &columns) {
             Ok(v) => v,
             Err((reason, column)) => {
-                let at = || format!("row {row}, column '{}'", header[column]);
+                let at = || {
+                    format!(
+                        "row {row}, column '{}'",
+                        crate::quoted::quoted(&header[column])
+                    )
+                };
                 series.skipped.count(reason, at);
                 return Ok(());
             }
@@ -156,7 +193,8 @@ pub fn read(
         rates_from: columns.rates.map(|(c, _)| {
             format!(
                 "columns {}",
-                c.map(|i| format!("'{}'", header[i])).join(", ")
+                c.map(|i| format!("'{}'", crate::quoted::quoted(&header[i])))
+                    .join(", ")
             )
         }),
         start_time_s: t0,
@@ -175,10 +213,84 @@ pub fn read(
     Ok(FlightLog::new(source, t, attitude, side))
 }
 
+/// A reader that fails a CSV record longer than [`MAX_RECORD_BYTES`]. It follows the csv
+/// crate's own reading of records (a quote opens a quoted field only at a field's start, `""`
+/// inside one is a quote, CR or LF outside quotes ends a record), so the bound is on records,
+/// not lines: a quoted field cannot carry a record past it either.
+struct RecordLimit<R> {
+    inner: R,
+    delimiter: u8,
+    state: QuoteState,
+    record_bytes: usize,
+    /// Records ended so far (rows from 1: the current one is `records + 1`).
+    records: u64,
+    too_long: std::rc::Rc<std::cell::Cell<Option<u64>>>,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum QuoteState {
+    FieldStart,
+    Unquoted,
+    Quoted,
+    /// A quote inside a quoted field: the field's end, or the first of `""`.
+    QuoteInQuoted,
+}
+
+impl<R: Read> RecordLimit<R> {
+    fn new(inner: R, delimiter: u8) -> Self {
+        Self {
+            inner,
+            delimiter,
+            state: QuoteState::FieldStart,
+            record_bytes: 0,
+            records: 0,
+            too_long: Default::default(),
+        }
+    }
+
+    /// Set to the row (from 1) that went past the bound.
+    fn too_long(&self) -> std::rc::Rc<std::cell::Cell<Option<u64>>> {
+        std::rc::Rc::clone(&self.too_long)
+    }
+}
+
+impl<R: Read> Read for RecordLimit<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        for &b in &buf[..n] {
+            use QuoteState::*;
+            let ends_record = (b == b'\n' || b == b'\r') && self.state != Quoted;
+            if ends_record {
+                if self.record_bytes > 0 {
+                    self.records += 1;
+                }
+                self.record_bytes = 0;
+                self.state = FieldStart;
+                continue;
+            }
+            self.record_bytes += 1;
+            if self.record_bytes > MAX_RECORD_BYTES {
+                self.too_long.set(Some(self.records + 1));
+                return Err(std::io::Error::other("a CSV record longer than the bound"));
+            }
+            self.state = match (self.state, b) {
+                (_, d) if d == self.delimiter && self.state != Quoted => FieldStart,
+                (FieldStart, b'"') => Quoted,
+                (FieldStart | Unquoted, _) => Unquoted,
+                (Quoted, b'"') => QuoteInQuoted,
+                (Quoted, _) => Quoted,
+                (QuoteInQuoted, b'"') => Quoted,
+                (QuoteInQuoted, _) => Unquoted,
+            };
+        }
+        Ok(n)
+    }
+}
+
 fn describe_attitude(attitude: &Attitude, header: &[String]) -> String {
     let names = |c: &[usize]| {
         c.iter()
-            .map(|&i| format!("'{}'", header[i]))
+            .map(|&i| format!("'{}'", crate::quoted::quoted(&header[i])))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -514,7 +626,7 @@ fn list_columns(header: &[String]) -> String {
     let mut names: Vec<String> = header
         .iter()
         .take(SHOWN)
-        .map(|h| format!("'{h}'"))
+        .map(|h| format!("'{}'", crate::quoted::quoted(h)))
         .collect();
     if header.len() > SHOWN {
         names.push(format!("and {} more", header.len() - SHOWN));

@@ -16,6 +16,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod byte_limit;
 pub mod column_mapping;
 pub mod csv_file;
 pub mod drift;
@@ -147,6 +148,9 @@ pub enum LogError {
         /// Its size.
         size: u64,
     },
+    /// A stream (a pipe, a FIFO, a growing file) that went on past [`MAX_LOG_BYTES`].
+    #[error("'{0}' goes on past {max} bytes; the largest log read is {max_mib} MiB", max = MAX_LOG_BYTES, max_mib = MAX_LOG_BYTES >> 20)]
+    TooLong(String),
     /// More samples than [`MAX_LOG_SAMPLES`].
     #[error("'{0}' has more than {MAX_LOG_SAMPLES} attitude samples; cut it shorter")]
     TooManySamples(String),
@@ -275,6 +279,10 @@ impl FlightLog {
         mut reader: impl Read,
         options: &ReadOptions,
     ) -> Result<Self, LogError> {
+        // A file's name comes from outside too (a dropped file, a URL): every message and the
+        // source carry it with its control characters escaped.
+        let escaped_name = crate::quoted::escaped(name);
+        let name = escaped_name.as_str();
         if size > MAX_LOG_BYTES {
             return Err(LogError::TooLarge {
                 name: name.to_string(),
@@ -293,9 +301,17 @@ impl FlightLog {
         if head.is_empty() {
             return Err(LogError::Empty(name.to_string()));
         }
-        let whole = head.chain(reader);
+        let whole = byte_limit::ByteLimit::new(head.chain(reader), MAX_LOG_BYTES);
+        let exceeded = whole.exceeded();
+        let too_long = |result: Result<Self, LogError>| {
+            if exceeded.get() {
+                Err(LogError::TooLong(name.to_string()))
+            } else {
+                result
+            }
+        };
         if head == b"ULog" {
-            ulog::read(name, whole)
+            too_long(ulog::read(name, whole))
         } else if head.starts_with(&[0xff, 0xfe]) || head.starts_with(&[0xfe, 0xff]) {
             Err(LogError::Csv {
                 name: name.to_string(),
@@ -305,7 +321,7 @@ impl FlightLog {
         } else if head.contains(&0) {
             Err(LogError::UnknownFormat(name.to_string()))
         } else {
-            csv_file::read(name, whole, options.mapping.as_ref())
+            too_long(csv_file::read(name, whole, options.mapping.as_ref()))
         }
     }
 

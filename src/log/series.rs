@@ -25,6 +25,8 @@ pub enum SkipReason {
     RepeatedTime,
     /// A time before the sample before.
     TimeBackwards,
+    /// A time so far from the first sample's that the seconds between them overflow an f64.
+    TimeOutOfRange,
 }
 
 named_enum!(SkipReason, "skip reason", {
@@ -34,6 +36,7 @@ named_enum!(SkipReason, "skip reason", {
     NotRotation => "not-rotation",
     RepeatedTime => "repeated-time",
     TimeBackwards => "time-backwards",
+    TimeOutOfRange => "time-out-of-range",
 });
 
 impl SkipReason {
@@ -46,6 +49,9 @@ impl SkipReason {
             SkipReason::NotRotation => "a matrix that is not a rotation",
             SkipReason::RepeatedTime => "a repeated timestamp",
             SkipReason::TimeBackwards => "a timestamp before the previous one",
+            SkipReason::TimeOutOfRange => {
+                "a timestamp so far from the first that the time between overflows"
+            }
         }
     }
 }
@@ -132,9 +138,25 @@ impl AttitudeSeries {
         q: [f64; 4],
         at: impl FnOnce() -> String,
     ) -> Result<bool, LogError> {
-        let quaternion = Quaternion::new(q[0], q[1], q[2], q[3]);
+        let mut quaternion = Quaternion::new(q[0], q[1], q[2], q[3]);
+        if !quaternion.norm().is_finite() {
+            // Components past 1.3e154 overflow when squared: scaled first, the direction is
+            // kept exactly as far as f64 allows.
+            let largest = q.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+            if largest.is_finite() {
+                quaternion = Quaternion::new(
+                    q[0] / largest,
+                    q[1] / largest,
+                    q[2] / largest,
+                    q[3] / largest,
+                );
+            }
+        }
+        let first = self.t.first().copied().unwrap_or(t);
         let reason = if !t.is_finite() || q.iter().any(|c| !c.is_finite()) {
             Some(SkipReason::NotFinite)
+        } else if !(t - first).is_finite() {
+            Some(SkipReason::TimeOutOfRange)
         } else if quaternion.norm() <= 1e-9 {
             Some(SkipReason::ZeroQuaternion)
         } else {

@@ -249,16 +249,18 @@ pub fn read(name: &str, mut reader: impl Read) -> Result<FlightLog, LogError> {
             }
         };
         if let Err(e) = parser.consume_bytes(&buffer[..n]) {
+            // The parser counts whole records: its offset is where the bad one starts.
+            let at = parser.offset();
             if parser.in_data() {
                 ending = Some(format!(
-                    "a corrupt record at byte {position} ends the readable part: {}",
+                    "a corrupt record at byte {at} ends the readable part: {}",
                     short(&e.description)
                 ));
                 break;
             }
             return Err(LogError::Ulog {
                 name: name.to_string(),
-                message: short(&e.description),
+                message: format!("at byte {at}: {}", short(&e.description)),
             });
         }
         position += n as u64;
@@ -363,13 +365,9 @@ fn finish(
     Ok(FlightLog::new(source, t, attitude, side))
 }
 
-/// The parser's message, cut before the format dump some of its errors carry.
+/// The parser's message, cut before the format dump some of its errors carry, escaped and cut
+/// to one short line (some of its messages quote the file's bytes).
 fn short(description: &str) -> String {
     let cut = description.find(", format:").unwrap_or(description.len());
-    let text = &description[..cut];
-    if text.chars().count() > 160 {
-        text.chars().take(160).collect::<String>() + "…"
-    } else {
-        text.to_string()
-    }
+    crate::quoted::cut(&description[..cut], 160)
 }

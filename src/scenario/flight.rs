@@ -151,6 +151,15 @@ pub const MAX_DURATION: f64 = 4.0 * 3600.0;
 /// the file is read, and a figure that has not ended by then stops with an error.
 pub const MAX_FLIGHT_STEPS: u64 = 20_000_000;
 
+/// The time a figure flown to its end (no `duration`) is allowed for: the longest, the Cuban
+/// eight, ends well inside it. With [`MAX_FLIGHT_STEPS`] it sets the finest `dt` such a flight
+/// accepts, refused at once rather than after a minute of computing.
+pub const FIGURE_ALLOWANCE_S: f64 = 120.0;
+
+/// The finest `dt` of a figure without a `duration`: [`FIGURE_ALLOWANCE_S`] in
+/// [`MAX_FLIGHT_STEPS`] steps, 6 µs.
+pub const MIN_FIGURE_DT: f64 = FIGURE_ALLOWANCE_S / MAX_FLIGHT_STEPS as f64;
+
 /// The physical ranges an explicit initial state must lie in (the flight model's own: the
 /// atmosphere is tabulated from −500 m to 20 km, and no aircraft here flies faster than
 /// 150 m/s or rolls faster than 720 °/s).
@@ -333,6 +342,16 @@ impl File {
             return Err(invalid(format!(
                 "dt = {} s is too coarse for the flight model (at most 0.1 s)",
                 Shown(dt)
+            )));
+        }
+        if duration.is_none() && FIGURE_ALLOWANCE_S / dt > MAX_FLIGHT_STEPS as f64 {
+            return Err(invalid(format!(
+                "dt = {} s is too fine for a figure flown to its end: a figure is given up to \
+                 {FIGURE_ALLOWANCE_S} s, {:.3e} steps at this dt, past the limit of \
+                 {MAX_FLIGHT_STEPS:.0e}; the smallest dt for a figure without a duration is {} s",
+                Shown(dt),
+                FIGURE_ALLOWANCE_S / dt,
+                Shown(MIN_FIGURE_DT)
             )));
         }
         if let Some(d) = duration {

@@ -95,8 +95,8 @@ impl LogRequest {
                 }) => (
                     format!(
                         "flown again from its controls, it differs first at line {line}, \
-                         {column}: recorded {recorded}, flown {flown} (another build or version \
-                         recorded it)"
+                         {column}: recorded {recorded}, flown {flown} (the file was changed after \
+                         it was written, or another version of stereoflight recorded it)"
                     ),
                     true,
                 ),

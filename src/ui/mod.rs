@@ -224,15 +224,21 @@ impl Workbench {
             self.lessons.remove(0);
         }
         self.lesson = None;
-        if !own.goals.is_empty() {
+        let usable = own.goals.len();
+        if usable > 0 {
             self.lessons.insert(0, own);
             self.lesson = Some(0);
         }
+        let rest = match usable {
+            0 => "no goal could be used".to_string(),
+            1 => "the other goal still works".to_string(),
+            _ => format!("the other {usable} goals still work"),
+        };
         errors
             .into_iter()
             .map(|e| Notice {
                 key: "goals".into(),
-                message: format!("{e}; the other goals still work"),
+                message: format!("{e}; {rest}"),
             })
             .collect()
     }

@@ -1,6 +1,7 @@
 //! What floats over the layout: the minimal UI's readout, the notices of bad options, and the
 //! window of keys.
 
+use crate::number_text::zero_signless;
 use eframe::egui::{self, Color32, RichText};
 
 use super::{Workbench, keys, readouts, time};
@@ -23,7 +24,9 @@ impl Workbench {
                         ui.label(
                             RichText::new(format!(
                                 "ψ {:+.1}° θ {:+.1}° φ {:+.1}°",
-                                e[0], e[1], e[2]
+                                zero_signless(e[0], 1),
+                                zero_signless(e[1], 1),
+                                zero_signless(e[2], 1)
                             ))
                             .monospace()
                             .color(Color32::from_gray(230)),

@@ -5,6 +5,7 @@ use eframe::egui::{self, Color32, RichText};
 
 use crate::app_model::{AppModel, Readout};
 use crate::attitude::Chart;
+use crate::number_text::zero_signless as z;
 use crate::scene::chart_color;
 
 pub fn color(chart: Chart) -> Color32 {
@@ -105,7 +106,12 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 active == Chart::Euler,
                 Chart::Euler,
                 "ψ θ φ °",
-                Some(format!("{:+9.4} {:+9.4} {:+9.4}", e[0], e[1], e[2])),
+                Some(format!(
+                    "{:+9.4} {:+9.4} {:+9.4}",
+                    z(e[0], 4),
+                    z(e[1], 4),
+                    z(e[2], 4)
+                )),
                 Some(r.digits_lost),
             );
             row(
@@ -113,8 +119,14 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 active == Chart::Nadir,
                 Chart::Nadir,
                 "λn μn σ",
-                r.nadir
-                    .map(|n| format!("{:+9.5} {:+9.5} {:+8.3}°", n[0], n[1], n[2])),
+                r.nadir.map(|n| {
+                    format!(
+                        "{:+9.5} {:+9.5} {:+8.3}°",
+                        z(n[0], 5),
+                        z(n[1], 5),
+                        z(n[2], 3)
+                    )
+                }),
                 r.nadir_digits_lost,
             );
             row(
@@ -122,8 +134,14 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
                 active == Chart::Zenith,
                 Chart::Zenith,
                 "λz μz δ",
-                r.zenith
-                    .map(|z| format!("{:+9.5} {:+9.5} {:+8.3}°", z[0], z[1], z[2])),
+                r.zenith.map(|c| {
+                    format!(
+                        "{:+9.5} {:+9.5} {:+8.3}°",
+                        z(c[0], 5),
+                        z(c[1], 5),
+                        z(c[2], 3)
+                    )
+                }),
                 r.zenith_digits_lost,
             );
         });
@@ -141,7 +159,10 @@ pub fn readout_grid(ui: &mut egui::Ui, r: &Readout, id: &str) {
         ui.label(
             RichText::new(format!(
                 "{:+.5} {:+.5} {:+.5} {:+.5}",
-                q[0], q[1], q[2], q[3]
+                z(q[0], 5),
+                z(q[1], 5),
+                z(q[2], 5),
+                z(q[3], 5)
             ))
             .monospace(),
         )
@@ -166,18 +187,21 @@ pub fn compact(ui: &mut egui::Ui, r: &Readout) {
         Chart::Euler,
         format!(
             "ψ θ φ  {:+8.3}° {:+8.3}° {:+8.3}°  −{:.1}d",
-            e[0], e[1], e[2], r.digits_lost
+            z(e[0], 3),
+            z(e[1], 3),
+            z(e[2], 3),
+            r.digits_lost
         ),
     );
     line(
         ui,
         Chart::Zenith,
-        r.zenith.map_or("λz μz δ  singular".into(), |z| {
+        r.zenith.map_or("λz μz δ  singular".into(), |c| {
             format!(
                 "λz μz δ {:+8.4} {:+8.4} {:+8.3}°  −{:.1}d",
-                z[0],
-                z[1],
-                z[2],
+                z(c[0], 4),
+                z(c[1], 4),
+                z(c[2], 3),
                 r.zenith_digits_lost.unwrap_or(0.0)
             )
         }),
@@ -188,9 +212,9 @@ pub fn compact(ui: &mut egui::Ui, r: &Readout) {
         r.nadir.map_or("λn μn σ  singular".into(), |n| {
             format!(
                 "λn μn σ {:+8.4} {:+8.4} {:+8.3}°  −{:.1}d",
-                n[0],
-                n[1],
-                n[2],
+                z(n[0], 4),
+                z(n[1], 4),
+                z(n[2], 3),
                 r.nadir_digits_lost.unwrap_or(0.0)
             )
         }),
@@ -247,7 +271,9 @@ pub fn switch_log(ui: &mut egui::Ui, model: &AppModel) {
                     ui.label(RichText::new(s.from.name()).color(color(s.from)));
                     ui.label("to");
                     ui.label(RichText::new(s.to.name()).color(color(s.to)));
-                    ui.label(RichText::new(format!("θ {:+.2}°", s.theta.to_degrees())).monospace());
+                    ui.label(
+                        RichText::new(format!("θ {:+.2}°", z(s.theta.to_degrees(), 2))).monospace(),
+                    );
                     ui.end_row();
                 }
             });

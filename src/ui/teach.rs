@@ -86,8 +86,12 @@ pub fn teach_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     let r = model.readout();
     ui.label(format!(
         "σ = ψ + φ = {}   δ = ψ − φ = {}",
-        r.nadir.map_or("—".into(), |n| format!("{:+.4}°", n[2])),
-        r.zenith.map_or("—".into(), |z| format!("{:+.4}°", z[2])),
+        r.nadir.map_or("—".into(), |n| {
+            format!("{:+.4}°", crate::number_text::zero_signless(n[2], 4))
+        }),
+        r.zenith.map_or("—".into(), |z| {
+            format!("{:+.4}°", crate::number_text::zero_signless(z[2], 4))
+        }),
     ))
     .on_hover_text(
         "Near θ = ±90° ψ and φ fall apart (one alone is indeterminate) while δ (nose-up) or σ \

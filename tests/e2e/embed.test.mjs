@@ -348,6 +348,12 @@ try {
       out.missing = await rejected('../logs/missing.ulg');
       out.empty = await rejected(new ArrayBuffer(0));
       out.wrong = await rejected(42);
+      out.blank = await rejected('');
+      out.huge = await rejected(new Uint8Array(400e6));
+      // A crafted ULog (a subscription record of no bytes): a message, and the module lives on.
+      const crafted = new Uint8Array([0x55, 0x4c, 0x6f, 0x67, 0x01, 0x12, 0x35, 0x01, 0, 0, 0, 0, 0, 0, 0, 0,
+        40, 0, 0x42, ...new Array(40).fill(0), 0, 0, 0x41]);
+      out.crafted = await rejected(crafted);
       out.stillShown = v.state().log.name;
       out.notice = v.root.querySelector('.notice')?.textContent ?? '';
       // A file dropped on the instance.
@@ -370,9 +376,13 @@ try {
       `a missing URL: ${JSON.stringify(got.missing)}`);
     assert(got.empty?.message.includes('is empty'), `an empty buffer: ${JSON.stringify(got.empty)}`);
     assert(got.wrong?.message.includes('loadLog needs a URL'), `a number: ${JSON.stringify(got.wrong)}`);
+    assert(got.blank?.message.includes("loadLog('') names no log"), `an empty URL: ${JSON.stringify(got.blank)}`);
+    assert(got.huge?.message.includes('400000000 bytes') && got.huge.message.includes('256 MiB'),
+      `a 400 MB buffer: ${JSON.stringify(got.huge)}`);
+    assert(got.crafted?.message.includes('AddLoggedMessage too short'), `a crafted ULog: ${JSON.stringify(got.crafted)}`);
     assert(got.stillShown === 'mine.ulg', `a bad file replaced the log shown: ${got.stillShown}`);
     assert(got.notice.includes('log:'), `no notice for the bad file: ${got.notice}`);
-    assert(got.events.error.length === 3, `error events: ${JSON.stringify(got.events.error)}`);
+    assert(got.events.error.length === 6, `error events: ${JSON.stringify(got.events.error)}`);
     assert(got.dropped === 'dropped.ulg', `the dropped file: ${got.dropped}`);
     assert(JSON.stringify(got.events.loaded) === JSON.stringify(['loop-250hz.ulg', 'log', 'mine.ulg', 'dropped.ulg']),
       `loaded events: ${JSON.stringify(got.events.loaded)}`);
@@ -421,6 +431,56 @@ try {
       assert(e.message.includes('this instance was destroyed') && !e.message.includes('null pointer'), JSON.stringify(e));
     }
     assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+  });
+
+  await check('destroy() at any moment of mount(), loadLog() or setVisible() is safe, and the page mounts again', async () => {
+    const p = await openPage(browser, `${base}/docs/index.html`);
+    const report = await p.evaluate(async () => {
+      const { mount } = await import('../stereoflight.js');
+      const main = document.querySelector('main');
+      const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+      const rejections = [];
+      window.addEventListener('unhandledrejection', (e) => rejections.push(String(e.reason)));
+      const delays = [0, 1, 2, 3, 5, 8, 12, 20, 30, 50, 80, 120, 200, 300, 450, 650, 1000];
+      for (const ms of delays) {
+        const host = document.createElement('div');
+        host.style.height = '160px';
+        main.prepend(host);
+        const v = await mount(host, { view: 'sphere', maneuver: 'hammerhead' });
+        // A log fetched, and the instance seen and unseen, all in flight when it is destroyed.
+        v.loadLog('../logs/loop-250hz.ulg').catch(() => {});
+        v.setVisible(true);
+        v.setVisible(false);
+        v.setVisible(true);
+        await sleep(ms);
+        v.destroy();
+        host.remove();
+      }
+      // mount() itself in flight.
+      const host = document.createElement('div');
+      host.style.height = '160px';
+      main.prepend(host);
+      const pending = mount(host, { view: 'sphere' });
+      const early = await pending;
+      early.destroy();
+      await sleep(1500);
+      // The module is alive: a new instance draws.
+      const again = document.createElement('div');
+      again.id = 'after-destroys';
+      again.style.height = '220px';
+      main.prepend(again);
+      const w = await mount(again, { view: 'sphere' });
+      again.instance = w;
+      w.setVisible(true);
+      return { rejections, t: w.state().t };
+    });
+    assert(report.rejections.length === 0, `unhandled rejections: ${report.rejections.join(' | ')}`);
+    assert(Number.isFinite(report.t), `the new instance has no state: ${JSON.stringify(report)}`);
+    await until(p, live, 'after-destroys', 'an instance mounted after the destroys to draw', 60_000);
+    const stats = await elementStats(p, '#after-destroys', 'after-destroys');
+    assert(stats.variance > 100 && stats.colours > 30, `the instance mounted after the destroys looks blank: ${JSON.stringify(stats)}`);
+    assert(p.errors.length === 0, `errors: ${p.errors.join(' | ')}`);
+    await p.context().close();
   });
 
   await check('the iframe answers validated messages and ignores others', async () => {

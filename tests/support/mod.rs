@@ -3,6 +3,8 @@
 //! headless frame runner, which the benches share, is `stereoflight::ui::headless`.)
 #![allow(dead_code)]
 
+pub mod ulog_records;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};

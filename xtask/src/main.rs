@@ -35,9 +35,12 @@ tasks:
           its mdBook example built and drawn in Chromium, tsc on its typed example
   serve [--dev] [--port N]
           build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080
+  fuzz [--seconds N]
+          every parser of outside bytes fuzzed for N seconds each (default 600; the suite
+          gives each 3); a failing input is written to target/fuzz-crashes/
   vendor [--check]
-          make vendor/egui-wgpu again from the published crate and vendor/egui-wgpu.patch
-          (--check: only compare)";
+          make vendor/egui-wgpu and vendor/px4-ulog again from the published crates and their
+          patches (--check: only compare)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -57,12 +60,13 @@ fn main() -> ExitCode {
         Some("test-dist") => e2e::test_dist(),
         Some("bench-web") => e2e::bench(),
         Some("vendor") => vendor::vendor(&args[1..]),
+        Some("fuzz") => fuzz(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
         }
         Some(other) => Err(format!(
-            "unknown task '{other}' (valid: test, bench, build-web, bench-web, serve, vendor)\n\n{USAGE}"
+            "unknown task '{other}' (valid: test, bench, build-web, bench-web, dist, test-dist, serve, fuzz, vendor)\n\n{USAGE}"
         )),
         None => Err(USAGE.to_string()),
     };
@@ -380,6 +384,37 @@ pub(crate) fn count_before(text: &str, label: &str) -> u64 {
     text.find(label)
         .and_then(|end| text[..end].rsplit([' ', '.']).next()?.parse().ok())
         .unwrap_or(0)
+}
+
+/// The fuzz targets (tests/fuzz.rs) for longer than the suite gives them: `--seconds N` each
+/// (default 600), two at a time.
+fn fuzz(args: &[String]) -> Result<(), String> {
+    let seconds = match args {
+        [] => 600.0,
+        [flag, n] if flag == "--seconds" => n
+            .parse::<f64>()
+            .ok()
+            .filter(|s| s.is_finite() && *s > 0.0)
+            .ok_or_else(|| format!("--seconds '{n}' is not a positive number of seconds"))?,
+        other => {
+            return Err(format!(
+                "unknown option '{}' for fuzz (valid: --seconds N)",
+                other.join(" ")
+            ));
+        }
+    };
+    let mut fuzz = cargo();
+    fuzz.args([
+        "test",
+        "--profile",
+        "ci",
+        "--test",
+        "fuzz",
+        "--",
+        "--nocapture",
+    ])
+    .env("STEREOFLIGHT_FUZZ_SECONDS", seconds.to_string());
+    run(fuzz)
 }
 
 /// Every benchmark target (`benches/*.rs`), each printing its figures. Built with the release

@@ -1,15 +1,16 @@
-//! `cargo xtask vendor [--check]`: the patched copy of egui-wgpu in `vendor/` made again from
-//! the crate as published on crates.io and `vendor/egui-wgpu.patch`, so the copy is never more
-//! than the published crate plus that patch (`vendor/README.md` says what the patch does and
-//! what would let it go). With `--check` it only compares, and fails on any difference.
+//! `cargo xtask vendor [--check]`: the patched copies of crates in `vendor/` (egui-wgpu,
+//! px4-ulog) made again from each crate as published on crates.io and `vendor/NAME.patch`, so a
+//! copy is never more than the published crate plus its patch (`vendor/README.md` says what
+//! each patch does and what would let it go). With `--check` it only compares, and fails on any
+//! difference.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::{root, run, target_dir};
 
-/// The patched crate: its name and the version its copy started from.
-const CRATE: (&str, &str) = ("egui-wgpu", "0.37.0");
+/// The patched crates: each one's name and the version its copy started from.
+const CRATES: [(&str, &str); 2] = [("egui-wgpu", "0.37.0"), ("px4-ulog", "0.6.1")];
 /// Files of a published crate that its vendored copy leaves out (cargo's packaging records).
 const PACKAGING: [&str; 3] = [".cargo_vcs_info.json", "Cargo.lock", "Cargo.toml.orig"];
 
@@ -24,7 +25,12 @@ pub fn vendor(args: &[String]) -> Result<(), String> {
             ));
         }
     };
-    let (name, version) = CRATE;
+    CRATES
+        .iter()
+        .try_for_each(|&(name, version)| vendor_one(name, version, check))
+}
+
+fn vendor_one(name: &str, version: &str, check: bool) -> Result<(), String> {
     let work = target_dir().join("vendor");
     std::fs::create_dir_all(&work).map_err(|e| format!("cannot create {}: {e}", work.display()))?;
     let archive = work.join(format!("{name}-{version}.crate"));
