@@ -104,10 +104,12 @@ pub struct Shared {
     pub samples: u32,
     /// The running app's context, to ask for a frame after a change from outside (the page).
     pub egui_ctx: Option<egui::Context>,
-    /// Canvas pixels per CSS pixel as the page measures them (web only). Where the browser's
-    /// devicePixelRatio and the canvas's real pixel size disagree (seen in emulated devices),
-    /// the UI is scaled to the real one, so one egui point is always one CSS pixel.
-    pub canvas_pixel_ratio: Option<Box<dyn Fn() -> Option<f32>>>,
+    /// Sets the canvas's size in pixels to its CSS size times the device's pixel ratio where
+    /// they disagree (web only; each frame, before egui reads the size). eframe sizes the canvas
+    /// from the browser's `devicePixelContentBoxSize`, which Chromium's phone emulation reports
+    /// in CSS pixels: the canvas then stayed 390 pixels wide at a pixel ratio of 3, the picture
+    /// was a third of the page, and every touch landed three times too far.
+    pub fit_canvas: Option<Box<dyn Fn()>>,
     /// The page's last `snapshot()`: the PNG, or why there is none (taken by the page).
     pub snapshot_result: Option<Result<Vec<u8>, String>>,
     /// Who the picture being taken is for.
@@ -129,7 +131,7 @@ impl Shared {
             backend: String::new(),
             samples: 0,
             egui_ctx: None,
-            canvas_pixel_ratio: None,
+            fit_canvas: None,
             snapshot_result: None,
             snapshot_for: None,
             snapshot_slot: Default::default(),
@@ -196,14 +198,8 @@ impl eframe::App for StereoflightApp {
         // (the simulation also caps the steps of one advance).
         let dt = ui.input(|i| i.unstable_dt).clamp(0.0, 0.1) as f64;
         let mut shared = self.shared.borrow_mut();
-        if let Some(ratio) = shared.canvas_pixel_ratio.as_ref().and_then(|f| f()) {
-            let ctx = ui.ctx();
-            if let Some(native) = ctx.native_pixels_per_point() {
-                let zoom = ratio / native;
-                if (ctx.zoom_factor() - zoom).abs() > 1e-3 && zoom.is_finite() && zoom > 0.0 {
-                    ctx.set_zoom_factor(zoom);
-                }
-            }
+        if let Some(fit) = &shared.fit_canvas {
+            fit();
         }
         let Shared {
             model,

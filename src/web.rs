@@ -28,6 +28,28 @@ pub struct WebHandle {
     canvas: RefCell<Option<web_sys::HtmlCanvasElement>>,
 }
 
+/// The canvas at the device's pixel ratio: its pixel size set to its CSS size times
+/// `devicePixelRatio` where the two disagree by more than 2% (more than rounding: eframe's size
+/// from `devicePixelContentBoxSize` is exact, and kept, wherever the browser reports it right).
+/// eframe reads the canvas's size each frame, so the next frame draws at it, one egui point per
+/// CSS pixel, and touches land under the finger.
+fn fit_canvas(canvas: &web_sys::HtmlCanvasElement) {
+    let Some(ratio) = web_sys::window().map(|w| w.device_pixel_ratio()) else {
+        return;
+    };
+    let (css_w, css_h) = (canvas.client_width(), canvas.client_height());
+    if css_w <= 0 || css_h <= 0 || !ratio.is_finite() || ratio <= 0.0 {
+        return;
+    }
+    let want_w = (f64::from(css_w) * ratio).round() as u32;
+    let want_h = (f64::from(css_h) * ratio).round() as u32;
+    let off = |have: u32, want: u32| (f64::from(have) / f64::from(want) - 1.0).abs() > 0.02;
+    if off(canvas.width(), want_w) || off(canvas.height(), want_h) {
+        canvas.set_width(want_w);
+        canvas.set_height(want_h);
+    }
+}
+
 async fn web_options() -> eframe::WebOptions {
     let mut options = eframe::WebOptions::default();
     options.wgpu_options.wgpu_setup = shared_device::wgpu_setup().await;
@@ -66,11 +88,8 @@ impl WebHandle {
     /// neither WebGPU nor WebGL2.
     pub async fn start(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
         *self.canvas.borrow_mut() = Some(canvas.clone());
-        let measured = canvas.clone();
-        self.shared.borrow_mut().canvas_pixel_ratio = Some(Box::new(move || {
-            let css = measured.client_width();
-            (css > 0 && measured.width() > 0).then(|| measured.width() as f32 / css as f32)
-        }));
+        let fitted = canvas.clone();
+        self.shared.borrow_mut().fit_canvas = Some(Box::new(move || fit_canvas(&fitted)));
         let shared = self.shared.clone();
         let runner = self.runner.borrow().clone();
         runner

@@ -213,3 +213,89 @@ fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
     app.idle(1);
     assert!(!app.rects().iter().any(|(n, _)| n == "touch-stick"));
 }
+
+/// A phone's page, 390 × 844 points: a one-finger swipe in the gutter beside the views scrolls
+/// the column until every view and the plot have been on screen; the touch controls never lie
+/// over the top bar, however far it is scrolled; Panels opens a strip of almost half the screen.
+#[test]
+fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 844.0));
+    app.bench.touch.shown = true;
+    app.idle(3);
+    let rect = |app: &HeadlessApp, name: &str| {
+        app.rects()
+            .into_iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, r)| r)
+    };
+    let gutter = rect(&app, "scroll gutter").expect("a scroll gutter");
+    let central = rect(&app, "central").expect("the central area");
+    assert!(
+        gutter.width() >= 30.0 && gutter.height() > 600.0,
+        "{gutter:?}"
+    );
+    let mut seen: std::collections::BTreeSet<String> = Default::default();
+    let x = gutter.center().x;
+    for swipe in 0..12 {
+        for (name, r) in app.rects() {
+            if (name.starts_with("view:") || name == "plots") && central.intersects(r) {
+                seen.insert(name);
+            }
+        }
+        if let Some(stick) = rect(&app, "touch-stick") {
+            assert!(
+                stick.top() >= central.top(),
+                "swipe {swipe}: the stick {stick:?} lies over the top bar (central {central:?})"
+            );
+        }
+        let before = rect(&app, "view:main").unwrap();
+        let id = 20 + swipe;
+        let (from, to) = (egui::pos2(x, 700.0), egui::pos2(x, 300.0));
+        // As the browser's touch events reach egui: the touch, and the primary pointer with it.
+        let button = |pos, pressed| egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        };
+        app.run(vec![
+            touch(id, egui::TouchPhase::Start, from),
+            egui::Event::PointerMoved(from),
+            button(from, true),
+        ]);
+        for k in 1..=8 {
+            let p = from + (to - from) * (k as f32 / 8.0);
+            app.run(vec![
+                touch(id, egui::TouchPhase::Move, p),
+                egui::Event::PointerMoved(p),
+            ]);
+        }
+        app.run(vec![
+            touch(id, egui::TouchPhase::End, to),
+            button(to, false),
+            egui::Event::PointerGone,
+        ]);
+        app.idle(2);
+        let after = rect(&app, "view:main").unwrap();
+        if swipe == 0 {
+            assert!(
+                after.top() < before.top() - 100.0,
+                "the swipe did not scroll: {before:?} → {after:?}"
+            );
+        }
+    }
+    for name in [
+        "view:main",
+        "view:sphere",
+        "view:nadir",
+        "view:zenith",
+        "plots",
+    ] {
+        assert!(seen.contains(name), "{name} was never on screen: {seen:?}");
+    }
+    // The Panels strip.
+    app.bench.panels_open = Some(true);
+    app.idle(3);
+    let top = rect(&app, "central").unwrap().top();
+    assert!(top > 844.0 * 0.4, "the panels strip ends at {top} of 844");
+}

@@ -2,10 +2,11 @@
 // attitude, ui, autoplay, aircraft, log). A bad value shows a notice inside the app; a browser
 // with neither WebGPU nor WebGL2 gets a readable message here instead of a blank canvas.
 import { WebHandle } from './pkg/stereoflight.js';
-import { load, logBytes } from './stereoflight.js';
+import { load, logBytes, touchesOnce } from './stereoflight.js';
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('stereoflight-canvas');
+touchesOnce(canvas);
 
 function fail(message) {
   status.textContent = message;

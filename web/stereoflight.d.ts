@@ -231,6 +231,9 @@ export declare function load(): Promise<void>;
 /** `value` as messages quote it: whole when short, else its start and its length. */
 export declare function quoted(value: unknown): string;
 /** The name and bytes of a log; an Error naming the source when it cannot be read. */
+/** Stops the pointer events of touches at `canvas`, so the app reads each touch once (as touch events). */
+export declare function touchesOnce(canvas: HTMLCanvasElement): void;
+
 /** The largest log a page reads, in bytes (256 MiB); a larger one is refused with a message. */
 export declare const MAX_LOG_BYTES: number;
 

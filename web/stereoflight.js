@@ -169,6 +169,19 @@ function finiteNumber(name, value, valid) {
   return number;
 }
 
+/// Lets a finger reach the app once, as touches. A browser sends a touch both as pointer
+/// events (`pointerType` "touch") and as touch events, and eframe reads both: each tap was two
+/// presses and two releases, so a toggle (Panels, Teach) flipped twice and stayed as it was.
+/// The pointer events of touches are stopped at the canvas, before eframe's listeners (a
+/// capture listener on the target runs first); the mouse's and the pen's pass.
+export function touchesOnce(canvas) {
+  for (const type of ['pointerdown', 'pointerup', 'pointermove', 'pointercancel']) {
+    canvas.addEventListener(type, (event) => {
+      if (event.pointerType === 'touch') event.stopImmediatePropagation();
+    }, { capture: true });
+  }
+}
+
 /// The largest log a page reads: 256 MiB. A one-hour PX4 log is 50–200 MB. The module holds a
 /// copy of the bytes beside the page's while it reads them, and a page's memory is smaller than
 /// a process's: a 400 MB file once took the page down. (The command line reads up to 768 MiB.)
@@ -654,6 +667,7 @@ export class Instance {
       canvas.focus({ preventScroll: true });
     });
     this.frame.append(canvas, shield);
+    touchesOnce(canvas);
     this.canvas = canvas;
     try {
       this.attaching = this.handle.attach(canvas);

@@ -47,6 +47,13 @@ use plots::PlotKind;
 /// Below this width (points) the side panel folds away and the views stack.
 const NARROW: f32 = 720.0;
 
+/// The strip at the right of a phone's column of views, where a finger scrolls the page (a
+/// swipe on a view turns or slides the view): the scroll bar is drawn in it.
+const SCROLL_GUTTER: f32 = 36.0;
+
+/// The least height of the main view on screen that the touch controls are drawn over.
+const TOUCH_CONTROLS_MIN_HEIGHT: f32 = 150.0;
+
 /// The height (points) under each view that teach mode gives its explanation: two or three
 /// lines of small text, the rest scrolls.
 pub const EXPLANATION_ROOM: f32 = 40.0;
@@ -258,9 +265,13 @@ impl Workbench {
                             .resizable(true)
                             .default_size(330.0)
                     };
+                    // On a phone the panels open as a strip of almost half the screen (a
+                    // scroll area alone is as short as egui's minimum, 64 points).
+                    let strip = (ui.available_height() * 0.45).clamp(120.0, 360.0);
                     panel.show(ui, |ui| {
                         egui::ScrollArea::vertical()
-                            .max_height(if narrow { 300.0 } else { f32::INFINITY })
+                            .max_height(if narrow { strip } else { f32::INFINITY })
+                            .min_scrolled_height(if narrow { strip } else { 64.0 })
                             .show(ui, |ui| self.side_panel(ui, model));
                     });
                 }
@@ -273,17 +284,19 @@ impl Workbench {
                         });
                     self.record_rect("plots", plots.response.rect);
                 }
-                egui::CentralPanel::no_frame().show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        self.central(ui, model, gpu.as_deref_mut(), narrow);
-                        if narrow {
-                            plots::plots_panel(ui, model, &mut self.plot_kind, Some(160.0));
-                        }
-                    });
+                let central = egui::CentralPanel::no_frame().show(ui, |ui| {
+                    if narrow {
+                        self.narrow_column(ui, model, gpu.as_deref_mut());
+                    } else {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            self.central(ui, model, gpu.as_deref_mut(), narrow);
+                        });
+                    }
                 });
+                self.record_rect("central", central.response.rect);
             }
             UiMode::Minimal | UiMode::None => {
-                egui::CentralPanel::no_frame().show(ui, |ui| {
+                let central = egui::CentralPanel::no_frame().show(ui, |ui| {
                     let rect = ui.max_rect();
                     self.central(ui, model, gpu, narrow);
                     if self.mode == UiMode::Minimal {
@@ -294,10 +307,19 @@ impl Workbench {
                         self.minimal_overlay(&mut overlay, model);
                     }
                 });
+                self.record_rect("central", central.response.rect);
             }
         }
         if model.replay().is_none() {
-            let view = self.rects.get("view:main").copied();
+            // The controls lie over the part of the main view that is on screen, below the top
+            // bar and the panels; a view mostly scrolled away has none.
+            let central = self.rects.get("central").copied();
+            let view = self
+                .rects
+                .get("view:main")
+                .copied()
+                .map(|v| central.map_or(v, |c| v.intersect(c)))
+                .filter(|v| v.height() >= TOUCH_CONTROLS_MIN_HEIGHT && v.width() > 0.0);
             if let Some(layout) = self
                 .touch
                 .draw(ui.ctx(), view, model.sim().inputs().throttle)
@@ -319,6 +341,43 @@ impl Workbench {
         if self.help_open {
             self.help_window(ui.ctx());
         }
+    }
+
+    /// A phone's page: the views and the plot in one column that scrolls, with a gutter at its
+    /// right where a finger scrolls it (over a view, a swipe is the view's own).
+    fn narrow_column(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &AppModel,
+        mut gpu: Option<&mut GpuViews>,
+    ) {
+        let outer = ui.max_rect();
+        let gutter = egui::Rect::from_min_max(
+            egui::pos2(outer.right() - SCROLL_GUTTER, outer.top()),
+            outer.right_bottom(),
+        );
+        ui.painter()
+            .rect_filled(gutter, 0.0, egui::Color32::from_gray(22));
+        self.record_rect("scroll gutter", gutter);
+        ui.style_mut().spacing.scroll = egui::style::ScrollStyle {
+            bar_width: 10.0,
+            floating: false,
+            ..egui::style::ScrollStyle::solid()
+        };
+        // Drags scroll from the first touch (egui's default waits until it has seen one).
+        egui::ScrollArea::vertical()
+            .scroll_source(egui::scroll_area::ScrollSource::ALL)
+            .auto_shrink([false, false])
+            .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
+            .show(ui, |ui| {
+                let width = (ui.available_width() - SCROLL_GUTTER + 10.0).max(120.0);
+                ui.set_max_width(width);
+                self.central(ui, model, gpu.as_deref_mut(), true);
+                let plots = ui.scope(|ui| {
+                    plots::plots_panel(ui, model, &mut self.plot_kind, Some(160.0));
+                });
+                self.record_rect("plots", plots.response.rect);
+            });
     }
 
     /// The shortcut keys become commands (applied with the layout's); the stick moves the
@@ -401,11 +460,11 @@ impl Workbench {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("stereoflight").strong().size(16.0));
             let open = self.panels_open.unwrap_or(!narrow);
-            if ui
+            let panels = ui
                 .selectable_label(open, "Panels")
-                .on_hover_text("Show or hide the control panels")
-                .clicked()
-            {
+                .on_hover_text("Show or hide the control panels");
+            self.record_rect("panels", panels.rect);
+            if panels.clicked() {
                 self.panels_open = Some(!open);
             }
             ui.separator();

@@ -9,6 +9,7 @@
 // a ULog dropped on the page is replayed, the views following it, and a bad file is a notice;
 // (issue 18) a gamepad, through a fake Gamepad API, flies a pull-up, a figure, and a take-over.
 import fs from 'node:fs';
+import { devices } from 'playwright-core';
 import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,
   assert, EXPECTED_BACKEND } from './lib.mjs';
 
@@ -242,45 +243,129 @@ try {
     await c.context().close();
   });
 
-  await check('on a phone the touch stick pitches up, and a pinch on a plane view still zooms', async () => {
-    // At a device scale of 1: under Chromium's emulation of a higher one the app scales its UI
-    // to the canvas's real pixels, and eframe then places every touch and click that many
-    // times too far (a real phone's canvas matches its pixel ratio, and is not scaled).
-    const p = await openPage(browser, `${base}/index.html`,
-      { viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
+  for (const name of ['Pixel 7', 'iPhone 14']) {
+    await check(`${name} at its device scale: the canvas at its pixel ratio, the touch stick pitches up, a swipe beside the views scrolls to every view, the controls stay off the top bar, a pinch zooms`, async () => {
+      // Playwright's own descriptor: its viewport, its device scale (2.625, 3), touch on.
+      const { defaultBrowserType, ...descriptor } = devices[name];
+      const p = await openPage(browser, `${base}/index.html`, descriptor);
+      await waitForApp(p);
+      await p.waitForTimeout(800);
+      const dpr = descriptor.deviceScaleFactor;
+      const size = await p.evaluate(() => {
+        const c = document.getElementById('stereoflight-canvas');
+        return { w: c.width, h: c.height, cw: c.clientWidth, ch: c.clientHeight, dpr: window.devicePixelRatio };
+      });
+      assert(size.dpr === dpr, `devicePixelRatio ${size.dpr}, expected ${dpr}`);
+      assert(Math.abs(size.w / (size.cw * dpr) - 1) < 0.02 && Math.abs(size.h / (size.ch * dpr) - 1) < 0.02,
+        `the canvas is not at the pixel ratio: ${JSON.stringify(size)}`);
+      const cdp = await p.context().newCDPSession(p);
+      const touches = (type, points) => cdp.send('Input.dispatchTouchEvent', {
+        type, touchPoints: points.map(([x, y, id]) => ({ x, y, id, radiusX: 2, radiusY: 2, force: 1 })),
+      });
+      // The stick, where the finger is.
+      const stick = await widget(p, 'touch-stick');
+      const start = await state(p);
+      const [cx, cy] = [stick.x + stick.w / 2, stick.y + stick.h / 2];
+      await touches('touchStart', [[cx, cy, 1]]);
+      await touches('touchMove', [[cx, cy + stick.h / 3, 1]]);
+      const up = await until(p, (s) => s.euler_deg[1] > start.euler_deg[1] + 15, 'θ to rise 15° with the touch stick pulled', 120_000);
+      assert(up.phase === 'manual', `phase ${up.phase}`);
+      await shot(p, `17-phone-touch-stick-${name.replace(' ', '-')}`);
+      await touches('touchEnd', []);
+      // One-finger swipes in the gutter beside the views scroll the page until every view and
+      // the plot have been on screen; the touch controls never lie over the top bar.
+      const gutter = await widget(p, 'scroll gutter');
+      const central = await widget(p, 'central');
+      const names = ['view:main', 'view:sphere', 'view:nadir', 'view:zenith', 'plots'];
+      const seen = new Set();
+      const x = gutter.x + gutter.w / 2;
+      for (let swipe = 0; swipe < 10; swipe++) {
+        for (const n of names) {
+          const r = await p.evaluate((k) => window.stereoflight.widgetRect(k), n);
+          if (r && r[1] < central.y + central.h && r[1] + r[3] > central.y) seen.add(n);
+        }
+        const s = await p.evaluate(() => window.stereoflight.widgetRect('touch-stick'));
+        assert(!s || s[1] >= central.y - 0.5, `swipe ${swipe}: the touch stick (y ${s && s[1]}) lies over the top bar (${central.y})`);
+        const before = await widget(p, 'view:main');
+        const [y0, y1] = [central.y + central.h * 0.8, central.y + central.h * 0.3];
+        await touches('touchStart', [[x, y0, 4]]);
+        for (let k = 1; k <= 10; k++) {
+          await touches('touchMove', [[x, y0 + (y1 - y0) * k / 10, 4]]);
+          await p.waitForTimeout(16);
+        }
+        await touches('touchEnd', []);
+        await p.waitForTimeout(400);
+        if (swipe === 0) {
+          const after = await widget(p, 'view:main');
+          assert(after.y < before.y - 100, `a swipe beside the views did not scroll: ${before.y} → ${after.y}`);
+          await shot(p, `19-phone-scrolled-${name.replace(' ', '-')}`);
+        }
+      }
+      for (const n of names) assert(seen.has(n), `${n} was never on screen: ${[...seen]}`);
+      // Two fingers spread on the view most on screen now: it zooms, the flight paused.
+      await p.evaluate(() => window.stereoflight.pause());
+      let best = null;
+      for (const n of ['view:nadir', 'view:zenith', 'view:sphere']) {
+        const r = await widget(p, n);
+        const top = Math.max(r.y, central.y);
+        const bottom = Math.min(r.y + r.h, central.y + central.h);
+        if (!best || bottom - top > best.bottom - best.top) best = { r, top, bottom };
+      }
+      assert(best.bottom - best.top > 120, `no plane view on screen to pinch: ${JSON.stringify(best)}`);
+      const yv = (best.top + best.bottom) / 2;
+      const xv = best.r.x + best.r.w / 2;
+      await p.waitForTimeout(300);
+      const region = { x: best.r.x, y: best.top, width: best.r.w, height: best.bottom - best.top };
+      const before = await p.screenshot({ clip: region });
+      await touches('touchStart', [[xv - 20, yv, 2], [xv + 20, yv, 3]]);
+      for (let k = 1; k <= 8; k++) {
+        await touches('touchMove', [[xv - 20 - 6 * k, yv, 2], [xv + 20 + 6 * k, yv, 3]]);
+        await p.waitForTimeout(30);
+      }
+      await touches('touchEnd', []);
+      await p.waitForTimeout(400);
+      const after = await p.screenshot({ clip: region });
+      assert(Buffer.compare(before, after) !== 0, 'the pinch did not change the view');
+      assert((await state(p)).paused, 'the pinch started the flight');
+      assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+      await p.context().close();
+    });
+  }
+
+  await check('on a phone\'s page each tap answers once: Play plays, Panels opens a strip of almost half the screen and closes it', async () => {
+    // Pixel 7's viewport, touch on, at a device scale of 1: egui times a click by its frames,
+    // and under SwiftShader at the device's own scale (2.625) a frame takes 200–400 ms, so a
+    // tap's press and release fall in frames too far apart to be a click, where a phone's GPU
+    // draws one in 16 ms. The device-scale checks above fly, scroll and pinch by touch.
+    const { defaultBrowserType, ...descriptor } = devices['Pixel 7'];
+    const p = await openPage(browser, `${base}/index.html`, { ...descriptor, deviceScaleFactor: 1 });
     await waitForApp(p);
+    await p.evaluate(() => window.stereoflight.pause());
+    await p.waitForTimeout(800);
     const cdp = await p.context().newCDPSession(p);
     const touches = (type, points) => cdp.send('Input.dispatchTouchEvent', {
       type, touchPoints: points.map(([x, y, id]) => ({ x, y, id, radiusX: 2, radiusY: 2, force: 1 })),
     });
-    const stick = await widget(p, 'touch-stick');
-    const start = await state(p);
-    const [cx, cy] = [stick.x + stick.w / 2, stick.y + stick.h / 2];
-    await touches('touchStart', [[cx, cy, 1]]);
-    await touches('touchMove', [[cx, cy + stick.h / 3, 1]]);
-    const up = await until(p, (s) => s.euler_deg[1] > start.euler_deg[1] + 15, 'θ to rise 15° with the touch stick pulled', 120_000);
-    assert(up.phase === 'manual', `phase ${up.phase}`);
-    await shot(p, '17-phone-touch-stick');
-    await touches('touchEnd', []);
+    const tap = async (what) => {
+      const r = await widget(p, what);
+      await touches('touchStart', [[r.x + r.w / 2, r.y + r.h / 2, 9]]);
+      await p.waitForTimeout(80);
+      await touches('touchEnd', []);
+      await p.waitForTimeout(600);
+    };
+    const height = descriptor.viewport.height;
+    await tap('play');
+    assert(!(await state(p)).paused, 'a tap on Play did not play');
     await p.evaluate(() => window.stereoflight.pause());
-    // Two fingers spread on the nadir plane: it zooms (the picture there changes), the flight
-    // stays paused.
-    const nadir = await widget(p, 'view:nadir');
-    const y = Math.min(nadir.y + nadir.h / 2, 820);
-    const x = nadir.x + nadir.w / 2;
-    await p.waitForTimeout(300);
-    const region = { x: nadir.x, y: nadir.y, width: nadir.w, height: Math.min(nadir.h, 844 - nadir.y) };
-    const before = await p.screenshot({ clip: region });
-    await touches('touchStart', [[x - 20, y, 2], [x + 20, y, 3]]);
-    for (let k = 1; k <= 8; k++) {
-      await touches('touchMove', [[x - 20 - 6 * k, y, 2], [x + 20 + 6 * k, y, 3]]);
-      await p.waitForTimeout(30);
-    }
-    await touches('touchEnd', []);
     await p.waitForTimeout(400);
-    const after = await p.screenshot({ clip: region });
-    assert(Buffer.compare(before, after) !== 0, 'the pinch did not change the nadir view');
-    assert((await state(p)).paused, 'the pinch started the flight');
+    // Each toggle flips once a tap (the browser sends a touch as pointer events and as touch
+    // events; the app reads it once).
+    for (const open of [true, false, true, false]) {
+      await tap('panels');
+      const y = (await widget(p, 'central')).y;
+      assert(open ? y > height * 0.35 : y < height * 0.2, `after a tap on Panels the panels should be ${open ? 'open' : 'closed'}: central at ${y} of ${height}`);
+      if (open) await shot(p, '18-phone-panels');
+    }
     assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
     await p.context().close();
   });
@@ -458,9 +543,11 @@ try {
     const b = await size();
     assert(JSON.stringify(a) === JSON.stringify(b), `the canvas keeps resizing: ${a} then ${b}`);
     // One egui point is one CSS pixel whatever the canvas's pixel ratio: the main view spans
-    // the page's width.
+    // the page's width but the scroll gutter, and the canvas has the device's pixels.
     const main = await widget(phone, 'view:main');
-    assert(main.w > 370 && main.w <= 390, `the main view is ${main.w} points wide on a 390-px page`);
+    assert(main.w > 340 && main.w <= 370, `the main view is ${main.w} points wide on a 390-px page`);
+    const [w, , cw] = await size();
+    assert(Math.abs(w / (cw * 3) - 1) < 0.02, `the canvas is ${w} pixels for ${cw} CSS pixels at DPR 3`);
     const buffer = await phone.screenshot();
     const stats = pixelStats(buffer);
     assert(stats.variance > 200 && stats.colours > 60, `the phone page looks blank: ${JSON.stringify(stats)}`);
