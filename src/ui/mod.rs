@@ -349,7 +349,7 @@ impl Workbench {
         &mut self,
         ui: &mut egui::Ui,
         model: &AppModel,
-        mut gpu: Option<&mut GpuViews>,
+        gpu: Option<&mut GpuViews>,
     ) {
         let outer = ui.max_rect();
         let gutter = egui::Rect::from_min_max(
@@ -372,7 +372,7 @@ impl Workbench {
             .show(ui, |ui| {
                 let width = (ui.available_width() - SCROLL_GUTTER + 10.0).max(120.0);
                 ui.set_max_width(width);
-                self.central(ui, model, gpu.as_deref_mut(), true);
+                self.central(ui, model, gpu, true);
                 let plots = ui.scope(|ui| {
                     plots::plots_panel(ui, model, &mut self.plot_kind, Some(160.0));
                 });
