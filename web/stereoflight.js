@@ -105,12 +105,15 @@ const STYLE = `
           background: #0b1018; border-radius: 6px; contain: layout paint; }
   .frame { position: absolute; inset: 0; }
   canvas { display: block; width: 100%; height: 100%; touch-action: none; outline: none; }
-  canvas:focus-visible { outline: 3px solid #ffb347; outline-offset: -3px; }
+  canvas:focus { outline: 3px solid #ffb347; outline-offset: -3px; }
   .shield { position: absolute; inset: 0; cursor: pointer; background: transparent; border: 0;
           padding: 0; margin: 0; width: 100%; height: 100%; }
   .shield span { position: absolute; right: 8px; bottom: 8px; padding: 2px 8px; border-radius: 4px;
           font: 12px system-ui, sans-serif; color: #f2f5f8; background: rgba(0,0,0,0.75); }
   .shield:focus-visible { outline: 3px solid #ffb347; outline-offset: -3px; }
+  .shield.returning { pointer-events: none; }
+  .shield.returning span { display: none; }
+  .shield.returning:focus-visible span { display: block; }
   .sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%);
           white-space: nowrap; }
   .parked { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center;
@@ -665,6 +668,16 @@ export class Instance {
       shield.remove();
       canvas.tabIndex = 0;
       canvas.focus({ preventScroll: true });
+    });
+    // One Tab stop an instance: the button while the instance does not have the keys, the
+    // canvas (with its focus ring) while it does. When the keys leave, the button comes back
+    // for the keyboard only: a pointer that has interacted once goes straight to the canvas.
+    canvas.addEventListener('focus', () => shield.remove());
+    canvas.addEventListener('focusout', (event) => {
+      if (event.relatedTarget && this.root.contains(event.relatedTarget)) return;
+      canvas.tabIndex = -1;
+      shield.classList.add('returning');
+      if (canvas.isConnected && !shield.isConnected) this.frame.append(shield);
     });
     this.frame.append(canvas, shield);
     touchesOnce(canvas);

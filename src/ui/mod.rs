@@ -345,12 +345,7 @@ impl Workbench {
 
     /// A phone's page: the views and the plot in one column that scrolls, with a gutter at its
     /// right where a finger scrolls it (over a view, a swipe is the view's own).
-    fn narrow_column(
-        &mut self,
-        ui: &mut egui::Ui,
-        model: &AppModel,
-        gpu: Option<&mut GpuViews>,
-    ) {
+    fn narrow_column(&mut self, ui: &mut egui::Ui, model: &AppModel, gpu: Option<&mut GpuViews>) {
         let outer = ui.max_rect();
         let gutter = egui::Rect::from_min_max(
             egui::pos2(outer.right() - SCROLL_GUTTER, outer.top()),

@@ -282,6 +282,24 @@ try {
       return { inside: inner !== null, inner: inner?.tagName, active: document.activeElement?.id || document.activeElement?.tagName };
     });
     assert(!after.inside, `Tab stayed inside the instance: ${JSON.stringify(after)}`);
+    // One Tab stop an instance, before and after it had the keys; a focus ring while it has them.
+    const stops = await page.evaluate(async () => {
+      const tabbable = (host) => [...host.shadowRoot.querySelectorAll('button, canvas, input, [tabindex]')]
+        .filter((e) => e.tabIndex >= 0 && !e.disabled).length;
+      const counts = [...document.querySelectorAll('stereo-flight')].filter((h) => h.instance?.isLive)
+        .map((h) => ({ id: h.id, stops: tabbable(h) }));
+      const host = document.getElementById('fig1');
+      const shield = host.shadowRoot.querySelector('button.shield');
+      shield?.click();
+      const canvas = host.shadowRoot.querySelector('canvas');
+      const ring = getComputedStyle(canvas).outlineStyle;
+      const inside = tabbable(host);
+      canvas.blur();
+      return { counts, ring, inside, back: tabbable(host), returned: !!host.shadowRoot.querySelector('button.shield') };
+    });
+    assert(stops.counts.length > 0 && stops.counts.every((c) => c.stops === 1), `Tab stops per instance: ${JSON.stringify(stops.counts)}`);
+    assert(stops.ring !== 'none', `no focus ring on the canvas that has the keys: ${stops.ring}`);
+    assert(stops.inside === 1 && stops.back === 1 && stops.returned, `Tab stops while interacting and after: ${JSON.stringify(stops)}`);
     // The text alternative follows the state.
     await page.evaluate(() => document.getElementById('fig1').instance.setAttitude({ psi_deg: 15, theta_deg: 85, phi_deg: 0 }));
     const label = await until(page, () => {
