@@ -105,7 +105,8 @@ const STYLE = `
           background: #0b1018; border-radius: 6px; contain: layout paint; }
   .frame { position: absolute; inset: 0; }
   canvas { display: block; width: 100%; height: 100%; touch-action: none; outline: none; }
-  canvas:focus { outline: 3px solid #ffb347; outline-offset: -3px; }
+  .frame:focus-within::after { content: ''; position: absolute; inset: 0; pointer-events: none;
+          outline: 3px solid #ffb347; outline-offset: -3px; }
   .shield { position: absolute; inset: 0; cursor: pointer; background: transparent; border: 0;
           padding: 0; margin: 0; width: 100%; height: 100%; }
   .shield span { position: absolute; right: 8px; bottom: 8px; padding: 2px 8px; border-radius: 4px;

@@ -292,7 +292,8 @@ try {
       const shield = host.shadowRoot.querySelector('button.shield');
       shield?.click();
       const canvas = host.shadowRoot.querySelector('canvas');
-      const ring = getComputedStyle(canvas).outlineStyle;
+      // (The keys go to the canvas or to eframe's text field beside it: the ring is the frame's.)
+      const ring = getComputedStyle(host.shadowRoot.querySelector('.frame'), '::after').outlineStyle;
       const inside = tabbable(host);
       canvas.blur();
       return { counts, ring, inside, back: tabbable(host), returned: !!host.shadowRoot.querySelector('button.shield') };
