@@ -82,13 +82,25 @@ fn a_dropped_log_replaces_the_live_flight_until_closed() {
     assert_eq!(app.model.readout().t, 32.0);
     assert!(app.model.paused());
     assert_eq!(app.model.switches().count(), 3);
-    // Back to the live flight, where it was.
+    // Back to the live flight, where it was and as it was: paused before the log, paused now.
     app.bench.send(Command::CloseLog);
     app.idle(1);
     assert!(app.model.replay().is_none());
     let r = app.model.readout();
     assert_ne!(r.phase, "log");
     assert_eq!(r.t, live_t);
+    assert!(app.model.paused(), "it was paused: it stays paused");
+    // A live flight running when a log opens runs on when it closes.
+    app.bench.send(Command::Play);
+    app.idle(2);
+    app.bench
+        .log_inbox
+        .push(LogRequest::Path(fixture("jsbsim/f16-loop.csv")));
+    app.idle(3);
+    assert!(app.model.replay().is_some());
+    app.bench.send(Command::CloseLog);
+    app.idle(2);
+    assert!(!app.model.paused(), "it was running: it runs again");
 }
 
 #[test]

@@ -64,6 +64,9 @@ pub struct AppModel {
     twin_plot_memo: Memo<PlotPoint>,
     /// A flight log shown instead of the live flight (which waits, paused).
     replay: Option<Replay>,
+    /// Whether the live flight was running when a log was opened: closing the log lets it run
+    /// on as it was.
+    live_was_running: bool,
     /// Every step of the live flight since the start or the last reset.
     recording: FlightRecording,
     /// The figure the autopilot flies and where it was entered, until the pilot takes over.
@@ -195,6 +198,7 @@ impl AppModel {
             plot_memo: Memo::new(),
             twin_plot_memo: Memo::new(),
             replay: None,
+            live_was_running: false,
             recording: FlightRecording::default(),
             figure_flight: None,
         };

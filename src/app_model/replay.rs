@@ -299,14 +299,20 @@ impl super::AppModel {
     /// Shows `log` instead of the live flight, from its start, playing; the live flight pauses
     /// and waits as it is. Another log open before is closed.
     pub fn open_log(&mut self, log: crate::log::FlightLog) {
+        if self.replay.is_none() {
+            self.live_was_running = !self.paused();
+        }
         self.replay = None;
         self.pause();
         self.replay = Some(Replay::new(log, self.sim.config().switching));
     }
 
-    /// Back to the live flight, paused where it was.
+    /// Back to the live flight where it was, running again if it was running when the log was
+    /// opened (paused if it was paused).
     pub fn close_log(&mut self) {
-        self.replay = None;
+        if self.replay.take().is_some() && self.live_was_running {
+            self.play();
+        }
     }
 
     /// The log being replayed, if any.

@@ -494,10 +494,13 @@ impl Workbench {
             ui.separator();
             match model.replay() {
                 Some(replay) => {
+                    // A long file name is cut so the top bar keeps to its rows.
+                    let name = short_name(&replay.log().source.name);
                     ui.label(
-                        RichText::new(format!("log: {}", short_name(&replay.log().source.name)))
+                        RichText::new(format!("log: {}", crate::quoted::cut(&name, 28)))
                             .color(Color32::from_rgb(140, 200, 255)),
-                    );
+                    )
+                    .on_hover_text(name);
                     let back = ui.button("Back to live flight");
                     self.record_rect("close-log-top", back.rect);
                     if back.clicked() {
@@ -685,8 +688,8 @@ impl Workbench {
 fn short_device_name(name: &str) -> String {
     let name = name.split(" (").next().unwrap_or(name).trim();
     let name = if name.is_empty() { "gamepad" } else { name };
-    if name.chars().count() > 28 {
-        format!("{}…", name.chars().take(27).collect::<String>())
+    if name.chars().count() > 20 {
+        format!("{}…", name.chars().take(19).collect::<String>())
     } else {
         name.to_string()
     }

@@ -2,7 +2,7 @@
 //! distance from the quaternion reference, with the switch instants marked.
 
 use eframe::egui::{self, Color32};
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{GridInput, Legend, Line, Plot, PlotPoints, VLine, uniform_grid_spacer};
 
 use super::readouts::color;
 use crate::app_model::{AppModel, PlotPoint};
@@ -36,6 +36,23 @@ const SERIES: [Color32; 3] = [
     Color32::from_rgb(240, 120, 170),
 ];
 
+/// The y grid in steps of 1, 2 or 5 times a power of ten. egui_plot's own grid steps by powers
+/// of ten only: on a 0–90° axis in a short plot its 10° marks were too close for their labels
+/// and its 100° marks left one in range, so the axis showed no numbers at all.
+fn one_two_five(input: GridInput) -> [f64; 3] {
+    let at_least = |s: f64| {
+        let decade = 10f64.powf(s.log10().floor());
+        [1.0, 2.0, 5.0, 10.0]
+            .into_iter()
+            .map(|m| m * decade)
+            .find(|&step| step >= s * (1.0 - 1e-9))
+            .unwrap_or(10.0 * decade)
+    };
+    let smallest = at_least(input.base_step_size.abs().max(1e-300));
+    let middle = at_least(smallest * 1.5);
+    [smallest, middle, at_least(middle * 1.5)]
+}
+
 fn series(points: &[PlotPoint], f: impl Fn(&PlotPoint) -> f64) -> PlotPoints<'static> {
     points.iter().map(|p| [p.t, f(p)]).collect()
 }
@@ -47,6 +64,7 @@ pub fn plot(ui: &mut egui::Ui, model: &AppModel, kind: PlotKind, height: f32) {
         .height(height)
         .legend(Legend::default())
         .allow_scroll(false)
+        .y_grid_spacer(uniform_grid_spacer(one_two_five))
         .x_axis_label("t (s)");
     plot = match kind {
         PlotKind::Angles => plot.y_axis_label("degrees"),
@@ -105,4 +123,23 @@ pub fn plots_panel(ui: &mut egui::Ui, model: &AppModel, kind: &mut PlotKind, hei
     });
     let height = height.unwrap_or_else(|| ui.available_height()).max(60.0);
     plot(ui, model, *kind, height);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_steps_are_one_two_five_times_a_power_of_ten() {
+        let steps = |base_step_size| {
+            one_two_five(GridInput {
+                bounds: (0.0, 90.0),
+                base_step_size,
+            })
+        };
+        assert_eq!(steps(3.0), [5.0, 10.0, 20.0]);
+        assert_eq!(steps(1.0), [1.0, 2.0, 5.0]);
+        assert_eq!(steps(0.013), [0.02, 0.05, 0.1]);
+        assert_eq!(steps(60.0), [100.0, 200.0, 500.0]);
+    }
 }

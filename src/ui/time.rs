@@ -110,7 +110,10 @@ fn replay_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     }
     let duration = replay.log().duration();
     let mut t = replay.t();
-    room_for(ui, 200.0);
+    // The log's scrubber is the bar's widest control: an hour of log over 90 points was 40 s a
+    // point.
+    room_for(ui, 420.0);
+    ui.spacing_mut().slider_width = (ui.available_size_before_wrap().x - 170.0).clamp(100.0, 280.0);
     let r = ui
         .add(
             egui::Slider::new(&mut t, 0.0..=duration)
