@@ -299,3 +299,64 @@ fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
     let top = rect(&app, "central").unwrap().top();
     assert!(top > 844.0 * 0.4, "the panels strip ends at {top} of 844");
 }
+
+/// At 1280 points the top bar keeps to one row with a pad plugged in, and replaying a log with a
+/// long file name (the names are cut, the whole one in the hover text).
+#[test]
+fn the_top_bar_keeps_to_one_row_at_1280_with_a_pad_and_a_long_log_name() {
+    let (mut app, socket) = app();
+    socket.borrow_mut().push(DeviceReading {
+        name: "Logitech Extreme 3D Pro Flight Stick With Twist Rudder (Vendor: 046d Product: c215)"
+            .into(),
+        ..pad([0.0; 4], &[])
+    });
+    app.idle(3);
+    let one_row = |app: &HeadlessApp, what: &str, names: [&str; 2]| {
+        let (_, panels) = app
+            .rects()
+            .into_iter()
+            .find(|(n, _)| n == "panels")
+            .unwrap();
+        let below = app
+            .rects()
+            .into_iter()
+            .filter(|(n, _)| names.contains(&n.as_str()))
+            .map(|(_, r)| r)
+            .collect::<Vec<_>>();
+        assert!(!below.is_empty(), "{what}: no device label or log button");
+        for r in below {
+            assert!(
+                (r.center().y - panels.center().y).abs() < 4.0,
+                "{what}: the top bar wrapped: {r:?} below Panels {panels:?}; the bar: {:?}",
+                app.rects()
+                    .into_iter()
+                    .filter(|(_, r)| r.top() < 50.0)
+                    .map(|(n, r)| format!("{n} {:.0}-{:.0}@{:.0}", r.left(), r.right(), r.top()))
+                    .collect::<Vec<_>>()
+            );
+        }
+    };
+    one_row(&app, "with a pad", ["device", "open-log"]);
+    let dir = std::env::temp_dir().join(format!("stereoflight-long-name-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let long = dir.join("a-very-long-flight-log-name-from-the-flight-test-campaign-2026-12-21.csv");
+    std::fs::copy(
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/logs/jsbsim/f16-loop.csv"
+        ),
+        &long,
+    )
+    .unwrap();
+    app.bench
+        .log_inbox
+        .push(stereoflight::ui::log_panel::LogRequest::Path(long.clone()));
+    app.idle(3);
+    assert!(app.model.replay().is_some());
+    one_row(
+        &app,
+        "replaying a log with a long name",
+        ["device", "close-log-top"],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

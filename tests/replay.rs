@@ -191,9 +191,17 @@ fn the_log_panel_and_the_way_back_are_laid_out() {
         .push(LogRequest::Path(fixture("jsbsim/f16-loop.csv")));
     app.idle(3);
     let rects: Vec<String> = app.rects().into_iter().map(|(name, _)| name).collect();
-    for name in ["close-log", "close-log-top", "scrub", "play"] {
+    for name in ["close-log", "close-log-top", "scrub", "play", "log-scrub"] {
         assert!(rects.iter().any(|r| r == name), "{name} in {rects:?}");
     }
+    // The Log panel's scrubber spans the panel.
+    let panel_scrub = app
+        .rects()
+        .into_iter()
+        .find(|(n, _)| n == "log-scrub")
+        .unwrap()
+        .1;
+    assert!(panel_scrub.width() > 250.0, "{panel_scrub:?}");
     app.bench.send(Command::CloseLog);
     app.idle(2);
     let rects: Vec<String> = app.rects().into_iter().map(|(name, _)| name).collect();

@@ -302,6 +302,23 @@ pub fn log_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
             n.to_string_lossy().into_owned()
         });
     ui.label(RichText::new(name).strong());
+    // The scrubber as wide as the panel: the top bar's is short (an hour over 100 points is
+    // 36 s a point); this one shows the log's whole span at the panel's width.
+    let duration = log.duration();
+    let mut t = replay.t();
+    ui.spacing_mut().slider_width = (ui.available_width() - 72.0).max(100.0);
+    let scrub = ui
+        .add(
+            egui::Slider::new(&mut t, 0.0..=duration)
+                .show_value(false)
+                .text("playhead")
+                .clamping(egui::SliderClamping::Always),
+        )
+        .on_hover_text("Scrub through the whole log");
+    bench.record_rect("log-scrub", scrub.rect);
+    if scrub.changed() {
+        bench.send(Command::SeekLog(t));
+    }
     ui.label(
         RichText::new(format!(
             "{} · {}",

@@ -494,14 +494,12 @@ impl Workbench {
             ui.separator();
             match model.replay() {
                 Some(replay) => {
-                    // A long file name is cut so the top bar keeps to its rows.
+                    // The log's name heads the Log panel; here it is the button's hover text,
+                    // so the bar keeps to one row at 1280 points.
                     let name = short_name(&replay.log().source.name);
-                    ui.label(
-                        RichText::new(format!("log: {}", crate::quoted::cut(&name, 28)))
-                            .color(Color32::from_rgb(140, 200, 255)),
-                    )
-                    .on_hover_text(name);
-                    let back = ui.button("Back to live flight");
+                    let back = ui
+                        .button("Back to live flight")
+                        .on_hover_text(format!("Replaying {name}; back to the live flight"));
                     self.record_rect("close-log-top", back.rect);
                     if back.clicked() {
                         self.send(Command::CloseLog);
@@ -632,9 +630,17 @@ impl Workbench {
             (None, None) => return,
         };
         ui.separator();
-        let label = ui.label(RichText::new(text).color(colour)).on_hover_text(
-            "The gamepad or joystick flying (Controls panel: its axes and settings)",
-        );
+        let full = self
+            .gamepads
+            .active()
+            .map(|a| a.reading.name.clone())
+            .or_else(|| self.gamepads.unplugged().map(str::to_string))
+            .unwrap_or_default();
+        let label = ui
+            .label(RichText::new(text).color(colour))
+            .on_hover_text(format!(
+                "{full}: the gamepad or joystick flying (Controls panel: its axes and settings)"
+            ));
         self.record_rect("device", label.rect);
     }
 
@@ -684,12 +690,13 @@ impl Workbench {
 }
 
 /// A device's name without the browser's vendor and product codes ("Xbox 360 Controller
-/// (XInput STANDARD GAMEPAD)" → "Xbox 360 Controller"), at most 28 characters.
+/// (XInput STANDARD GAMEPAD)" → "Xbox 360 Contr…"), at most 14 characters: the top bar keeps
+/// to its row at 1280 points.
 fn short_device_name(name: &str) -> String {
     let name = name.split(" (").next().unwrap_or(name).trim();
     let name = if name.is_empty() { "gamepad" } else { name };
-    if name.chars().count() > 20 {
-        format!("{}…", name.chars().take(19).collect::<String>())
+    if name.chars().count() > 14 {
+        format!("{}…", name.chars().take(13).collect::<String>())
     } else {
         name.to_string()
     }

@@ -44,13 +44,16 @@ pub fn time_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     }
     let mut scale = model.sim().time_scale();
     room_for(ui, 200.0);
+    // Short sliders: the top bar keeps to one row at 1280 points with a pad's name in it.
+    ui.spacing_mut().slider_width = 64.0;
     if ui
         .add(
             egui::Slider::new(&mut scale, 0.1..=4.0)
                 .logarithmic(true)
-                .text("× time")
+                .suffix("×")
                 .fixed_decimals(1),
         )
+        .on_hover_text("Time scale: simulated seconds per second")
         .changed()
     {
         bench.send(Command::SetTimeScale(scale));
@@ -60,6 +63,7 @@ pub fn time_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         let mut index = model.scrub().unwrap_or(len - 1);
         let first = model.sim().history().front().map_or(0.0, |s| s.t);
         room_for(ui, 200.0);
+        ui.spacing_mut().slider_width = 60.0;
         let r = ui
             .add(
                 egui::Slider::new(&mut index, 0..=len - 1)
@@ -97,23 +101,24 @@ fn replay_bar(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     }
     let mut scale = replay.time_scale();
     room_for(ui, 200.0);
+    ui.spacing_mut().slider_width = 64.0;
     if ui
         .add(
             egui::Slider::new(&mut scale, MIN_REPLAY_SCALE..=MAX_REPLAY_SCALE)
                 .logarithmic(true)
-                .text("× time")
+                .suffix("×")
                 .fixed_decimals(1),
         )
+        .on_hover_text("Time scale: simulated seconds per second")
         .changed()
     {
         bench.send(Command::SetTimeScale(scale));
     }
     let duration = replay.log().duration();
     let mut t = replay.t();
-    // The log's scrubber is the bar's widest control: an hour of log over 90 points was 40 s a
-    // point.
-    room_for(ui, 420.0);
-    ui.spacing_mut().slider_width = (ui.available_size_before_wrap().x - 170.0).clamp(100.0, 280.0);
+    // A short one: the Log panel has the scrubber as wide as the panel.
+    room_for(ui, 200.0);
+    ui.spacing_mut().slider_width = 60.0;
     let r = ui
         .add(
             egui::Slider::new(&mut t, 0.0..=duration)
