@@ -360,3 +360,47 @@ fn the_top_bar_keeps_to_one_row_at_1280_with_a_pad_and_a_long_log_name() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// At 1280 × 720, teach mode's section comes first in the panel (its sliders in sight), and a
+/// lesson's goal at hand stays pinned above the panels however far they are scrolled.
+#[test]
+fn teach_comes_first_and_the_goal_at_hand_stays_in_sight() {
+    let (mut app, _) = HeadlessApp::new("lesson=vertical-breaks-euler", egui::vec2(1280.0, 720.0));
+    app.idle(3);
+    let rect = |app: &HeadlessApp, name: &str| {
+        app.rects()
+            .into_iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, r)| r)
+    };
+    let goal = rect(&app, "pinned-goal").expect("the goal at hand over the panels");
+    // Scroll the panels down: the goal stays where it is.
+    let over_panel = egui::pos2(150.0, 400.0);
+    for _ in 0..6 {
+        app.run(vec![
+            egui::Event::PointerMoved(over_panel),
+            egui::Event::MouseWheel {
+                unit: egui::MouseWheelUnit::Point,
+                delta: egui::vec2(0.0, -200.0),
+                modifiers: egui::Modifiers::NONE,
+                phase: egui::TouchPhase::Move,
+                source: egui::MouseWheelSource::Unknown,
+            },
+        ]);
+    }
+    app.idle(3);
+    assert_eq!(
+        rect(&app, "pinned-goal"),
+        Some(goal),
+        "the goal scrolled away"
+    );
+    // Teach mode: its section at the top of the panel.
+    app.bench.teach = true;
+    app.idle(3);
+    let teach = rect(&app, "teach-section").expect("the teach section");
+    assert!(
+        teach.top() < 200.0,
+        "the teach section starts at {}",
+        teach.top()
+    );
+}

@@ -269,6 +269,7 @@ impl Workbench {
                     // scroll area alone is as short as egui's minimum, 64 points).
                     let strip = (ui.available_height() * 0.45).clamp(120.0, 360.0);
                     panel.show(ui, |ui| {
+                        self.pinned_goal(ui);
                         egui::ScrollArea::vertical()
                             .max_height(if narrow { strip } else { f32::INFINITY })
                             .min_scrolled_height(if narrow { strip } else { 64.0 })
@@ -650,6 +651,11 @@ impl Workbench {
                 .default_open(true)
                 .show(ui, |ui| log_panel::log_panel(ui, model, self));
         }
+        // In teach mode its sliders come first, where they are seen at 1280 × 720 (at the end
+        // of the panel they opened below the fold).
+        if self.teach {
+            self.teach_section(ui, model);
+        }
         let lesson_open = self.lesson.is_some();
         egui::CollapsingHeader::new("Lessons")
             .id_salt("lessons")
@@ -676,16 +682,47 @@ impl Workbench {
             .default_open(device)
             .show(ui, |ui| input_panel::input_panel(ui, self));
         self.record_rect("controls-header", controls.header_response.rect);
-        egui::CollapsingHeader::new("Teach")
+        if !self.teach {
+            self.teach_section(ui, model);
+        }
+        if let Some(e) = &self.error {
+            ui.colored_label(Color32::from_rgb(255, 140, 110), e);
+        }
+    }
+}
+
+impl Workbench {
+    fn teach_section(&mut self, ui: &mut egui::Ui, model: &AppModel) {
+        let section = egui::CollapsingHeader::new("Teach")
             .default_open(self.teach)
             .open(self.teach.then_some(true))
             .show(ui, |ui| {
                 ui.checkbox(&mut self.teach, "teach mode");
                 teach::teach_panel(ui, model, self);
             });
-        if let Some(e) = &self.error {
-            ui.colored_label(Color32::from_rgb(255, 140, 110), e);
-        }
+        self.record_rect("teach-section", section.header_response.rect);
+    }
+
+    /// The lesson's goal at hand, over the panels and outside their scrolling, so it stays in
+    /// sight while the controls it asks for are used further down.
+    fn pinned_goal(&mut self, ui: &mut egui::Ui) {
+        let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)) else {
+            return;
+        };
+        let done = lesson.done_count();
+        let text = match lesson.current() {
+            Some(i) => format!(
+                "{done}/{} ✔  {}",
+                lesson.goals.len(),
+                lesson.goals[i].prompt
+            ),
+            None => format!("{done}/{} ✔  all done", lesson.goals.len()),
+        };
+        let shown = ui.add(
+            egui::Label::new(RichText::new(text).color(Color32::from_rgb(255, 225, 160))).wrap(),
+        );
+        self.record_rect("pinned-goal", shown.rect);
+        ui.separator();
     }
 }
 

@@ -284,7 +284,9 @@ try {
     assert(!after.inside, `Tab stayed inside the instance: ${JSON.stringify(after)}`);
     // One Tab stop an instance, before and after it had the keys; a focus ring while it has them.
     const stops = await page.evaluate(async () => {
-      const tabbable = (host) => [...host.shadowRoot.querySelectorAll('button, canvas, input, [tabindex]')]
+      // The instance's own stops: its picture's button or canvas and eframe's text field (a
+      // notice's OK button, where one is shown, is a stop of its own).
+      const tabbable = (host) => [...host.shadowRoot.querySelectorAll('.frame button, canvas, input')]
         .filter((e) => e.tabIndex >= 0 && !e.disabled).length;
       const counts = [...document.querySelectorAll('stereo-flight')].filter((h) => h.instance?.isLive)
         .map((h) => ({ id: h.id, stops: tabbable(h) }));
