@@ -143,8 +143,14 @@ fn formats_that_expand_to_gigabytes_of_names_are_refused() {
         bytes.extend(record(b'F', format!("w{i}:w{}[100] a;", i - 1).as_bytes()));
     }
     bytes.extend(subscription(0, "w15"));
+    // (Which bound it meets first, the fields' or the names', depends on the order the parser
+    // takes the formats in: either refuses it.)
     let e = refused("shallow.ulg", &bytes);
-    assert!(e.contains("expand to more than 1048576 fields"), "{e}");
+    assert!(
+        e.contains("expand to more than 1048576 fields")
+            || e.contains("expand to more than 64 MiB of field names"),
+        "{e}"
+    );
 }
 
 #[test]
