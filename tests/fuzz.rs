@@ -8,8 +8,8 @@
 //! one); a failing input is written to `target/fuzz-crashes/TARGET/` to be kept in
 //! `tests/fuzz/regressions/TARGET/`, whose files every run reads first.
 //!
-//! `STEREOFLIGHT_FUZZ_SECONDS` sets each target's time (3 s in the suite);
-//! `cargo xtask fuzz [--seconds N]` runs them longer.
+//! The suite runs the same inputs each time (a fixed seed, at most 5 000 a target within 3 s);
+//! `cargo xtask fuzz [--seconds N]` (`STEREOFLIGHT_FUZZ_SECONDS`) runs fresh random ones longer.
 
 mod support;
 
@@ -116,14 +116,23 @@ struct Target {
     check: fn(&[u8]) -> Result<(), String>,
 }
 
-fn budget() -> Duration {
-    let seconds = std::env::var("STEREOFLIGHT_FUZZ_SECONDS")
+/// How long, and on which inputs: with `STEREOFLIGHT_FUZZ_SECONDS` (`cargo xtask fuzz`), that
+/// long, on fresh random inputs each run; without it (the suite), the same inputs every run —
+/// a fixed seed, at most [`SUITE_CASES`] of them within 3 s — so the suite checks what was
+/// checked, and finding new inputs is the fuzz run's work.
+fn budget() -> (Duration, Option<u64>) {
+    match std::env::var("STEREOFLIGHT_FUZZ_SECONDS")
         .ok()
         .and_then(|s| s.parse::<f64>().ok())
         .filter(|s| s.is_finite() && *s >= 0.0)
-        .unwrap_or(3.0);
-    Duration::from_secs_f64(seconds)
+    {
+        Some(seconds) => (Duration::from_secs_f64(seconds), None),
+        None => (Duration::from_secs(3), Some(SUITE_CASES)),
+    }
 }
+
+/// The suite's inputs a target: fewer than the slowest target (ulog) runs in 3 s here.
+const SUITE_CASES: u64 = 5_000;
 
 fn files_in(dir: &Path) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -178,15 +187,24 @@ fn fuzz(target: Target) {
     let strategy = (any::<Index>(), proptest::collection::vec(mutation(), 1..8)).prop_map(
         move |(seed, mutations)| apply(seeds[seed.index(seeds.len())].clone(), &mutations, &tokens),
     );
-    let mut runner = TestRunner::new(Config {
+    let config = Config {
         failure_persistence: None,
         max_shrink_iters: 2048,
         ..Config::default()
-    });
-    let (start, limit) = (Instant::now(), budget());
+    };
+    let ((limit, cap), start) = (budget(), Instant::now());
+    let mut runner = match cap {
+        Some(_) => TestRunner::new_with_rng(
+            config,
+            proptest::test_runner::TestRng::deterministic_rng(
+                proptest::test_runner::RngAlgorithm::ChaCha,
+            ),
+        ),
+        None => TestRunner::new(config),
+    };
     let mut cases = 0u64;
     let check = target.check;
-    while start.elapsed() < limit {
+    while start.elapsed() < limit && cap.is_none_or(|c| cases < c) {
         let tree = strategy.new_tree(&mut runner).expect("a mutated seed");
         cases += 1;
         let result = runner.run_one(tree, |bytes| {
