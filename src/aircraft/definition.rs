@@ -27,7 +27,7 @@ pub const BUILTIN: [(&str, &str); 2] = [
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AircraftError {
     /// No built-in aircraft has this name.
-    #[error("unknown aircraft '{0}' (valid: {valid})", valid = builtin_names().join(", "))]
+    #[error("unknown aircraft '{}' (valid: {valid})", crate::quoted::quoted(.0), valid = builtin_names().join(", "))]
     Unknown(String),
     /// An aircraft file could not be read.
     #[error("cannot read aircraft file '{path}': {message}")]

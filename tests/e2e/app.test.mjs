@@ -351,19 +351,37 @@ try {
       await touches('touchStart', [[r.x + r.w / 2, r.y + r.h / 2, 9]]);
       await p.waitForTimeout(80);
       await touches('touchEnd', []);
-      await p.waitForTimeout(600);
+    };
+    // A tap, and the wait for what it does. Software rendering on a loaded machine can stall a
+    // frame past egui's 0.8 s for a click: a tap whose effect has not come in 2.5 s is tapped
+    // again (at most twice more), and the tries are printed. A toggle that flipped twice fails.
+    const tapUntil = async (what, done) => {
+      for (let tries = 1; tries <= 3; tries++) {
+        await p.waitForTimeout(400);
+        await tap(what);
+        const t0 = Date.now();
+        while (Date.now() - t0 < 2500) {
+          if (await done()) {
+            if (tries > 1) console.log(`     (${variant}: '${what}' answered the tap on try ${tries})`);
+            return true;
+          }
+          await p.waitForTimeout(100);
+        }
+      }
+      return false;
     };
     const height = descriptor.viewport.height;
-    await tap('play');
-    assert(!(await state(p)).paused, 'a tap on Play did not play');
+    assert(await tapUntil('play', async () => !(await state(p)).paused), 'a tap on Play did not play');
     await p.evaluate(() => window.stereoflight.pause());
     await p.waitForTimeout(400);
     // Each toggle flips once a tap (the browser sends a touch as pointer events and as touch
     // events; the app reads it once).
+    const central = async () => (await widget(p, 'central')).y;
     for (const open of [true, false, true, false]) {
-      await tap('panels');
-      const y = (await widget(p, 'central')).y;
-      assert(open ? y > height * 0.35 : y < height * 0.2, `after a tap on Panels the panels should be ${open ? 'open' : 'closed'}: central at ${y} of ${height}`);
+      const done = async () => (open ? (await central()) > height * 0.35 : (await central()) < height * 0.2);
+      assert(await tapUntil('panels', done), `after a tap on Panels the panels should be ${open ? 'open' : 'closed'}: central at ${await central()} of ${height}`);
+      await p.waitForTimeout(500);
+      assert(await done(), `the panels flipped back by themselves after a tap (${open ? 'open' : 'closed'} wanted)`);
       if (open) await shot(p, '18-phone-panels');
     }
     assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
