@@ -323,9 +323,14 @@ try {
         await p.waitForTimeout(30);
       }
       await touches('touchEnd', []);
-      await p.waitForTimeout(400);
-      const after = await p.screenshot({ clip: region });
-      assert(Buffer.compare(before, after) !== 0, 'the pinch did not change the view');
+      // The paused app draws the pinch's frames as they come; at this scale a frame can take
+      // a second under software rendering, so the picture is compared until it changes.
+      let changed = false;
+      for (let k = 0; k < 20 && !changed; k++) {
+        await p.waitForTimeout(400);
+        changed = Buffer.compare(before, await p.screenshot({ clip: region })) !== 0;
+      }
+      assert(changed, 'the pinch did not change the view');
       assert((await state(p)).paused, 'the pinch started the flight');
       assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
       await p.context().close();
