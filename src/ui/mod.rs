@@ -703,20 +703,25 @@ impl Workbench {
         self.record_rect("teach-section", section.header_response.rect);
     }
 
-    /// The lesson's goal at hand, over the panels and outside their scrolling, so it stays in
-    /// sight while the controls it asks for are used further down.
-    fn pinned_goal(&mut self, ui: &mut egui::Ui) {
-        let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)) else {
-            return;
-        };
+    /// The goal at hand of the lesson followed, and how many are done ("2/4 ✔  prompt").
+    pub(super) fn goal_at_hand(&self) -> Option<String> {
+        let lesson = self.lesson.and_then(|i| self.lessons.get(i))?;
         let done = lesson.done_count();
-        let text = match lesson.current() {
+        Some(match lesson.current() {
             Some(i) => format!(
                 "{done}/{} ✔  {}",
                 lesson.goals.len(),
                 lesson.goals[i].prompt
             ),
             None => format!("{done}/{} ✔  all done", lesson.goals.len()),
+        })
+    }
+
+    /// The lesson's goal at hand, over the panels and outside their scrolling, so it stays in
+    /// sight while the controls it asks for are used further down.
+    fn pinned_goal(&mut self, ui: &mut egui::Ui) {
+        let Some(text) = self.goal_at_hand() else {
+            return;
         };
         let shown = ui.add(
             egui::Label::new(RichText::new(text).color(Color32::from_rgb(255, 225, 160))).wrap(),

@@ -49,16 +49,7 @@ impl Workbench {
                         }
                     });
                     // A page's exercise: the goal at hand, and how many are done.
-                    if let Some(lesson) = self.lesson.and_then(|i| self.lessons.get(i)) {
-                        let done = lesson.done_count();
-                        let text = match lesson.current() {
-                            Some(i) => format!(
-                                "{done}/{} ✔  {}",
-                                lesson.goals.len(),
-                                lesson.goals[i].prompt
-                            ),
-                            None => format!("{done}/{} ✔  all done", lesson.goals.len()),
-                        };
+                    if let Some(text) = self.goal_at_hand() {
                         let shown =
                             ui.label(RichText::new(text).color(Color32::from_rgb(255, 225, 160)));
                         self.record_rect("goal", shown.rect);
