@@ -69,8 +69,7 @@ pub(super) fn write_streamed<T>(
         _ => Path::new("."),
     };
     let partial = dir.join(format!(".{name}.partial-{}", std::process::id()));
-    let file = std::fs::File::create(&partial).map_err(cannot)?;
-    let _removed_on_interrupt = Partial::register(&partial);
+    let (file, _removed_on_interrupt) = Partial::create(&partial).map_err(cannot)?;
     let mut buffered = std::io::BufWriter::with_capacity(1 << 16, file);
     let result = write(&mut buffered).and_then(|value| {
         let file = buffered
@@ -95,25 +94,36 @@ static PARTIALS: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::n
 struct Partial(std::path::PathBuf);
 
 impl Partial {
-    fn register(path: &Path) -> Self {
+    /// Creates the file at `path` and registers it, both under the registry's lock: an interrupt
+    /// handled at any moment either finds the file registered or runs before it exists, so
+    /// none is left behind.
+    fn create(path: &Path) -> std::io::Result<(std::fs::File, Self)> {
         static HANDLER: std::sync::Once = std::sync::Once::new();
         HANDLER.call_once(|| {
             // If no handler can be set (one is already), Ctrl-C ends the process as before.
             ctrlc::set_handler(|| {
-                if let Ok(partials) = PARTIALS.lock() {
-                    for p in partials.iter() {
-                        std::fs::remove_file(p).ok();
-                    }
+                let partials = PARTIALS
+                    .lock()
+                    .unwrap_or_else(|poisoned| poisoned.into_inner());
+                for p in partials.iter() {
+                    std::fs::remove_file(p).ok();
                 }
                 eprintln!("stereoflight: interrupted; no output written");
                 std::process::exit(130);
             })
             .ok();
         });
-        if let Ok(mut partials) = PARTIALS.lock() {
-            partials.push(path.to_path_buf());
+        let mut partials = PARTIALS
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        partials.push(path.to_path_buf());
+        match std::fs::File::create(path) {
+            Ok(file) => Ok((file, Self(path.to_path_buf()))),
+            Err(e) => {
+                partials.pop();
+                Err(e)
+            }
         }
-        Self(path.to_path_buf())
     }
 }
 
