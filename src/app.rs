@@ -148,23 +148,7 @@ pub struct StereoflightApp {
 
 impl StereoflightApp {
     pub fn new(cc: &eframe::CreationContext<'_>, shared: Rc<RefCell<Shared>>) -> Self {
-        // Dark whatever the system's theme: the views are dark, and the chart colours are
-        // chosen against a dark ground.
-        cc.egui_ctx.set_theme(egui::Theme::Dark);
-        // Text selection in labels is checked for every label every frame (a measurable part
-        // of the page's frame), and the readouts change too fast to be selected anyway.
-        // Glyphs are drawn without TrueType hinting and at whole-pixel offsets only, as egui
-        // drew them before 0.33: the first frame rasterises every glyph it shows, and with
-        // hinting (a bytecode interpreter per glyph and size) and four sub-pixel copies of each
-        // glyph that work was two thirds of the first frame natively (11.7 → 4.3 ms), and in
-        // the page it made V8 optimise the rasteriser's large functions while the page loaded.
-        // Measured in headless Chromium, the cold load's median went 1099 → 882 ms (WebGPU) and
-        // 2056 → 1938 ms (WebGL2). At the sizes the panels use the text looks the same.
-        cc.egui_ctx.all_styles_mut(|style| {
-            style.interaction.selectable_labels = false;
-            style.visuals.text_options.font_hinting = false;
-            style.visuals.text_options.subpixel_binning = false;
-        });
+        crate::ui::egui_settings::apply(&cc.egui_ctx);
         let gpu = cc.wgpu_render_state.as_ref().map(GpuViews::new);
         let store = PlatformStore::default();
         {

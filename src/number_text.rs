@@ -30,9 +30,33 @@ pub fn zero_signless(x: f64, decimals: i32) -> f64 {
     }
 }
 
+/// A number's text with the minus of a shown zero dropped ("-0", "-0.000" become "0",
+/// "0.000"), for text formatted elsewhere (a slider's own digits).
+pub fn signless_zero_text(text: String) -> String {
+    match text.strip_prefix('-') {
+        Some(rest) if rest.parse::<f64>() == Ok(0.0) => rest.to_string(),
+        _ => text,
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{Shown, zero_signless};
+    use super::{Shown, signless_zero_text, zero_signless};
+
+    #[test]
+    fn a_shown_zero_loses_its_minus() {
+        for (text, shown) in [
+            ("-0", "0"),
+            ("-0.000", "0.000"),
+            ("-0.001", "-0.001"),
+            ("-1", "-1"),
+            ("0", "0"),
+            ("-", "-"),
+            ("-inf", "-inf"),
+        ] {
+            assert_eq!(signless_zero_text(text.to_string()), shown);
+        }
+    }
 
     #[test]
     fn a_value_that_rounds_to_zero_shows_no_sign() {

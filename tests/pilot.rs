@@ -8,7 +8,7 @@ use std::rc::Rc;
 use eframe::egui;
 use stereoflight::autopilot::Figure;
 use stereoflight::ui::gamepad::DeviceReading;
-use stereoflight::ui::headless::HeadlessApp;
+use stereoflight::ui::headless::{HeadlessApp, key_pressed, primary_button, touch};
 
 /// A standard pad with these axes and these buttons down.
 fn pad(axes: [f64; 4], buttons: &[usize]) -> DeviceReading {
@@ -142,17 +142,6 @@ fn the_controls_panel_shows_the_device_and_its_settings() {
     assert!(app.bench.notices.is_empty(), "{:?}", app.bench.notices);
 }
 
-/// A finger at `pos` (points), as a phone's touch screen reports it.
-fn touch(id: u64, phase: egui::TouchPhase, pos: egui::Pos2) -> egui::Event {
-    egui::Event::Touch {
-        device_id: egui::TouchDeviceId(1),
-        id: egui::TouchId(id),
-        phase,
-        pos,
-        force: None,
-    }
-}
-
 #[test]
 fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
     let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 800.0));
@@ -203,13 +192,7 @@ fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
         app.model.sim().inputs().pitch
     );
     // A key hides them.
-    app.run(vec![egui::Event::Key {
-        key: egui::Key::ArrowUp,
-        physical_key: None,
-        pressed: true,
-        repeat: false,
-        modifiers: egui::Modifiers::NONE,
-    }]);
+    app.run(vec![key_pressed(egui::Key::ArrowUp)]);
     app.idle(1);
     assert!(!app.rects().iter().any(|(n, _)| n == "touch-stick"));
 }
@@ -252,12 +235,7 @@ fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
         let id = 20 + swipe;
         let (from, to) = (egui::pos2(x, 700.0), egui::pos2(x, 300.0));
         // As the browser's touch events reach egui: the touch, and the primary pointer with it.
-        let button = |pos, pressed| egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        };
+        let button = primary_button;
         app.run(vec![
             touch(id, egui::TouchPhase::Start, from),
             egui::Event::PointerMoved(from),
@@ -403,4 +381,58 @@ fn teach_comes_first_and_the_goal_at_hand_stays_in_sight() {
         "the teach section starts at {}",
         teach.top()
     );
+}
+
+/// On a phone the keys' window fits the screen (each key over its meaning) and the touch
+/// controls, which would lie over it, are hidden while it is open.
+#[test]
+fn on_a_phone_the_keys_window_fits_the_screen_and_hides_the_touch_controls() {
+    // iPhone 14's viewport in Playwright's descriptor, the shorter of the phones tested.
+    let size = egui::vec2(390.0, 664.0);
+    let (mut app, _) = HeadlessApp::new("", size);
+    app.bench.touch.shown = true;
+    app.idle(3);
+    let find = |app: &HeadlessApp, name: &str| app.rect(name);
+    assert!(find(&app, "touch-stick").is_some(), "the stick before");
+    let help = find(&app, "help").expect("the ? button");
+    app.tap(3, help.center());
+    let window = find(&app, "help-window").expect("the keys' window opens");
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, size);
+    assert!(
+        screen.contains_rect(window),
+        "the keys' window {window:?} lies off the screen {screen:?}"
+    );
+    assert!(
+        find(&app, "touch-stick").is_none(),
+        "the stick lies over the keys' window"
+    );
+    assert!(
+        !window.intersects(help),
+        "the keys' window {window:?} covers the ? that closes it"
+    );
+    app.tap(4, help.center());
+    assert!(
+        find(&app, "help-window").is_none(),
+        "a second tap closes it"
+    );
+    assert!(find(&app, "touch-stick").is_some(), "the stick again");
+}
+
+/// A quick tap is a tap however slowly the frames around it are drawn: its press and release
+/// reach egui in frames 1.5 s apart (a phone drawing four views at its device scale, or a
+/// software renderer), and Play still plays.
+#[test]
+fn a_tap_between_slow_frames_still_clicks() {
+    let (mut app, _) = HeadlessApp::new("autoplay=0", egui::vec2(390.0, 844.0));
+    app.idle(3);
+    assert!(app.model.paused());
+    let play = app.rect("play").expect("the Play button").center();
+    app.run(vec![
+        egui::Event::PointerMoved(play),
+        primary_button(play, true),
+    ]);
+    app.stall(1.5);
+    app.run(vec![primary_button(play, false), egui::Event::PointerGone]);
+    app.idle(2);
+    assert!(!app.model.paused(), "the tap did not play");
 }

@@ -11,7 +11,7 @@ use eframe::egui;
 use serde_json::Value;
 use stereoflight::app_model::Command;
 use stereoflight::attitude::Chart;
-use stereoflight::ui::headless::HeadlessApp;
+use stereoflight::ui::headless::{HeadlessApp, key_pressed};
 use stereoflight::ui::log_panel::LogRequest;
 use support::*;
 
@@ -202,6 +202,19 @@ fn the_log_panel_and_the_way_back_are_laid_out() {
         .unwrap()
         .1;
     assert!(panel_scrub.width() > 250.0, "{panel_scrub:?}");
+    // A click on the playhead's time beside it makes a field: a time typed there is sought.
+    app.model.pause();
+    let time = app.rect("log-time").expect("the playhead's time");
+    assert!(
+        time.left() >= panel_scrub.right(),
+        "{time:?} beside {panel_scrub:?}"
+    );
+    app.click(time.center());
+    // The field opens with the time selected: typing replaces it.
+    app.run(vec![egui::Event::Text("12.5".into())]);
+    app.run(vec![key_pressed(egui::Key::Enter)]);
+    app.idle(2);
+    assert_eq!(app.model.readout().t, 12.5);
     app.bench.send(Command::CloseLog);
     app.idle(2);
     let rects: Vec<String> = app.rects().into_iter().map(|(name, _)| name).collect();

@@ -23,6 +23,38 @@ pub fn frame_input(frame: u64, size: egui::Vec2, events: Vec<egui::Event>) -> eg
     }
 }
 
+/// The primary button pressed or released at `pos`, as a mouse or a finger sends it.
+pub fn primary_button(pos: egui::Pos2, pressed: bool) -> egui::Event {
+    egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    }
+}
+
+/// `key` pressed, with no modifier.
+pub fn key_pressed(key: egui::Key) -> egui::Event {
+    egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    }
+}
+
+/// Finger `id` at `pos` (points), as a phone's touch screen reports it.
+pub fn touch(id: u64, phase: egui::TouchPhase, pos: egui::Pos2) -> egui::Event {
+    egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(id),
+        phase,
+        pos,
+        force: None,
+    }
+}
+
 /// What becomes of the views' GPU work at the end of a frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ViewWork {
@@ -53,10 +85,12 @@ impl HeadlessApp {
         let mut bench = Workbench::new(&options, vec![]);
         // No device unless a test plugs one in (whatever the machine running it has).
         bench.gamepads.set_source(Box::new(|| Ok(Vec::new())));
+        let ctx = egui::Context::default();
+        super::egui_settings::apply(&ctx);
         let app = Self {
             model,
             bench,
-            ctx: egui::Context::default(),
+            ctx,
             size,
             frame: 0,
             drops: Vec::new(),
@@ -75,6 +109,44 @@ impl HeadlessApp {
     /// Drops `file` on the window in the next frame, as a user dragging it there would.
     pub fn drop_file(&mut self, file: egui::DroppedFileHandle) {
         self.drops.push(file);
+    }
+
+    /// A mouse click at `pos`: the pointer there and pressed in one frame, released in the
+    /// next, then a few frames for what it does.
+    pub fn click(&mut self, pos: egui::Pos2) {
+        self.run(vec![
+            egui::Event::PointerMoved(pos),
+            primary_button(pos, true),
+        ]);
+        self.run(vec![primary_button(pos, false)]);
+        self.idle(2);
+    }
+
+    /// A tap of finger `id` at `pos`, as the browser's touch events reach egui: the touch and
+    /// the primary pointer with it, then the pointer gone; then a few frames.
+    pub fn tap(&mut self, id: u64, pos: egui::Pos2) {
+        self.run(vec![
+            touch(id, egui::TouchPhase::Start, pos),
+            egui::Event::PointerMoved(pos),
+            primary_button(pos, true),
+        ]);
+        self.run(vec![
+            touch(id, egui::TouchPhase::End, pos),
+            primary_button(pos, false),
+            egui::Event::PointerGone,
+        ]);
+        self.idle(3);
+    }
+
+    /// The named widget's rectangle in the last frame, if it was drawn.
+    pub fn rect(&self, name: &str) -> Option<egui::Rect> {
+        self.bench.rects.get(name).copied()
+    }
+
+    /// The clock moves `seconds` on before the next frame, as if the frame in between took that
+    /// long to draw (a slow device, a software renderer).
+    pub fn stall(&mut self, seconds: f64) {
+        self.frame += (seconds * 60.0).round() as u64;
     }
 
     /// `frames` frames without input.

@@ -289,6 +289,9 @@ fn pick_file(inbox: LogInbox, ctx: egui::Context) {
     });
 }
 
+/// Room beside the Log panel's scrubber for the playhead's time (points).
+const LOG_TIME_WIDTH: f32 = 84.0;
+
 /// The log being replayed: what it is, what the analysis found, and the way back.
 pub fn log_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     let Some(replay) = model.replay() else {
@@ -303,22 +306,37 @@ pub fn log_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         });
     ui.label(RichText::new(name).strong());
     // The scrubber as wide as the panel: the top bar's is short (an hour over 100 points is
-    // 36 s a point); this one shows the log's whole span at the panel's width.
+    // 36 s a point); this one shows the log's whole span at the panel's width. Beside it the
+    // playhead's time, which a click makes a field to type a time into (a drag scrubs).
     let duration = log.duration();
     let mut t = replay.t();
-    ui.spacing_mut().slider_width = (ui.available_width() - 72.0).max(100.0);
-    let scrub = ui
-        .add(
-            egui::Slider::new(&mut t, 0.0..=duration)
-                .show_value(false)
-                .text("playhead")
-                .clamping(egui::SliderClamping::Always),
-        )
-        .on_hover_text("Scrub through the whole log");
-    bench.record_rect("log-scrub", scrub.rect);
-    if scrub.changed() {
-        bench.send(Command::SeekLog(t));
-    }
+    let mut typed = t;
+    ui.horizontal(|ui| {
+        ui.spacing_mut().slider_width = (ui.available_width() - LOG_TIME_WIDTH).max(100.0);
+        let scrub = ui
+            .add(
+                egui::Slider::new(&mut t, 0.0..=duration)
+                    .show_value(false)
+                    .clamping(egui::SliderClamping::Always),
+            )
+            .on_hover_text("Scrub through the whole log");
+        bench.record_rect("log-scrub", scrub.rect);
+        let time = ui
+            .add(
+                egui::DragValue::new(&mut typed)
+                    .range(0.0..=duration)
+                    .speed((duration / 1000.0).max(0.001))
+                    .max_decimals(3)
+                    .suffix(" s"),
+            )
+            .on_hover_text("The playhead: click to type a time, drag to scrub");
+        bench.record_rect("log-time", time.rect);
+        if scrub.changed() {
+            bench.send(Command::SeekLog(t));
+        } else if time.changed() {
+            bench.send(Command::SeekLog(typed));
+        }
+    });
     ui.label(
         RichText::new(format!(
             "{} · {}",

@@ -10,6 +10,7 @@
 
 pub mod atlas;
 pub mod charts;
+pub mod egui_settings;
 pub mod flight;
 pub mod gamepad;
 #[cfg(not(target_arch = "wasm32"))]
@@ -311,9 +312,10 @@ impl Workbench {
                 self.record_rect("central", central.response.rect);
             }
         }
-        if model.replay().is_none() {
+        if model.replay().is_none() && !self.help_open {
             // The controls lie over the part of the main view that is on screen, below the top
-            // bar and the panels; a view mostly scrolled away has none.
+            // bar and the panels; a view mostly scrolled away has none, and the keys' window,
+            // read rather than flown through, hides them.
             let central = self.rects.get("central").copied();
             let view = self
                 .rects
@@ -478,7 +480,9 @@ impl Workbench {
                     self.send(Command::Pause);
                 }
             }
-            if ui.button("?").on_hover_text("Keys (H)").clicked() {
+            let help = ui.button("?").on_hover_text("Keys (H)");
+            self.record_rect("help", help.rect);
+            if help.clicked() {
                 self.help_open = !self.help_open;
             }
             if model.replay().is_none() {

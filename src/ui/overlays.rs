@@ -8,6 +8,14 @@ use super::{Workbench, keys, readouts, time};
 use crate::app_model::{AppModel, Command};
 use crate::sim::Halt;
 
+/// Below this screen width (points) the keys' window lists each key above its meaning: two
+/// columns of the longest lines need about 560 points.
+const KEYS_TWO_COLUMNS_MIN_WIDTH: f32 = 600.0;
+
+/// On a phone the keys' list scrolls within this share of the screen's height, so the window
+/// stays below the top bar.
+const KEYS_NARROW_HEIGHT: f32 = 0.55;
+
 impl Workbench {
     pub(super) fn minimal_overlay(&mut self, ui: &mut egui::Ui, model: &AppModel) {
         let r = model.readout();
@@ -132,21 +140,47 @@ impl Workbench {
 
     pub(super) fn help_window(&mut self, ctx: &egui::Context) {
         let mut open = true;
-        egui::Window::new("Keys")
+        // On a phone the window is as wide as the screen allows, each key's line wraps under
+        // it, and the list scrolls in the lower part of the screen: nothing is cut at the
+        // screen's edges and the top bar, with its "?" that closes it, stays in sight.
+        let screen = ctx.content_rect();
+        let narrow = screen.width() < KEYS_TWO_COLUMNS_MIN_WIDTH;
+        let (anchor, offset) = if narrow {
+            (egui::Align2::CENTER_BOTTOM, egui::vec2(0.0, -8.0))
+        } else {
+            (egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
+        };
+        let shown = egui::Window::new("Keys")
             .open(&mut open)
             .collapsible(false)
             .resizable(false)
-            .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
+            .max_width(screen.width() - 24.0)
+            .anchor(anchor, offset)
             .show(ctx, |ui| {
-                egui::Grid::new("keys").striped(true).show(ui, |ui| {
-                    for (key, what) in keys::HELP {
-                        ui.label(RichText::new(key).monospace().strong());
-                        ui.label(what);
-                        ui.end_row();
-                    }
-                });
-                ui.label("Click a view first so the page has the keyboard.");
+                if narrow {
+                    egui::ScrollArea::vertical()
+                        .max_height(KEYS_NARROW_HEIGHT * screen.height())
+                        .show(ui, |ui| {
+                            for (key, what) in keys::HELP {
+                                ui.label(RichText::new(key).monospace().strong());
+                                ui.add(egui::Label::new(what).wrap());
+                                ui.add_space(4.0);
+                            }
+                        });
+                } else {
+                    egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                        for (key, what) in keys::HELP {
+                            ui.label(RichText::new(key).monospace().strong());
+                            ui.label(what);
+                            ui.end_row();
+                        }
+                    });
+                }
+                ui.add(egui::Label::new("Click a view first so the page has the keyboard.").wrap());
             });
+        if let Some(shown) = shown {
+            self.record_rect("help-window", shown.response.rect);
+        }
         self.help_open = open;
     }
 }

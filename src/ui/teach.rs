@@ -38,6 +38,14 @@ pub fn explanation(view: View) -> &'static str {
     }
 }
 
+/// A slider's digits as egui writes them, without the minus of a shown zero: an angle a hair
+/// below zero reads "0°", not "-0°".
+fn signless(value: f64, decimals: std::ops::RangeInclusive<usize>) -> String {
+    crate::number_text::signless_zero_text(egui::emath::format_with_decimals_in_range(
+        value, decimals,
+    ))
+}
+
 /// Sliders for ψ θ φ; moving one pauses the simulation and puts the aircraft there.
 pub fn teach_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     ui.label(
@@ -50,7 +58,8 @@ pub fn teach_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         .add(
             egui::Slider::new(&mut psi, -180.0..=180.0)
                 .text("ψ")
-                .suffix("°"),
+                .suffix("°")
+                .custom_formatter(signless),
         )
         .changed();
     changed |= ui
@@ -58,14 +67,16 @@ pub fn teach_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
             egui::Slider::new(&mut theta, -90.0..=90.0)
                 .text("θ")
                 .suffix("°")
-                .max_decimals(3),
+                .max_decimals(3)
+                .custom_formatter(signless),
         )
         .changed();
     changed |= ui
         .add(
             egui::Slider::new(&mut phi, -180.0..=180.0)
                 .text("φ")
-                .suffix("°"),
+                .suffix("°")
+                .custom_formatter(signless),
         )
         .changed();
     ui.horizontal_wrapped(|ui| {

@@ -337,61 +337,88 @@ try {
     });
   }
 
-  await check('on a phone\'s page each tap answers once: Play plays, Panels opens a strip of almost half the screen and closes it', async () => {
-    // Pixel 7's viewport, touch on, at a device scale of 1: egui times a click by its frames,
-    // and under SwiftShader at the device's own scale (2.625) a frame takes 200–400 ms, so a
-    // tap's press and release fall in frames too far apart to be a click, where a phone's GPU
-    // draws one in 16 ms. The device-scale checks above fly, scroll and pinch by touch.
-    const { defaultBrowserType, ...descriptor } = devices['Pixel 7'];
-    const p = await openPage(browser, `${base}/index.html`, { ...descriptor, deviceScaleFactor: 1 });
-    await waitForApp(p);
-    await p.evaluate(() => window.stereoflight.pause());
-    await p.waitForTimeout(800);
-    const cdp = await p.context().newCDPSession(p);
-    const touches = (type, points) => cdp.send('Input.dispatchTouchEvent', {
-      type, touchPoints: points.map(([x, y, id]) => ({ x, y, id, radiusX: 2, radiusY: 2, force: 1 })),
-    });
-    const tap = async (what) => {
-      const r = await widget(p, what);
-      await touches('touchStart', [[r.x + r.w / 2, r.y + r.h / 2, 9]]);
-      await p.waitForTimeout(80);
-      await touches('touchEnd', []);
-    };
-    // A tap, and the wait for what it does. Software rendering on a loaded machine can stall a
-    // frame past egui's 0.8 s for a click: a tap whose effect has not come in 2.5 s is tapped
-    // again (at most twice more), and the tries are printed. A toggle that flipped twice fails.
-    const tapUntil = async (what, done) => {
-      for (let tries = 1; tries <= 3; tries++) {
-        await p.waitForTimeout(400);
-        await tap(what);
-        const t0 = Date.now();
-        while (Date.now() - t0 < 2500) {
-          if (await done()) {
-            if (tries > 1) console.log(`     (${variant}: '${what}' answered the tap on try ${tries})`);
-            return true;
+  for (const name of ['Pixel 7', 'iPhone 14']) {
+    await check(`${name} at its device scale: every button of the top bar and the panels answers one tap`, async () => {
+      const { defaultBrowserType, ...descriptor } = devices[name];
+      const p = await openPage(browser, `${base}/index.html`, { ...descriptor, acceptDownloads: true });
+      await p.context().grantPermissions(['clipboard-read', 'clipboard-write'], { origin: base });
+      await waitForApp(p);
+      await p.evaluate(() => window.stereoflight.pause());
+      await p.waitForTimeout(800);
+      const cdp = await p.context().newCDPSession(p);
+      const touches = (type, points) => cdp.send('Input.dispatchTouchEvent', {
+        type, touchPoints: points.map(([x, y, id]) => ({ x, y, id, radiusX: 2, radiusY: 2, force: 1 })),
+      });
+      const tap = async (what) => {
+        const r = await widget(p, what);
+        await touches('touchStart', [[r.x + r.w / 2, r.y + r.h / 2, 9]]);
+        await p.waitForTimeout(80);
+        await touches('touchEnd', []);
+      };
+      // A tap, and the wait for what it does. Software rendering at this scale on a loaded
+      // machine can stall a frame past egui's 0.8 s for a click: a tap whose effect has not
+      // come in 2.5 s is tapped again (at most twice more), and the tries are printed. A
+      // toggle that flipped twice fails its check.
+      const tapUntil = async (what, done) => {
+        for (let tries = 1; tries <= 3; tries++) {
+          await p.waitForTimeout(400);
+          await tap(what);
+          const t0 = Date.now();
+          while (Date.now() - t0 < 2500) {
+            if (await done()) {
+              if (tries > 1) console.log(`     (${variant}, ${name}: '${what}' answered the tap on try ${tries})`);
+              return true;
+            }
+            await p.waitForTimeout(100);
           }
-          await p.waitForTimeout(100);
         }
-      }
-      return false;
-    };
-    const height = descriptor.viewport.height;
-    assert(await tapUntil('play', async () => !(await state(p)).paused), 'a tap on Play did not play');
-    await p.evaluate(() => window.stereoflight.pause());
-    await p.waitForTimeout(400);
-    // Each toggle flips once a tap (the browser sends a touch as pointer events and as touch
-    // events; the app reads it once).
-    const central = async () => (await widget(p, 'central')).y;
-    for (const open of [true, false, true, false]) {
-      const done = async () => (open ? (await central()) > height * 0.35 : (await central()) < height * 0.2);
-      assert(await tapUntil('panels', done), `after a tap on Panels the panels should be ${open ? 'open' : 'closed'}: central at ${await central()} of ${height}`);
+        return false;
+      };
+      const shown = async (what) => (await p.evaluate((k) => window.stereoflight.widgetRect(k), what)) != null;
+      const height = descriptor.viewport.height;
+      const tag = name.replace(' ', '-');
+      assert(await tapUntil('play', async () => !(await state(p)).paused), 'a tap on Play did not play');
+      assert(await tapUntil('play', async () => (await state(p)).paused), 'a second tap on Play did not pause');
+      // Panels: a strip of almost half the screen; the figure buttons in it fly their figure.
+      const central = async () => (await widget(p, 'central')).y;
+      assert(await tapUntil('panels', async () => (await central()) > height * 0.35),
+        `after a tap on Panels the panels should be open: central at ${await central()} of ${height}`);
       await p.waitForTimeout(500);
-      assert(await done(), `the panels flipped back by themselves after a tap (${open ? 'open' : 'closed'} wanted)`);
-      if (open) await shot(p, '18-phone-panels');
-    }
-    assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
-    await p.context().close();
-  });
+      assert((await central()) > height * 0.35, 'the panels closed by themselves after a tap');
+      await shot(p, `18-phone-panels-${tag}`);
+      assert(await tapUntil('figure:hammerhead', async () => (await state(p)).maneuver === 'hammerhead'),
+        'a tap on Hammerhead did not fly it');
+      await p.evaluate(() => window.stereoflight.pause());
+      // Teach: its section opens first in the panels, in sight; a second tap puts it back at
+      // their end, out of sight.
+      const teachFirst = async () => (await widget(p, 'teach-section')).y < (await central());
+      assert(!(await teachFirst()), 'the Teach section is first before Teach is tapped');
+      assert(await tapUntil('teach', teachFirst), 'a tap on Teach did not open its section');
+      await shot(p, `20-phone-teach-${tag}`);
+      assert(await tapUntil('teach', async () => !(await teachFirst())), 'a second tap on Teach did not close it');
+      assert(await tapUntil('panels', async () => (await central()) < height * 0.2), 'a tap on Panels did not close them');
+      // The keys window opens and closes.
+      assert(await tapUntil('help', () => shown('help-window')), 'a tap on ? did not open the keys');
+      await shot(p, `21-phone-keys-${tag}`);
+      assert(await tapUntil('help', async () => !(await shown('help-window'))), 'a second tap on ? did not close the keys');
+      // Copy link puts this moment's link on the clipboard.
+      await p.evaluate(() => navigator.clipboard.writeText(''));
+      const link = await p.evaluate(() => window.stereoflight.link());
+      const clipboard = () => p.evaluate(() => navigator.clipboard.readText());
+      assert(await tapUntil('copy-link', async () => (await clipboard()) !== ''), 'a tap on Copy link copied nothing');
+      assert((await clipboard()) === link, `copied ${await clipboard()}, the link is ${link}`);
+      // Save picture downloads a PNG; Open log asks for a file.
+      let download = null;
+      p.on('download', (d) => { download = d; });
+      assert(await tapUntil('save-picture', async () => download !== null), 'a tap on Save picture saved nothing');
+      assert(download.suggestedFilename() === 'stereoflight-views.png', download.suggestedFilename());
+      let chooser = null;
+      p.on('filechooser', (c) => { chooser = c; });
+      assert(await tapUntil('open-log', async () => chooser !== null), 'a tap on Open log asked for no file');
+      assert(p.errors.length === 0, `console errors: ${p.errors.join(' | ')}`);
+      await p.context().close();
+    });
+  }
 
   if (variant === 'webgl') {
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
