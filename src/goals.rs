@@ -1,4 +1,4 @@
-//! Exercises that check themselves (issue 19's first layer): a small declarative goal format,
+//! Exercises that check themselves: a small declarative goal format,
 //! the same for the app and for embeds, evaluated against the live readout. A goal is a
 //! condition on the state ("the state is in the zenith chart", "|θ| > 80°", "A_n inside the
 //! unit circle", "σ within 5° of 120°"), with a prompt, an optional hint and how long it must

@@ -167,8 +167,8 @@ fn one_of<T: Copy>(
 impl AppOptions {
     /// From `key=value` pairs (already percent-decoded), later keys winning; returns the options
     /// and a notice per value that could not be used. Unknown keys make one notice together, and
-    /// beyond 12 (`MAX_NOTICES`) the rest are counted in the last (5 000 unknown keys once made
-    /// 5 000 notices and a frame 3.5× slower).
+    /// beyond 12 (`MAX_NOTICES`) the rest are counted in the last (5 000 unknown keys as 5 000
+    /// notices make a frame 3.5× slower).
     pub fn from_pairs<'a>(
         pairs: impl IntoIterator<Item = (&'a str, &'a str)>,
     ) -> (Self, Vec<Notice>) {

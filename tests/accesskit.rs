@@ -1,4 +1,4 @@
-//! The app's egui UI as assistive technology reads it (issue 19): the AccessKit tree egui builds
+//! The app's egui UI as assistive technology reads it: the AccessKit tree egui builds
 //! each frame, which eframe's `accesskit` feature hands to the platform natively (AT-SPI on
 //! Linux, UI Automation on Windows, NSAccessibility on macOS). Every button, checkbox, slider and
 //! combo box has a name, and the controls a keyboard user needs are there by name.

@@ -581,8 +581,8 @@ fn render_without_an_adapter_says_how_to_get_one() {
 }
 
 /// A reader that has gone (`| head`) or a full disk behind stdout: `convert` and `integrate`
-/// end with a quiet exit or one line, never a panic (issue 16, item 9; `println!` panicked with
-/// exit status 101, "failed printing to stdout").
+/// end with a quiet exit or one line, never a panic (`println!` would panic with exit status
+/// 101, "failed printing to stdout").
 #[test]
 fn a_closed_or_full_stdout_is_no_panic() {
     let hh = "assets/scenarios/kinematic/hammerhead.json";
@@ -632,7 +632,7 @@ fn a_closed_or_full_stdout_is_no_panic() {
     }
 }
 
-/// Output files are written whole or not at all (issue 16, item 8): an output that cannot be
+/// Output files are written whole or not at all: an output that cannot be
 /// put in place leaves nothing behind, and an output named like the input is refused before
 /// anything is written.
 #[test]

@@ -167,7 +167,7 @@ fn timed(check: fn(&[u8]) -> Result<(), String>, bytes: &[u8]) -> Result<(), Str
 
 fn fuzz(target: Target) {
     let here = Path::new(env!("CARGO_MANIFEST_DIR"));
-    // Every input that once failed, first.
+    // Every input kept as a regression, first.
     let regressions = files_in(&here.join("tests/fuzz/regressions").join(target.name));
     for file in &regressions {
         let bytes = std::fs::read(file).unwrap();

@@ -1,4 +1,4 @@
-//! The CLI under hostile and careless input (issue 16): each case runs the binary with a timeout
+//! The CLI under hostile and careless input: each case runs the binary with a timeout
 //! and checks the exit status, a one-line message naming the bad value, no panic and no leftover
 //! file; property tests check that every number the CLI prints is accepted back.
 
@@ -268,8 +268,8 @@ fn nothing_left_but(dir: &TempDir, inputs: &[&str]) {
     }
 }
 
-/// `dt = 1e-7` over 20 s once ran on with memory growing 95 MB/s; now it is refused with the
-/// limit, and nothing is written.
+/// A flight of more steps than the limit (`dt = 1e-7` over 20 s: 2e8 steps, the memory
+/// growing 95 MB/s while it flew) is refused at once with the limit, and nothing is written.
 #[test]
 fn a_flight_with_too_many_steps_is_refused_with_the_limit() {
     let dir = TempDir::new("hostile-steps");

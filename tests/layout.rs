@@ -54,7 +54,7 @@ fn rect<'a>(rects: &'a [(String, egui::Rect)], name: &str) -> &'a egui::Rect {
 fn the_full_layout_is_steady_and_keeps_its_plot_panel() {
     let rects = assert_steady("", egui::vec2(1280.0, 720.0));
     // The plots panel keeps its default 230 points, so the flight view ends well above the
-    // bottom of the window (before the fix the panel crept down to its 60-point minimum).
+    // bottom of the window (a panel that creeps down to its 60-point minimum fails here).
     let plots = rect(&rects, "plots");
     assert!(plots.height() >= 200.0, "the plots panel shrank: {plots:?}");
     let main = rect(&rects, "view:main");

@@ -1,4 +1,4 @@
-//! Exercises that check themselves (issue 19), through the whole app (headless): a built-in
+//! Exercises that check themselves, through the whole app (headless): a built-in
 //! lesson completed by driving the teach mode's attitude and a figure, each goal marked done in
 //! order; a page's own goals with a bad one, which is named while the others work.
 

@@ -1,6 +1,6 @@
 //! The log readers against files the real tools wrote (PX4, JSBSim, pyulog's reading of them,
 //! this program's own `simulate`), the analysis on logs with known answers, and every kind of
-//! bad file (issue 17).
+//! bad file.
 
 mod support;
 

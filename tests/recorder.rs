@@ -1,4 +1,4 @@
-//! The flight recorder (issue 18): every step of the live flight is recorded, whatever moves
+//! The flight recorder: every step of the live flight is recorded, whatever moves
 //! the aircraft between steps (figures' entries, teach mode, a change of scheme, a rewind); its
 //! file is read back and the same inputs fly the same states to the last bit; the log reader
 //! replays the file; and damaged files are refused with a message naming what is wrong.

@@ -1,4 +1,4 @@
-//! A flight log replayed in the app (issue 17): opened by a drop on the window or the picker's
+//! A flight log replayed in the app: opened by a drop on the window or the picker's
 //! inbox, shown in every view and readout, played, scrubbed over the whole log, and closed
 //! again to the live flight as it was; a bad file is a notice and changes nothing.
 #![cfg(feature = "app")]

@@ -188,7 +188,7 @@ export function touchesOnce(canvas) {
 
 /// The largest log a page reads: 256 MiB. A one-hour PX4 log is 50–200 MB. The module holds a
 /// copy of the bytes beside the page's while it reads them, and a page's memory is smaller than
-/// a process's: a 400 MB file once took the page down. (The command line reads up to 768 MiB.)
+/// a process's: a 400 MB file takes a page down. (The command line reads up to 768 MiB.)
 export const MAX_LOG_BYTES = 256 * 1024 * 1024;
 
 function tooLarge(what, size) {

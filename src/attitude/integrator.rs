@@ -158,8 +158,8 @@ impl AttitudeIntegrator {
 mod tests {
     use super::*;
 
-    /// The count of carried steps stays within its bound in every scheme (it once ran past
-    /// 255 in the quaternion scheme, which carries nothing, and a debug build panicked).
+    /// The count of carried steps stays within its bound in every scheme, the quaternion
+    /// scheme (which carries nothing) included: past 255 a debug build panics.
     #[test]
     fn the_carried_step_count_stays_bounded() {
         let start = Attitude::Euler(Euler::from_degrees(10.0, 20.0, 30.0));

@@ -1,13 +1,13 @@
 // Browser end-to-end tests of the app, on one path: `node app.test.mjs BASE_URL webgpu|webgl SHOTS`.
 // Run by `cargo xtask test` against its own server. Every step saves a screenshot in SHOTS.
 //
-// What it checks (issue 5): the page loads without console errors on the expected backend; the
-// canvas is not blank and the sphere view is drawn; keys change the attitude; the hammerhead
-// button flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a
-// notice and the app runs on defaults; a phone-sized, high-DPR page lays out and does not
-// resize in a loop; (WebGL2) a lost context is rebuilt without losing the flight; and (issue 17)
-// a ULog dropped on the page is replayed, the views following it, and a bad file is a notice;
-// (issue 18) a gamepad, through a fake Gamepad API, flies a pull-up, a figure, and a take-over.
+// What it checks: the page loads without console errors on the expected backend; the canvas
+// is not blank and the sphere view is drawn; keys change the attitude; the hammerhead button
+// flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a notice
+// and the app runs on defaults; phones at their own device scale fly, scroll, pinch and tap by
+// touch; (WebGL2) a lost context is rebuilt without losing the flight; a ULog dropped on the
+// page is replayed, the views following it, and a bad file is a notice; a gamepad, through a
+// fake Gamepad API, flies a pull-up, a figure, and a take-over.
 import fs from 'node:fs';
 import { devices } from 'playwright-core';
 import { launch, openPage, waitForApp, state, widget, pixelStats, countColour, suite,

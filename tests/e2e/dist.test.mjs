@@ -1,4 +1,4 @@
-// Browser and build tests of the package for authors (issue 19), on one path:
+// Browser and build tests of the package for authors, on one path:
 // `node dist.test.mjs WORK webgpu|webgl SHOTS`. Run by `cargo xtask test`, which first makes, in
 // WORK, the package (stereoflight-VERSION/ and its .tgz, from the dev build), the mdBook and
 // Sphinx examples built with the package copied into them (book/, sphinx/), and the typed

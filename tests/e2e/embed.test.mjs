@@ -1,10 +1,10 @@
-// Browser end-to-end tests of embedding (issue 6), on one path:
+// Browser end-to-end tests of embedding, on one path:
 // `node embed.test.mjs BASE_URL webgpu|webgl SHOTS`. Run by `cargo xtask test`.
 //
 // The docs page renders every instance; scrolling starts and pauses them; the JS API calls take
 // effect and events arrive; a page with 20 instances stays responsive and none crashes (at most
 // MAX_LIVE hold a context, the rest are parked); bad attributes show their notices; the iframe
-// path works; the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds; and (issue 17) the
+// path works; the page's CSP (script-src 'self' 'wasm-unsafe-eval') holds; the
 // lesson's real flight replays from its `log` attribute, and loadLog takes URLs, bytes, Files
 // and drops, with 'loaded' and 'error' events.
 import fs from 'node:fs';

@@ -28,7 +28,7 @@ export async function launch(variant, extraArgs = []) {
 
 /// A browser context whose actions (screenshots above all) wait up to 120 s, not Playwright's
 /// 30 s: a screenshot waits for the compositor's next frame, and on CI's two cores with several
-/// instances drawing in software one once took longer than 30 s.
+/// instances drawing in software one can take longer than 30 s.
 export async function newContext(browser, options = {}) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...options });
   context.setDefaultTimeout(120_000);

@@ -1,4 +1,4 @@
-// The browser's side of issue 17's speed target: a one-hour 250 Hz PX4 log (900 000
+// The browser's side of the log reader's speed target: a one-hour 250 Hz PX4 log (900 000
 // vehicle_attitude and 900 000 vehicle_angular_velocity messages, 78 MB) dropped on the app page
 // shows its first frame within 3 s and then plays at the app's usual frame rate.
 //
