@@ -11,9 +11,10 @@ use eframe::egui;
 
 use crate::app_model::AppModel;
 use crate::input_mapping::InputSettings;
-use crate::options::{AppOptions, Notice};
+use crate::notice::Notice;
+use crate::options::AppOptions;
 use crate::ui::atlas::GpuViews;
-use crate::ui::saved_settings::{PlatformStore, SettingsStore};
+use crate::ui::saved_settings::{PlatformStore, SettingsStore, StoreError};
 use crate::ui::{SnapshotFor, Workbench};
 
 /// Where the user's gamepad and joystick settings are kept ([`SettingsStore`]: the browser's
@@ -111,7 +112,7 @@ pub struct Shared {
     /// was a third of the page, and every touch landed three times too far.
     pub fit_canvas: Option<Box<dyn Fn()>>,
     /// The page's last `snapshot()`: the PNG, or why there is none (taken by the page).
-    pub snapshot_result: Option<Result<Vec<u8>, String>>,
+    pub snapshot_result: Option<Result<Vec<u8>, crate::ui::snapshot::PictureError>>,
     /// Who the picture being taken is for.
     snapshot_for: Option<SnapshotFor>,
     /// Where egui's screenshot callback leaves the picture.
@@ -217,7 +218,7 @@ impl eframe::App for StereoflightApp {
             ui.ctx().request_screenshot(move |image| {
                 let png = match views {
                     Some(rect) => crate::ui::snapshot::views_png(&image, rect, ppp),
-                    None => Err("no view is shown now".to_string()),
+                    None => Err(crate::ui::snapshot::PictureError::NoView),
                 };
                 if let Ok(mut s) = slot.lock() {
                     *s = Some(png);
@@ -268,8 +269,12 @@ fn load_input_settings(store: &dyn SettingsStore) -> Result<Option<InputSettings
     })
 }
 
-fn save_input_settings(store: &mut dyn SettingsStore, bench: &Workbench) -> Result<(), String> {
-    let text = serde_json::to_string(&bench.gamepads.settings).map_err(|e| e.to_string())?;
+fn save_input_settings(
+    store: &mut dyn SettingsStore,
+    bench: &Workbench,
+) -> Result<(), StoreError> {
+    let text = serde_json::to_string(&bench.gamepads.settings)
+        .map_err(|e| StoreError::NotJson(e.to_string()))?;
     store.set(INPUT_SETTINGS_KEY, &text)
 }
 
@@ -314,7 +319,7 @@ mod tests {
         fn get(&self, key: &str) -> Option<String> {
             self.0.get(key).cloned()
         }
-        fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
+        fn set(&mut self, key: &str, value: &str) -> Result<(), StoreError> {
             self.0.insert(key.into(), value.into());
             Ok(())
         }

@@ -141,10 +141,10 @@ pub mod autopilot;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod dynamics;
-pub mod goals;
 pub mod input_mapping;
 pub mod log;
-mod named_enum;
+pub mod named_enum;
+pub mod notice;
 pub mod number_text;
 pub mod options;
 pub mod quoted;

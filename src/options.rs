@@ -7,10 +7,11 @@
 use std::fmt;
 
 use crate::aircraft::builtin_names;
-use crate::app_model::FigureEntry;
 use crate::attitude::{Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;
-use crate::named_enum::named_enum;
+use crate::named_enum::{UnknownName, named_enum};
+use crate::notice::Notice;
+use crate::sim::FigureEntry;
 
 /// The configurations a page can open (docs/spec/teaching.md: one per idea worth embedding).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -53,19 +54,6 @@ named_enum!(UiMode, "ui mode", {
     None => "none",
 });
 
-/// A value that could not be used, and what was used instead.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Notice {
-    pub key: String,
-    pub message: String,
-}
-
-impl fmt::Display for Notice {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.key, self.message)
-    }
-}
-
 /// Everything a page may set.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AppOptions {
@@ -91,11 +79,12 @@ pub struct AppOptions {
     /// Where and when the figure was entered (heading, altitude, north, east, clock), instead of
     /// from the start of the flight.
     pub entry: Option<FigureEntry>,
-    /// Exercises, as the goals' JSON (`goals='[…]'`): read by [`crate::goals::Lesson::parse`].
+    /// Exercises, as the goals' JSON (`goals='[…]'`): read where the lessons are made
+    /// (`AppModel::new`).
     pub goals: Option<String>,
-    /// One of the app's own lessons to follow from the start (`lesson=vertical-breaks-euler`):
-    /// its index in [`crate::goals::BUILTIN_LESSONS`].
-    pub lesson: Option<usize>,
+    /// One of the app's own lessons to follow from the start, by its id
+    /// (`lesson=vertical-breaks-euler`), checked where the lessons are made (`AppModel::new`).
+    pub lesson: Option<String>,
 }
 
 /// The longest `t` a link may ask the app to fly before it shows: 5 minutes of steps.
@@ -145,23 +134,12 @@ const MAX_NOTICES: usize = 12;
 
 pub use crate::quoted::quoted;
 
-fn one_of<T: Copy>(
-    key: &str,
-    value: &str,
-    all: &[T],
-    name: impl Fn(T) -> &'static str,
-) -> Result<T, Notice> {
-    all.iter()
-        .copied()
-        .find(|v| name(*v) == value)
-        .ok_or_else(|| Notice {
-            key: key.into(),
-            message: format!(
-                "unknown value '{}' (valid: {}); using the default",
-                quoted(value),
-                all.iter().map(|v| name(*v)).collect::<Vec<_>>().join(", ")
-            ),
-        })
+/// `value` as one of a named choice (a view, a scheme, a figure), or the notice that names it
+/// and the valid ones.
+fn one_of<T: std::str::FromStr<Err = UnknownName>>(key: &str, value: &str) -> Result<T, Notice> {
+    value
+        .parse()
+        .map_err(|e: UnknownName| Notice::new(key, format!("{e}; using the default")))
 }
 
 impl AppOptions {
@@ -243,11 +221,11 @@ impl AppOptions {
                 self.maneuver = if value.is_empty() || value == "none" {
                     None
                 } else {
-                    Some(one_of(key, value, &Figure::ALL, Figure::name)?)
+                    Some(one_of(key, value)?)
                 };
             }
-            "view" => self.view = one_of(key, value, &AppView::ALL, AppView::name)?,
-            "ui" => self.ui = one_of(key, value, &UiMode::ALL, UiMode::name)?,
+            "view" => self.view = one_of(key, value)?,
+            "ui" => self.ui = one_of(key, value)?,
             "threshold" => {
                 let deg: f64 = value.parse().map_err(|_| {
                     notice(format!(
@@ -278,9 +256,10 @@ impl AppOptions {
                     "1" | "true" | "yes" | "" => true,
                     "0" | "false" | "no" => false,
                     _ => {
+                        let valid = ["1", "0", "true", "false"];
                         return Err(notice(format!(
-                            "unknown value '{}' (valid: 1, 0, true, false); using the default",
-                            quoted(value)
+                            "{}; using the default",
+                            UnknownName::new("autoplay value", value, valid)
                         )));
                     }
                 }
@@ -289,14 +268,13 @@ impl AppOptions {
                 let names = builtin_names();
                 if !names.contains(&value) {
                     return Err(notice(format!(
-                        "unknown aircraft '{}' (valid: {}); using the default",
-                        quoted(value),
-                        names.join(", ")
+                        "{}; using the default",
+                        UnknownName::new("aircraft", value, names)
                     )));
                 }
                 self.aircraft = value.into();
             }
-            "scheme" => self.scheme = Some(one_of(key, value, &Scheme::ALL, Scheme::name)?),
+            "scheme" => self.scheme = Some(one_of(key, value)?),
             "hysteresis" => {
                 let deg: f64 = value.parse().map_err(|_| {
                     notice(format!(
@@ -354,16 +332,8 @@ impl AppOptions {
             }
             // Read (and its problems said) where the lesson is made.
             "goals" => self.goals = Some(value.to_string()),
-            "lesson" => {
-                let ids = crate::goals::BUILTIN_LESSONS.map(|(id, _)| id);
-                self.lesson = Some(crate::goals::builtin_lesson_index(value).ok_or_else(|| {
-                    notice(format!(
-                        "unknown lesson '{}' (valid: {}); no lesson chosen",
-                        quoted(value),
-                        ids.join(", ")
-                    ))
-                })?);
-            }
+            // Checked where the lessons are made (`AppModel::new`), as `aircraft` is.
+            "lesson" => self.lesson = Some(value.to_string()),
             "log" => {
                 if value.trim().is_empty() {
                     return Err(notice(
@@ -494,20 +464,6 @@ mod tests {
     }
 
     #[test]
-    fn a_builtin_lesson_is_chosen_by_its_id_and_a_bad_one_named() {
-        let (o, notices) = AppOptions::from_query("lesson=hammerhead-switching");
-        assert!(notices.is_empty(), "{notices:?}");
-        assert_eq!(o.lesson, Some(2));
-        let (o, notices) = AppOptions::from_query("lesson=loops");
-        assert_eq!(o.lesson, None);
-        let text = notices[0].to_string();
-        assert!(
-            text.starts_with("lesson: unknown lesson 'loops' (valid: sphere-and-symbol, vertical-breaks-euler, hammerhead-switching)"),
-            "{text}"
-        );
-    }
-
-    #[test]
     fn percent_decoding_is_forgiving() {
         assert_eq!(percent_decode("15%2C0%2C35"), "15,0,35");
         assert_eq!(percent_decode("a+b"), "a b");
@@ -547,7 +503,7 @@ mod tests {
         );
         assert!(
             text[2].starts_with(
-                "scheme: unknown value 'rk4' (valid: three-regime, two-regime, euler, quaternion)"
+                "scheme: unknown scheme 'rk4' (valid: three-regime, two-regime, euler, quaternion); using the default"
             ),
             "{}",
             text[2]

@@ -24,6 +24,25 @@ use crate::sim::{SimConfig, Simulation};
 
 /// The first line of a recording's file.
 pub const MAGIC: &str = "# stereoflight flight recording";
+
+/// Whether bytes starting so are a recording's file (its first line is [`MAGIC`]).
+pub fn starts_as_recording(bytes: &[u8]) -> bool {
+    bytes.starts_with(MAGIC.as_bytes())
+}
+
+/// Whether `path` is a regular file whose first line is [`MAGIC`]. A pipe, a FIFO or a device
+/// is never one: it can be read only once, and is read as a log.
+pub fn file_is_recording(path: &std::path::Path) -> bool {
+    use std::io::Read;
+    if !std::fs::metadata(path).is_ok_and(|m| m.is_file()) {
+        return false;
+    }
+    let mut head = [0u8; MAGIC.len()];
+    std::fs::File::open(path)
+        .and_then(|mut f| f.read_exact(&mut head))
+        .is_ok()
+        && starts_as_recording(&head)
+}
 /// The file format this build writes and reads.
 pub const FORMAT: u32 = 1;
 /// The most steps one recording keeps: 20 minutes at the default 240 Hz (the file of that is
@@ -105,6 +124,30 @@ pub enum RecordingError {
         expected: usize,
         line: usize,
     },
+    /// A segment that reads but cannot be flown (its aircraft does not trim).
+    #[error("segment {segment} cannot be flown again: {reason}")]
+    Unflyable { segment: usize, reason: String },
+}
+
+/// What is wrong with one segment of a recording's header.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SegmentError {
+    #[error(transparent)]
+    Name(#[from] crate::named_enum::UnknownName),
+    #[error(transparent)]
+    Switching(#[from] crate::attitude::ConfigError),
+    #[error(transparent)]
+    Aircraft(#[from] crate::aircraft::AircraftError),
+    #[error("its step {0} s is not in (0, 0.1] s")]
+    Step(f64),
+    #[error("the {chart} chart has {wanted} coordinates, not {found}")]
+    Coordinates {
+        chart: String,
+        wanted: usize,
+        found: usize,
+    },
+    #[error("its start is not finite")]
+    NotFinite,
 }
 
 /// How a recording's states compare with the same inputs flown again.
@@ -234,13 +277,17 @@ impl FlightRecording {
 
     /// Flies every segment again (each from its start, as a manual pilot flying the recorded
     /// controls), calling `each(segment, step, sim)` after every step.
-    pub fn replay(&self, mut each: impl FnMut(usize, usize, &Simulation)) -> Result<(), String> {
+    pub fn replay(
+        &self,
+        mut each: impl FnMut(usize, usize, &Simulation),
+    ) -> Result<(), RecordingError> {
         for (k, segment) in self.segments.iter().enumerate() {
+            let unflyable = |reason: String| RecordingError::Unflyable { segment: k, reason };
             let aircraft =
-                Aircraft::builtin(&segment.aircraft).map_err(|e| format!("segment {k}: {e}"))?;
+                Aircraft::builtin(&segment.aircraft).map_err(|e| unflyable(e.to_string()))?;
             let speed = aircraft.speeds.trim;
             let mut sim = Simulation::trimmed(aircraft, speed, segment.config)
-                .map_err(|e| format!("segment {k}: {e}"))?;
+                .map_err(|e| unflyable(e.to_string()))?;
             sim.restart_at(segment.start, segment.start_surfaces, segment.start_t);
             for (i, inputs) in segment.inputs.iter().enumerate() {
                 sim.set_manual_inputs(*inputs);
@@ -257,7 +304,7 @@ impl FlightRecording {
     fn replay_rows(
         &self,
         mut each: impl FnMut(usize, &TrajectoryRow, &ControlInputs),
-    ) -> Result<(), String> {
+    ) -> Result<(), RecordingError> {
         self.replay(|k, i, sim| {
             let segment = &self.segments[k];
             let mut row = TrajectoryRow::from_simulation(sim);
@@ -490,7 +537,7 @@ impl FlightRecording {
     /// Flies the recording again and compares every state with `rows` (its file's): the same
     /// build reproduces them to the last bit. (The phase column is the recording's own, not a
     /// state.)
-    pub fn verify(&self, rows: &RecordedRows) -> Result<Verdict, String> {
+    pub fn verify(&self, rows: &RecordedRows) -> Result<Verdict, RecordingError> {
         let columns: Vec<&str> = CSV_HEADER.split(',').collect();
         let mut n = 0;
         let mut verdict = None;
@@ -529,23 +576,23 @@ pub struct RecordedRows {
     pub lines: Vec<(usize, String)>,
 }
 
-fn segment_of(h: &SegmentHeader) -> Result<Segment, String> {
+fn segment_of(h: &SegmentHeader) -> Result<Segment, SegmentError> {
     let scheme: Scheme = h.scheme.parse()?;
-    let switching = SwitchingConfig::from_radians(h.threshold_rad, h.hysteresis_rad)
-        .map_err(|e| e.to_string())?;
+    let switching = SwitchingConfig::from_radians(h.threshold_rad, h.hysteresis_rad)?;
     if !(h.dt.is_finite() && h.dt > 0.0 && h.dt <= 0.1) {
-        return Err(format!("its step {} s is not in (0, 0.1] s", h.dt));
+        return Err(SegmentError::Step(h.dt));
     }
-    Aircraft::builtin(&h.aircraft).map_err(|e| e.to_string())?;
+    Aircraft::builtin(&h.aircraft)?;
     let c = &h.coordinates;
-    let three = || -> Result<[f64; 3], String> {
+    let coordinates = |wanted| SegmentError::Coordinates {
+        chart: crate::quoted::quoted(&h.chart),
+        wanted,
+        found: c.len(),
+    };
+    let three = || -> Result<[f64; 3], SegmentError> {
         match c.as_slice() {
             [a, b, d] => Ok([*a, *b, *d]),
-            _ => Err(format!(
-                "the {} chart has three coordinates, not {}",
-                h.chart,
-                c.len()
-            )),
+            _ => Err(coordinates(3)),
         }
     };
     let attitude = match h.chart.as_str() {
@@ -563,18 +610,15 @@ fn segment_of(h: &SegmentHeader) -> Result<Segment, String> {
         }
         "quaternion" => match c.as_slice() {
             [w, x, y, z] => Attitude::Quaternion(Quaternion::new(*w, *x, *y, *z)),
-            _ => {
-                return Err(format!(
-                    "a quaternion has four coordinates, not {}",
-                    c.len()
-                ));
-            }
+            _ => return Err(coordinates(4)),
         },
         other => {
-            return Err(format!(
-                "unknown chart '{}' (valid: euler, nadir, zenith, quaternion)",
-                crate::quoted::quoted(other)
-            ));
+            return Err(crate::named_enum::UnknownName::new(
+                "chart",
+                other,
+                crate::attitude::Chart::ALL.map(crate::attitude::Chart::name),
+            )
+            .into());
         }
     };
     let [w, x, y, z] = h.shadow;
@@ -586,7 +630,7 @@ fn segment_of(h: &SegmentHeader) -> Result<Segment, String> {
     );
     start.shadow = Quaternion::new(w, x, y, z);
     if start.first_non_finite().is_some() {
-        return Err("its start is not finite".into());
+        return Err(SegmentError::NotFinite);
     }
     let [elevator, aileron, rudder, throttle] = h.surfaces;
     Ok(Segment {

@@ -511,3 +511,36 @@ impl Simulation {
         self.state().velocity_ned()
     }
 }
+
+/// Where and when a figure was entered: with the figure, all a replay needs to fly it again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FigureEntry {
+    /// Of the trimmed entry, rad.
+    pub heading: f64,
+    /// m
+    pub altitude: f64,
+    /// m, NED.
+    pub north: f64,
+    /// m, NED.
+    pub east: f64,
+    /// The simulation clock at the entry, s.
+    pub clock: f64,
+}
+
+impl FigureEntry {
+    /// The altitudes a figure is entered at (outside, it starts at the flight's start altitude).
+    pub const ALTITUDES: std::ops::RangeInclusive<f64> = 200.0..=6000.0;
+    /// The farthest a link's entry may be from the start, m, and its latest clock, s.
+    const FARTHEST: f64 = 1e7;
+
+    /// Finite, at a figure's altitude, and not absurdly far or late.
+    pub fn is_valid(&self) -> bool {
+        self.heading.is_finite()
+            && Self::ALTITUDES.contains(&self.altitude)
+            && self.north.abs() <= Self::FARTHEST
+            && self.east.abs() <= Self::FARTHEST
+            && (0.0..=Self::FARTHEST).contains(&self.clock)
+    }
+}
+
+

@@ -17,7 +17,8 @@ use crate::app::{Shared, StereoflightApp};
 use crate::attitude::Euler;
 use crate::autopilot::Figure;
 use crate::log::{FlightLog, ReadOptions};
-use crate::options::{AppOptions, Notice};
+use crate::notice::Notice;
+use crate::options::AppOptions;
 
 #[wasm_bindgen]
 pub struct WebHandle {
@@ -147,9 +148,9 @@ impl WebHandle {
     }
 
     /// The shown attitude in every chart, the phase and the clock (JSON of `model::Readout`).
-    pub fn state(&self) -> String {
+    pub fn state(&self) -> Result<String, JsValue> {
         let shared = self.shared.borrow();
-        let mut state = serde_json::to_value(shared.model.readout()).unwrap_or_default();
+        let mut state = serde_json::to_value(shared.model.readout()).map_err(|e| not_json("the state", &e))?;
         // Why the flight stopped on its own (ground contact, a non-finite state), or null.
         let halt = shared.model.sim().halt().map(|h| h.to_string());
         // The log replayed, or null.
@@ -183,7 +184,7 @@ impl WebHandle {
                 serde_json::json!({"shown": touch.shown, "fingers": touch.fingers()}),
             );
         }
-        state.to_string()
+        Ok(state.to_string())
     }
 
     /// The page options that show this moment again (without `?`): the figure, its entry and
@@ -220,7 +221,7 @@ impl WebHandle {
         match self.shared.borrow_mut().snapshot_result.take() {
             None => Ok(None),
             Some(Ok(png)) => Ok(Some(png)),
-            Some(Err(e)) => Err(JsValue::from_str(&e)),
+            Some(Err(e)) => Err(JsValue::from_str(&e.to_string())),
         }
     }
 
@@ -228,20 +229,19 @@ impl WebHandle {
     /// `{title, goals, chained}`); returns the notices for the goals that could not be used,
     /// `[{"key", "message"}]` (the others still work).
     #[wasm_bindgen(js_name = setGoals)]
-    pub fn set_goals(&self, goals: &str) -> String {
-        let notices = self.shared.borrow_mut().bench.set_goals(goals);
+    pub fn set_goals(&self, goals: &str) -> Result<String, JsValue> {
+        let notices = self.shared.borrow_mut().model.set_goals(goals);
         let list: Vec<_> = notices
             .iter()
             .map(|n| serde_json::json!({"key": n.key, "message": n.message}))
             .collect();
-        serde_json::to_string(&list).unwrap_or_default()
+        json_text("the list", &list)
     }
 
     /// The lesson followed: `{title, goals: [{id, prompt, hint, done, open}]}`, or null.
     pub fn goals(&self) -> String {
         let shared = self.shared.borrow();
-        let bench = &shared.bench;
-        let lesson = bench.lesson.and_then(|i| bench.lessons.get(i)).map(|l| {
+        let lesson = shared.model.lessons().followed_lesson().map(|l| {
             serde_json::json!({
                 "title": l.title,
                 "goals": l.goals.iter().enumerate().map(|(i, g)| serde_json::json!({
@@ -255,13 +255,13 @@ impl WebHandle {
 
     /// The goals done since the last call: `[{lesson, index, id, prompt}]`.
     #[wasm_bindgen(js_name = takeGoalsDone)]
-    pub fn take_goals_done(&self) -> String {
-        let done = std::mem::take(&mut self.shared.borrow_mut().bench.goals_done);
+    pub fn take_goals_done(&self) -> Result<String, JsValue> {
+        let done = self.shared.borrow_mut().model.take_goals_done();
         let list: Vec<_> = done
             .iter()
             .map(|g| serde_json::json!({"lesson": g.lesson, "index": g.index, "id": g.id, "prompt": g.prompt}))
             .collect();
-        serde_json::to_string(&list).unwrap_or_default()
+        json_text("the list", &list)
     }
 
     /// The page a link opens (an embed's: the web app's `index.html` beside its script).
@@ -271,7 +271,7 @@ impl WebHandle {
     }
 
     /// The switch log: `[{"t", "from", "to", "theta_deg"}]`.
-    pub fn switches(&self) -> String {
+    pub fn switches(&self) -> Result<String, JsValue> {
         let shared = self.shared.borrow();
         let log: Vec<_> = shared
             .model
@@ -283,11 +283,11 @@ impl WebHandle {
                 })
             })
             .collect();
-        serde_json::to_string(&log).unwrap_or_default()
+        json_text("the switch log", &log)
     }
 
     /// The notices about bad options, `[{"key", "message"}]` (also shown in the app).
-    pub fn notices(&self) -> String {
+    pub fn notices(&self) -> Result<String, JsValue> {
         let shared = self.shared.borrow();
         let list: Vec<_> = shared
             .bench
@@ -295,7 +295,7 @@ impl WebHandle {
             .iter()
             .map(|n| serde_json::json!({"key": n.key, "message": n.message}))
             .collect();
-        serde_json::to_string(&list).unwrap_or_default()
+        json_text("the list", &list)
     }
 
     /// The notices, taken out of the app (an embedding page shows them itself).
@@ -419,15 +419,22 @@ impl WebHandle {
                 shared.model.finish_log_drift();
             }
             shared.model.replay().map(|replay| {
-                serde_json::json!({
-                    "source": replay.log().source,
-                    "summary": replay.analysis().summary,
-                })
-                .to_string()
+                #[derive(serde::Serialize)]
+                struct Opened<'a> {
+                    source: &'a crate::log::LogSource,
+                    summary: &'a crate::log::Summary,
+                }
+                json_text(
+                    "the log's summary",
+                    &Opened {
+                        source: &replay.log().source,
+                        summary: &replay.analysis().summary,
+                    },
+                )
             })
         };
         self.repaint();
-        Ok(summary.unwrap_or_default())
+        summary.unwrap_or_else(|| Err(JsValue::from_str("the log was read but did not open")))
     }
 
     /// Back to the live flight, as it was.
@@ -457,4 +464,14 @@ impl WebHandle {
             ctx.request_repaint();
         }
     }
+}
+
+/// A value as JSON text for the page, or an error naming what could not be written (never a
+/// null or an empty string in its place).
+fn json_text(what: &str, value: &impl serde::Serialize) -> Result<String, JsValue> {
+    serde_json::to_string(value).map_err(|e| not_json(what, &e))
+}
+
+fn not_json(what: &str, e: &serde_json::Error) -> JsValue {
+    JsValue::from_str(&format!("{what} cannot be written as JSON: {e}"))
 }

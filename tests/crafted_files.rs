@@ -317,13 +317,13 @@ fn a_fifo_is_read_no_further_than_the_size_limit() {
 #[test]
 fn goals_nested_deeper_than_json_reads_are_named_as_nesting() {
     let deep = format!("{}{}", "[".repeat(200), "]".repeat(200));
-    let (lesson, errors) = stereoflight::goals::Lesson::parse(&deep);
+    let (lesson, errors) = stereoflight::app_model::lessons::Lesson::parse(&deep);
     assert!(lesson.goals.is_empty());
     let e = errors[0].to_string();
     assert!(e.contains("JSON nested more than 128 deep"), "{e}");
     // 120 deep is JSON: it is read, and refused as goals for what it is.
     let valid = format!("{}{}", "[".repeat(120), "]".repeat(120));
-    let (_, errors) = stereoflight::goals::Lesson::parse(&valid);
+    let (_, errors) = stereoflight::app_model::lessons::Lesson::parse(&valid);
     assert!(
         !errors.iter().any(|e| e.to_string().contains("not JSON")),
         "{errors:?}"

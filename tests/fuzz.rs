@@ -289,7 +289,7 @@ fn check_recording(bytes: &[u8]) -> Result<(), String> {
 
 fn check_goals(bytes: &[u8]) -> Result<(), String> {
     let text = String::from_utf8_lossy(bytes);
-    let (_, errors) = stereoflight::goals::Lesson::parse(&text);
+    let (_, errors) = stereoflight::app_model::lessons::Lesson::parse(&text);
     errors.iter().try_for_each(|e| one_line(&e.to_string()))
 }
 

@@ -27,8 +27,8 @@ pub const BUILTIN: [(&str, &str); 2] = [
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AircraftError {
     /// No built-in aircraft has this name.
-    #[error("unknown aircraft '{}' (valid: {valid})", crate::quoted::quoted(.0), valid = builtin_names().join(", "))]
-    Unknown(String),
+    #[error(transparent)]
+    Unknown(crate::named_enum::UnknownName),
     /// An aircraft file could not be read.
     #[error("cannot read aircraft file '{path}': {message}")]
     Read {
@@ -50,6 +50,15 @@ pub enum AircraftError {
 /// The names of the built-in aircraft (`assets/aircraft/*.toml`), in the order menus list them.
 pub fn builtin_names() -> Vec<&'static str> {
     BUILTIN.iter().map(|(name, _)| *name).collect()
+}
+
+/// `name` is no built-in aircraft.
+fn unknown(name: &str) -> AircraftError {
+    AircraftError::Unknown(crate::named_enum::UnknownName::new(
+        "aircraft",
+        name,
+        builtin_names(),
+    ))
 }
 
 /// The wing, as the coefficients are referred to.
@@ -240,7 +249,7 @@ impl Aircraft {
         let (_, json) = BUILTIN
             .iter()
             .find(|(n, _)| *n == name)
-            .ok_or_else(|| AircraftError::Unknown(name.to_string()))?;
+            .ok_or_else(|| unknown(name))?;
         let file = serde_json::from_str(json).map_err(|e| AircraftError::Invalid {
             name: name.to_string(),
             message: e.to_string(),
@@ -254,7 +263,7 @@ impl Aircraft {
             return Self::builtin(name_or_path);
         }
         if !name_or_path.ends_with(".toml") {
-            return Err(AircraftError::Unknown(name_or_path.to_string()));
+            return Err(unknown(name_or_path));
         }
         let path = Path::new(name_or_path);
         let text = std::fs::read_to_string(path).map_err(|e| AircraftError::Read {

@@ -36,6 +36,10 @@ pub enum Command {
     CloseLog,
     /// Put the log's playhead at this time, s (pauses).
     SeekLog(f64),
+    /// Follow this lesson of [`AppModel::lessons`] (`None`: none).
+    FollowLesson(Option<usize>),
+    /// Start the followed lesson's goals again.
+    RestartLesson,
 }
 
 impl AppModel {
@@ -63,6 +67,8 @@ impl AppModel {
             Command::OpenLog(log) => self.open_log(*log),
             Command::CloseLog => self.close_log(),
             Command::SeekLog(t) => self.seek_log(t),
+            Command::FollowLesson(index) => self.lessons.follow(index),
+            Command::RestartLesson => self.lessons.restart(),
         }
         Ok(())
     }

@@ -10,6 +10,7 @@
 
 mod command;
 pub mod history_memo;
+pub mod lessons;
 pub mod readout;
 pub mod replay;
 mod settings;
@@ -20,12 +21,15 @@ use nalgebra::Vector2;
 use crate::aircraft::{Aircraft, ControlInputs, builtin_names};
 use crate::attitude::{Attitude, Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;
-use crate::options::{AppOptions, AppView, Notice};
+use crate::notice::Notice;
+use crate::options::{AppOptions, AppView};
 use crate::recorder::FlightRecording;
+pub use crate::sim::FigureEntry;
 use crate::sim::{START_ALTITUDE, SimConfig, Simulation};
 use history_memo::Memo;
 
 pub use command::Command;
+pub use lessons::Lessons;
 pub use readout::{PlotPoint, Readout};
 pub use replay::{Pose, Replay};
 pub use settings::{AppSettings, COMPARE_STEPS, SettingsError};
@@ -71,36 +75,8 @@ pub struct AppModel {
     recording: FlightRecording,
     /// The figure the autopilot flies and where it was entered, until the pilot takes over.
     figure_flight: Option<FigureFlight>,
-}
-
-/// Where and when a figure was entered: with the figure, all a replay needs to fly it again.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FigureEntry {
-    /// Of the trimmed entry, rad.
-    pub heading: f64,
-    /// m
-    pub altitude: f64,
-    /// m, NED.
-    pub north: f64,
-    pub east: f64,
-    /// The simulation clock at the entry, s.
-    pub clock: f64,
-}
-
-impl FigureEntry {
-    /// The altitudes a figure is entered at (outside, it starts at the flight's start altitude).
-    pub const ALTITUDES: std::ops::RangeInclusive<f64> = 200.0..=6000.0;
-    /// The farthest a link's entry may be from the start, m, and its latest clock, s.
-    const FARTHEST: f64 = 1e7;
-
-    /// Finite, at a figure's altitude, and not absurdly far or late.
-    pub fn is_valid(&self) -> bool {
-        self.heading.is_finite()
-            && Self::ALTITUDES.contains(&self.altitude)
-            && self.north.abs() <= Self::FARTHEST
-            && self.east.abs() <= Self::FARTHEST
-            && (0.0..=Self::FARTHEST).contains(&self.clock)
-    }
+    /// The lessons offered, the one followed and its goals done, checked every frame.
+    lessons: Lessons,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -138,14 +114,12 @@ impl AppModel {
         let aircraft = match Aircraft::builtin(&options.aircraft) {
             Ok(a) => a,
             Err(_) => {
-                notices.push(notice(
+                let unknown = crate::named_enum::UnknownName::new(
                     "aircraft",
-                    format!(
-                        "unknown aircraft '{}' (valid: {}); using extra300",
-                        options.aircraft,
-                        builtin_names().join(", ")
-                    ),
-                ));
+                    &options.aircraft,
+                    builtin_names(),
+                );
+                notices.push(notice("aircraft", format!("{unknown}; using extra300")));
                 Aircraft::builtin("extra300").expect("the built-in Extra 300 loads")
             }
         };
@@ -201,7 +175,17 @@ impl AppModel {
             live_was_running: false,
             recording: FlightRecording::default(),
             figure_flight: None,
+            lessons: Lessons::default(),
         };
+        if let Some(text) = &options.goals {
+            notices.extend(model.lessons.set_goals(text));
+        }
+        // A built-in lesson asked for by name is followed, rather than the page's own goals.
+        if let Some(id) = &options.lesson
+            && let Err(notice) = model.lessons.follow_builtin(id)
+        {
+            notices.push(notice);
+        }
         if let Some(euler) = options.attitude {
             model.set_attitude(euler);
         }
@@ -268,11 +252,13 @@ impl AppModel {
     /// again; scheme, Θ and hysteresis change in flight.
     pub fn apply(&mut self, new: AppSettings) -> Result<(), SettingsError> {
         let switching = new.switching()?;
-        let aircraft =
-            Aircraft::builtin(&new.aircraft).map_err(|_| SettingsError::UnknownAircraft {
-                name: new.aircraft.clone(),
-                valid: builtin_names(),
-            })?;
+        let aircraft = Aircraft::builtin(&new.aircraft).map_err(|_| {
+            SettingsError::UnknownAircraft(crate::named_enum::UnknownName::new(
+                "aircraft",
+                &new.aircraft,
+                builtin_names(),
+            ))
+        })?;
         if !new.trim_speed.is_finite()
             || aircraft.trim(new.trim_speed, START_ALTITUDE, 0.0).is_err()
         {
@@ -340,9 +326,20 @@ impl AppModel {
         }
     }
 
-    /// Advances by `real_dt` s of wall time (nothing while paused or scrubbing). Returns the
-    /// steps taken by the main run.
+    /// Advances by `real_dt` s of wall time (the flight not while paused or scrubbing), and the
+    /// followed lesson's goals against the state after it (their holds run while paused).
+    /// Returns the steps taken by the main run.
     pub fn advance(&mut self, real_dt: f64) -> u32 {
+        let steps = self.advance_flight(real_dt);
+        if self.lessons.followed().is_some() {
+            let r = self.readout();
+            self.lessons.advance(&r, real_dt);
+        }
+        steps
+    }
+
+    /// The live flight, or the log replayed in its place, by `real_dt`; the steps taken.
+    fn advance_flight(&mut self, real_dt: f64) -> u32 {
         if let Some(replay) = &mut self.replay {
             replay.advance(real_dt);
             replay.work(replay::DRIFT_STEPS_PER_FRAME);
@@ -358,6 +355,22 @@ impl AppModel {
         let steps = self.sim.advance(real_dt);
         self.recording.after_steps(&self.sim);
         steps
+    }
+
+    /// The lessons offered, the one followed and its progress.
+    pub fn lessons(&self) -> &Lessons {
+        &self.lessons
+    }
+
+    /// Replaces the page's exercises with `text` (the goals' JSON) and follows them; the
+    /// notices name each goal that could not be used (the others still work).
+    pub fn set_goals(&mut self, text: &str) -> Vec<Notice> {
+        self.lessons.set_goals(text)
+    }
+
+    /// The goals done since the last call, in order (the page's `'goal'` events).
+    pub fn take_goals_done(&mut self) -> Vec<lessons::GoalDone> {
+        self.lessons.take_done()
     }
 
     /// The live flight's recording: every step since the start or the last reset.

@@ -1,7 +1,7 @@
 //! What a user may change of an app instance's flight, and the refusal of a change.
 
 use crate::attitude::{ConfigError, Scheme, SwitchingConfig};
-use crate::options::Notice;
+use crate::notice::Notice;
 use crate::sim::BadTimeScale;
 
 /// The steps compare mode offers, s: the app's own 1/240 s and coarser ones, where plain Euler
@@ -44,11 +44,8 @@ pub enum SettingsError {
     /// Θ or the hysteresis out of range.
     #[error(transparent)]
     Switching(#[from] ConfigError),
-    #[error("unknown aircraft '{}' (valid: {})", crate::quoted::quoted(.name), .valid.join(", "))]
-    UnknownAircraft {
-        name: String,
-        valid: Vec<&'static str>,
-    },
+    #[error(transparent)]
+    UnknownAircraft(crate::named_enum::UnknownName),
     /// No trim exists at that speed (or it is not a number).
     #[error("the {aircraft} does not trim at {speed} m/s")]
     NoTrim { aircraft: String, speed: f64 },

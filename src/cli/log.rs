@@ -162,17 +162,7 @@ pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, C
 /// there, not read as a plain CSV.
 fn check_recording(path: &Path) -> Result<(), CliError> {
     use std::io::Read;
-    let magic = crate::recorder::MAGIC;
-    // A pipe or FIFO can be read only once: it is read as a log, not checked first.
-    if !std::fs::metadata(path).is_ok_and(|m| m.is_file()) {
-        return Ok(());
-    }
-    let mut head = vec![0u8; magic.len()];
-    let is_recording = std::fs::File::open(path)
-        .and_then(|mut f| f.read_exact(&mut head))
-        .is_ok()
-        && head == magic.as_bytes();
-    if !is_recording {
+    if !crate::recorder::file_is_recording(path) {
         return Ok(());
     }
     let mut text = String::new();

@@ -20,6 +20,15 @@ pub struct Mesh {
     pub vertices: Vec<Vertex>,
 }
 
+/// Why an OBJ file gives no mesh.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ObjError {
+    #[error("line {line}: {problem}")]
+    Line { line: usize, problem: String },
+    #[error("no faces")]
+    NoFaces,
+}
+
 impl Mesh {
     fn push_triangle(&mut self, a: Vec3, b: Vec3, c: Vec3) {
         let normal = (b - a).cross(c - a).normalize_or_zero();
@@ -33,7 +42,11 @@ impl Mesh {
 
     /// The `v` and `f` records of a Wavefront OBJ file (polygons fanned into triangles; texture
     /// and normal indices ignored).
-    pub fn from_obj(text: &str) -> Result<Self, String> {
+    pub fn from_obj(text: &str) -> Result<Self, ObjError> {
+        let at = |number: usize, problem: String| ObjError::Line {
+            line: number + 1,
+            problem,
+        };
         let mut positions = Vec::new();
         let mut mesh = Mesh::default();
         for (number, line) in text.lines().enumerate() {
@@ -44,12 +57,9 @@ impl Mesh {
                         .take(3)
                         .map(str::parse)
                         .collect::<Result<_, _>>()
-                        .map_err(|e| format!("line {}: {e}", number + 1))?;
+                        .map_err(|e| at(number, e.to_string()))?;
                     if xyz.len() != 3 {
-                        return Err(format!(
-                            "line {}: a vertex needs three coordinates",
-                            number + 1
-                        ));
+                        return Err(at(number, "a vertex needs three coordinates".into()));
                     }
                     positions.push(Vec3::new(xyz[0], xyz[1], xyz[2]));
                 }
@@ -61,12 +71,12 @@ impl Mesh {
                                 .next()
                                 .unwrap_or("")
                                 .parse()
-                                .map_err(|e| format!("line {}: {e}", number + 1))?;
+                                .map_err(|e| at(number, e.to_string()))?;
                             positions
                                 .get(index.wrapping_sub(1))
                                 .copied()
                                 .ok_or_else(|| {
-                                    format!("line {}: vertex {index} does not exist", number + 1)
+                                    at(number, format!("vertex {index} does not exist"))
                                 })
                         })
                         .collect::<Result<_, _>>()?;
@@ -78,7 +88,7 @@ impl Mesh {
             }
         }
         if mesh.vertices.is_empty() {
-            return Err("no faces".into());
+            return Err(ObjError::NoFaces);
         }
         Ok(mesh)
     }

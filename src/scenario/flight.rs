@@ -603,7 +603,7 @@ impl FlightScenario {
     }
 
     /// Flies the scenario, handing each output row to `row` as it is made, so that memory does
-    /// not grow with the flight (a one-hour flight at one row a step once held 715 MB). At most
+    /// not grow with the flight (a one-hour flight kept whole, a row a step, takes 715 MB). At most
     /// [`MAX_FLIGHT_STEPS`] steps; an error from `row` ends the flight with that error.
     pub fn fly(
         &self,

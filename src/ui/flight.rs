@@ -127,7 +127,7 @@ fn recorder_row(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     if let Some(outcome) = bench.save_status.get() {
         match outcome {
             Ok(text) => ui.label(egui::RichText::new(text).small()),
-            Err(e) => ui.colored_label(egui::Color32::from_rgb(255, 140, 110), e),
+            Err(e) => ui.colored_label(egui::Color32::from_rgb(255, 140, 110), e.to_string()),
         };
     }
 }

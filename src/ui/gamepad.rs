@@ -14,7 +14,7 @@ use std::collections::HashSet;
 use crate::input_mapping::{
     AxisProblem, ButtonAction, ButtonMapping, InputSettings, MappedControls,
 };
-use crate::options::Notice;
+use crate::notice::Notice;
 
 /// How long the top bar still says a device was unplugged, s.
 const UNPLUGGED_SHOWN_S: f64 = 6.0;
@@ -34,7 +34,16 @@ pub struct DeviceReading {
 }
 
 /// Where the readings come from: the platform's, or a test's.
-pub type DeviceSource = Box<dyn FnMut() -> Result<Vec<DeviceReading>, String>>;
+pub type DeviceSource = Box<dyn FnMut() -> Result<Vec<DeviceReading>, DeviceError>>;
+
+/// Why the platform's gamepads and joysticks cannot be read.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DeviceError {
+    #[error("this browser has no Gamepad API")]
+    NoGamepadApi,
+    #[error("gamepads cannot be read here: {0}")]
+    Platform(String),
+}
 
 /// The device flying the aircraft.
 #[derive(Debug, Clone)]
@@ -107,7 +116,7 @@ impl Gamepads {
         let readings = match source() {
             Ok(r) => r,
             Err(why) => {
-                self.unavailable = Some(why);
+                self.unavailable = Some(why.to_string());
                 Vec::new()
             }
         };
@@ -220,16 +229,18 @@ mod browser {
             .map_or_else(Vec::new, |a| a.iter().collect())
     }
 
-    pub fn read() -> Result<Vec<DeviceReading>, String> {
-        let navigator = web_sys::window().ok_or("no window")?.navigator();
+    pub fn read() -> Result<Vec<DeviceReading>, DeviceError> {
+        let navigator = web_sys::window()
+            .ok_or_else(|| DeviceError::Platform("no window".into()))?
+            .navigator();
         let navigator = JsValue::from(navigator);
         let get_gamepads = get(&navigator, "getGamepads");
         let Some(get_gamepads) = get_gamepads.dyn_ref::<js_sys::Function>() else {
-            return Err("this browser has no Gamepad API".into());
+            return Err(DeviceError::NoGamepadApi);
         };
         let pads = get_gamepads
             .call0(&navigator)
-            .map_err(|e| format!("getGamepads() failed: {e:?}"))?;
+            .map_err(|e| DeviceError::Platform(format!("getGamepads() failed: {e:?}")))?;
         // Chromium gives an array, Firefox a GamepadList: both are array-like.
         let pads = js_sys::Array::from(&pads);
         Ok(pads
@@ -345,7 +356,7 @@ mod native {
                     .collect())
             }),
             Err(e) => {
-                let why = format!("gamepads cannot be read here: {e}");
+                let why = DeviceError::Platform(e.to_string());
                 Box::new(move || Err(why.clone()))
             }
         }
@@ -451,7 +462,7 @@ mod tests {
     #[test]
     fn a_source_that_fails_is_said_and_reads_no_device() {
         let mut g = Gamepads::default();
-        g.set_source(Box::new(|| Err("no Gamepad API".into())));
+        g.set_source(Box::new(|| Err(DeviceError::NoGamepadApi)));
         assert!(g.poll(0.016).controls.is_none());
         assert_eq!(g.unavailable.as_deref(), Some("no Gamepad API"));
     }

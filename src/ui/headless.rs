@@ -10,7 +10,8 @@ use eframe::{egui, egui_wgpu};
 use super::Workbench;
 use super::atlas::GpuViews;
 use crate::app_model::AppModel;
-use crate::options::{AppOptions, Notice};
+use crate::notice::Notice;
+use crate::options::AppOptions;
 
 /// The input of frame number `frame` of a screen of `size` points (one point a pixel), on a
 /// 60 Hz clock, with `events`.

@@ -1,32 +1,28 @@
 //! The Lessons panel: the app's own lessons and a page's exercises (`goals=`), each a chain of
-//! goals checked against the live state ([`crate::goals`]); the goal at hand with its hint,
+//! goals checked against the live state ([`crate::app_model::lessons`]); the goal at hand with its hint,
 //! and a check mark on every goal done.
 
 use eframe::egui::{self, Color32, RichText};
 
 use super::Workbench;
+use crate::app_model::{AppModel, Command};
 
-/// A goal done: what the page's `'goal'` event says.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GoalDone {
-    pub lesson: String,
-    pub index: usize,
-    pub id: String,
-    pub prompt: String,
-}
-
-pub fn lessons_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
-    let titles: Vec<String> = bench.lessons.iter().map(|l| l.title.clone()).collect();
-    let chosen = bench.lesson;
+pub fn lessons_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
+    let lessons = model.lessons();
+    let chosen = lessons.followed();
+    let mut choice = chosen;
     egui::ComboBox::from_id_salt("lesson")
-        .selected_text(chosen.map_or("none", |i| titles[i].as_str()))
+        .selected_text(chosen.map_or("none", |i| lessons.list()[i].title.as_str()))
         .show_ui(ui, |ui| {
-            ui.selectable_value(&mut bench.lesson, None, "none");
-            for (i, title) in titles.iter().enumerate() {
-                ui.selectable_value(&mut bench.lesson, Some(i), title);
+            ui.selectable_value(&mut choice, None, "none");
+            for (i, lesson) in lessons.list().iter().enumerate() {
+                ui.selectable_value(&mut choice, Some(i), &lesson.title);
             }
         });
-    let Some(lesson) = bench.lesson.and_then(|i| bench.lessons.get_mut(i)) else {
+    if choice != chosen {
+        bench.send(Command::FollowLesson(choice));
+    }
+    let Some(lesson) = lessons.followed_lesson() else {
         ui.label(RichText::new("Exercises that check themselves: choose one.").small());
         return;
     };
@@ -66,7 +62,7 @@ pub fn lessons_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
             lesson.goals.len()
         ));
         if ui.button("Start again").clicked() {
-            lesson.restart();
+            bench.send(Command::RestartLesson);
         }
     });
 }

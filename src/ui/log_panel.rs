@@ -13,8 +13,8 @@ use eframe::egui::{self, Color32, RichText};
 use super::Workbench;
 use crate::app_model::{AppModel, Command};
 use crate::log::{FlightLog, LogError, ReadOptions};
-use crate::options::Notice;
-use crate::recorder::{FlightRecording, MAGIC, Verdict};
+use crate::notice::Notice;
+use crate::recorder::{FlightRecording, Verdict, file_is_recording, starts_as_recording};
 
 /// A log to open, as the picker or a drop delivers it.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,10 +59,7 @@ impl LogRequest {
     fn recording_check(&self) -> Option<(String, bool)> {
         let (name, text) = match self {
             LogRequest::Path(path) => {
-                let mut start = [0u8; MAGIC.len()];
-                let mut file = std::fs::File::open(path).ok()?;
-                std::io::Read::read_exact(&mut file, &mut start).ok()?;
-                if start != MAGIC.as_bytes() {
+                if !file_is_recording(path) {
                     return None;
                 }
                 (
@@ -71,7 +68,7 @@ impl LogRequest {
                 )
             }
             LogRequest::Bytes { name, bytes } => {
-                if !bytes.starts_with(MAGIC.as_bytes()) {
+                if !starts_as_recording(bytes) {
                     return None;
                 }
                 (name.clone(), String::from_utf8_lossy(bytes).into_owned())

@@ -91,12 +91,6 @@ pub struct Workbench {
     pub snapshot_wanted: Option<SnapshotFor>,
     /// The on-screen stick, rudder and throttle of phones and tablets.
     pub touch: touch_controls::TouchControls,
-    /// The page's exercises (first, when given) and the app's own lessons.
-    pub lessons: Vec<crate::goals::Lesson>,
-    /// The lesson followed, if any.
-    pub lesson: Option<usize>,
-    /// Goals done since the page last asked.
-    pub goals_done: Vec<lessons_panel::GoalDone>,
 }
 
 /// Who asked for a picture of the views.
@@ -110,10 +104,7 @@ pub enum SnapshotFor {
 
 impl Workbench {
     pub fn new(options: &AppOptions, notices: Vec<Notice>) -> Self {
-        let mut bench = Self {
-            lessons: crate::goals::builtin_lessons(),
-            lesson: None,
-            goals_done: Vec::new(),
+        Self {
             view: options.view,
             mode: options.ui,
             notices,
@@ -137,17 +128,7 @@ impl Workbench {
             link_copied: None,
             snapshot_wanted: None,
             touch: touch_controls::TouchControls::default(),
-        };
-        if let Some(text) = &options.goals {
-            let said = bench.set_goals(text);
-            bench.notices.extend(said);
         }
-        // A built-in lesson asked for by name is followed, rather than the page's own goals.
-        if let Some(index) = options.lesson {
-            let own = bench.lessons.len() - crate::goals::BUILTIN_LESSONS.len();
-            bench.lesson = Some(own + index);
-        }
-        bench
     }
 
     /// The camera settings of one view slot, once it has drawn.
@@ -189,12 +170,7 @@ impl Workbench {
         self.take_logs(ui.ctx());
         self.read_keys(ui.ctx(), model, dt);
         model.advance(dt);
-        self.check_goals(model, dt);
-        if self
-            .lesson
-            .and_then(|i| self.lessons.get(i))
-            .is_some_and(crate::goals::Lesson::holding)
-        {
+        if model.lessons().holding() {
             // A goal's hold runs on frames, which a paused flight does not otherwise ask for.
             ui.ctx().request_repaint();
         }
@@ -204,51 +180,6 @@ impl Workbench {
             // Show what changed even when the simulation is paused.
             ui.ctx().request_repaint();
         }
-    }
-
-    /// The lesson's goals against this frame's state, held over the frame's `dt` of wall
-    /// time (in teach mode the flight is paused while the student holds the sliders there).
-    fn check_goals(&mut self, model: &AppModel, dt: f64) {
-        let Some(lesson) = self.lesson.and_then(|i| self.lessons.get_mut(i)) else {
-            return;
-        };
-        let r = model.readout();
-        for index in lesson.update(&r, dt) {
-            let goal = &lesson.goals[index];
-            self.goals_done.push(lessons_panel::GoalDone {
-                lesson: lesson.title.clone(),
-                index,
-                id: goal.id.clone(),
-                prompt: goal.prompt.clone(),
-            });
-        }
-    }
-
-    /// Replaces the page's exercises with `text` (the goals' JSON); returns the goals that
-    /// could not be used, by name (the others still work).
-    pub fn set_goals(&mut self, text: &str) -> Vec<Notice> {
-        let (own, errors) = crate::goals::Lesson::parse(text);
-        if self.lessons.len() > crate::goals::BUILTIN_LESSONS.len() {
-            self.lessons.remove(0);
-        }
-        self.lesson = None;
-        let usable = own.goals.len();
-        if usable > 0 {
-            self.lessons.insert(0, own);
-            self.lesson = Some(0);
-        }
-        let rest = match usable {
-            0 => "no goal could be used".to_string(),
-            1 => "the other goal still works".to_string(),
-            _ => format!("the other {usable} goals still work"),
-        };
-        errors
-            .into_iter()
-            .map(|e| Notice {
-                key: "goals".into(),
-                message: format!("{e}; {rest}"),
-            })
-            .collect()
     }
 
     /// Lays out every panel and view for the UI mode, reading the model.
@@ -270,7 +201,7 @@ impl Workbench {
                     // scroll area alone is as short as egui's minimum, 64 points).
                     let strip = (ui.available_height() * 0.45).clamp(120.0, 360.0);
                     panel.show(ui, |ui| {
-                        self.pinned_goal(ui);
+                        self.pinned_goal(ui, model);
                         egui::ScrollArea::vertical()
                             .max_height(if narrow { strip } else { f32::INFINITY })
                             .min_scrolled_height(if narrow { strip } else { 64.0 })
@@ -562,8 +493,8 @@ impl Workbench {
         &mut self,
         ctx: &egui::Context,
         purpose: SnapshotFor,
-        png: Result<Vec<u8>, String>,
-    ) -> Option<Result<Vec<u8>, String>> {
+        png: Result<Vec<u8>, snapshot::PictureError>,
+    ) -> Option<Result<Vec<u8>, snapshot::PictureError>> {
         match purpose {
             SnapshotFor::Page => Some(png),
             SnapshotFor::Save => {
@@ -572,7 +503,12 @@ impl Workbench {
                         file_name: "stereoflight-views.png".into(),
                         kind: ("PNG", "png"),
                         mime: "image/png",
-                        bytes: Box::new(move || png),
+                        bytes: Box::new(move || {
+                            png.map_err(|e| save_file::SaveError::Make {
+                                what: "picture",
+                                reason: e.to_string(),
+                            })
+                        }),
                     },
                     self.save_status.clone(),
                     ctx.clone(),
@@ -594,7 +530,10 @@ impl Workbench {
                     recording
                         .write_simulate_csv(&mut out)
                         .map(|()| out)
-                        .map_err(|e| format!("cannot write the CSV: {e}"))
+                        .map_err(|e| save_file::SaveError::Make {
+                            what: "CSV",
+                            reason: e.to_string(),
+                        })
                 }),
             )
         } else {
@@ -605,7 +544,10 @@ impl Workbench {
                     recording
                         .write(&mut out, |_, _| {})
                         .map(|()| out)
-                        .map_err(|e| format!("cannot write the recording: {e}"))
+                        .map_err(|e| save_file::SaveError::Make {
+                            what: "recording",
+                            reason: e.to_string(),
+                        })
                 }),
             )
         };
@@ -660,11 +602,11 @@ impl Workbench {
         if self.teach {
             self.teach_section(ui, model);
         }
-        let lesson_open = self.lesson.is_some();
+        let lesson_open = model.lessons().followed().is_some();
         egui::CollapsingHeader::new("Lessons")
             .id_salt("lessons")
             .default_open(lesson_open)
-            .show(ui, |ui| lessons_panel::lessons_panel(ui, self));
+            .show(ui, |ui| lessons_panel::lessons_panel(ui, model, self));
         egui::CollapsingHeader::new("Figures")
             .default_open(true)
             .show(ui, |ui| flight::figures_panel(ui, model, self));
@@ -708,8 +650,8 @@ impl Workbench {
     }
 
     /// The goal at hand of the lesson followed, and how many are done ("2/4 ✔  prompt").
-    pub(super) fn goal_at_hand(&self) -> Option<String> {
-        let lesson = self.lesson.and_then(|i| self.lessons.get(i))?;
+    pub(super) fn goal_at_hand(model: &AppModel) -> Option<String> {
+        let lesson = model.lessons().followed_lesson()?;
         let done = lesson.done_count();
         Some(match lesson.current() {
             Some(i) => format!(
@@ -723,8 +665,8 @@ impl Workbench {
 
     /// The lesson's goal at hand, over the panels and outside their scrolling, so it stays in
     /// sight while the controls it asks for are used further down.
-    fn pinned_goal(&mut self, ui: &mut egui::Ui) {
-        let Some(text) = self.goal_at_hand() else {
+    fn pinned_goal(&mut self, ui: &mut egui::Ui, model: &AppModel) {
+        let Some(text) = Self::goal_at_hand(model) else {
             return;
         };
         let shown = ui.add(

@@ -57,7 +57,7 @@ impl Workbench {
                         }
                     });
                     // A page's exercise: the goal at hand, and how many are done.
-                    if let Some(text) = self.goal_at_hand() {
+                    if let Some(text) = Self::goal_at_hand(model) {
                         let shown =
                             ui.label(RichText::new(text).color(Color32::from_rgb(255, 225, 160)));
                         self.record_rect("goal", shown.rect);

@@ -6,17 +6,32 @@ use std::sync::{Arc, Mutex};
 
 use eframe::egui;
 
+/// Why a file was not saved.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SaveError {
+    /// The file's contents could not be made (a recording that cannot be flown again, a
+    /// picture that cannot be encoded).
+    #[error("cannot make the {what}: {reason}")]
+    Make { what: &'static str, reason: String },
+    /// The chosen file could not be written.
+    #[error("cannot write {path}: {reason}")]
+    Write { path: String, reason: String },
+    /// The browser refused the download at this step.
+    #[error("the browser refused the download ({0})")]
+    Download(&'static str),
+}
+
 /// The last save's outcome, written by the saving thread or task, read by the UI.
 #[derive(Debug, Clone, Default)]
-pub struct SaveStatus(Arc<Mutex<Option<Result<String, String>>>>);
+pub struct SaveStatus(Arc<Mutex<Option<Result<String, SaveError>>>>);
 
 impl SaveStatus {
     /// "saved to …" or the error, if a save has finished.
-    pub fn get(&self) -> Option<Result<String, String>> {
+    pub fn get(&self) -> Option<Result<String, SaveError>> {
         self.0.lock().ok().and_then(|s| s.clone())
     }
 
-    fn set(&self, outcome: Result<String, String>) {
+    fn set(&self, outcome: Result<String, SaveError>) {
         if let Ok(mut s) = self.0.lock() {
             *s = Some(outcome);
         }
@@ -24,7 +39,7 @@ impl SaveStatus {
 }
 
 /// Makes a file's bytes (run once the user has chosen where; natively on the saving thread).
-pub type MakeBytes = Box<dyn FnOnce() -> Result<Vec<u8>, String> + Send>;
+pub type MakeBytes = Box<dyn FnOnce() -> Result<Vec<u8>, SaveError> + Send>;
 
 /// What a save writes: its suggested file name, the kind of file, and the bytes (made when
 /// the user has chosen where, so a cancelled dialog costs nothing).
@@ -51,7 +66,10 @@ pub fn save(request: SaveRequest, status: SaveStatus, ctx: egui::Context) {
         let outcome = (request.bytes)().and_then(|bytes| {
             std::fs::write(&path, &bytes)
                 .map(|()| format!("saved {} to {}", size_text(bytes.len()), path.display()))
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))
+                .map_err(|e| SaveError::Write {
+                    path: path.display().to_string(),
+                    reason: e.to_string(),
+                })
         });
         status.set(outcome);
         ctx.request_repaint();
@@ -76,9 +94,9 @@ pub fn save(request: SaveRequest, status: SaveStatus, ctx: egui::Context) {
 
 /// Hands `bytes` to the browser as a download named `file_name`.
 #[cfg(target_arch = "wasm32")]
-pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<(), SaveError> {
     use wasm_bindgen::JsCast;
-    let fail = |what: &str| format!("the browser refused the download ({what})");
+    let fail = SaveError::Download;
     let array = js_sys::Uint8Array::from(bytes);
     let parts = js_sys::Array::of1(&array);
     let options = web_sys::BlobPropertyBag::new();

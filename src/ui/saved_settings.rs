@@ -7,12 +7,27 @@
 //! compiles egui's serde support in, which put 233 kB of `ron` alone into the wasm (before
 //! wasm-opt) for one JSON string, and took the web build past its 2.5 MB (gzipped) goal.
 
+/// Why a setting could not be kept for the next visit.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum StoreError {
+    #[error("the browser gives this page no localStorage")]
+    NoLocalStorage,
+    #[error("localStorage refused it ({0})")]
+    Refused(String),
+    #[error("this system names no data folder")]
+    NoDataFolder,
+    #[error("cannot write {path}: {reason}")]
+    Write { path: String, reason: String },
+    #[error("the settings cannot be written as JSON: {0}")]
+    NotJson(String),
+}
+
 /// Where texts are kept by key.
 pub trait SettingsStore {
     fn get(&self, key: &str) -> Option<String>;
     /// Keeps `value`; says why not when it cannot (a browser in private mode, a read-only
     /// folder).
-    fn set(&mut self, key: &str, value: &str) -> Result<(), String>;
+    fn set(&mut self, key: &str, value: &str) -> Result<(), StoreError>;
 }
 
 /// The platform's store: `localStorage` in the browser.
@@ -50,11 +65,11 @@ impl SettingsStore for PlatformStore {
         Self::storage()?.get_item(key).ok().flatten()
     }
 
-    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
-        let storage = Self::storage().ok_or("the browser gives this page no localStorage")?;
+    fn set(&mut self, key: &str, value: &str) -> Result<(), StoreError> {
+        let storage = Self::storage().ok_or(StoreError::NoLocalStorage)?;
         storage
             .set_item(key, value)
-            .map_err(|e| format!("localStorage refused it ({e:?})"))
+            .map_err(|e| StoreError::Refused(format!("{e:?}")))
     }
 }
 
@@ -80,13 +95,16 @@ impl SettingsStore for PlatformStore {
         std::fs::read_to_string(self.path(key)?).ok()
     }
 
-    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
-        let path = self.path(key).ok_or("this system names no data folder")?;
+    fn set(&mut self, key: &str, value: &str) -> Result<(), StoreError> {
+        let path = self.path(key).ok_or(StoreError::NoDataFolder)?;
+        let failed = |at: &std::path::Path, e: std::io::Error| StoreError::Write {
+            path: at.display().to_string(),
+            reason: e.to_string(),
+        };
         if let Some(folder) = path.parent() {
-            std::fs::create_dir_all(folder)
-                .map_err(|e| format!("cannot create {}: {e}", folder.display()))?;
+            std::fs::create_dir_all(folder).map_err(|e| failed(folder, e))?;
         }
-        std::fs::write(&path, value).map_err(|e| format!("cannot write {}: {e}", path.display()))
+        std::fs::write(&path, value).map_err(|e| failed(&path, e))
     }
 }
 

@@ -5,8 +5,19 @@
 
 use eframe::egui;
 
+/// Why there is no picture of the views.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum PictureError {
+    #[error("no view is shown now")]
+    NoView,
+    #[error("the views lie outside the {width}×{height} frame; nothing to save")]
+    OutsideFrame { width: usize, height: usize },
+    #[error("cannot encode the picture: {0}")]
+    Encode(String),
+}
+
 /// A picture as it arrives from egui's callback: the PNG, or why there is none.
-pub type PictureSlot = std::sync::Arc<std::sync::Mutex<Option<Result<Vec<u8>, String>>>>;
+pub type PictureSlot = std::sync::Arc<std::sync::Mutex<Option<Result<Vec<u8>, PictureError>>>>;
 
 /// The PNG of `screen` (a whole frame, physical pixels) cut to `views` (points, at
 /// `pixels_per_point`).
@@ -14,15 +25,13 @@ pub fn views_png(
     screen: &egui::ColorImage,
     views: egui::Rect,
     pixels_per_point: f32,
-) -> Result<Vec<u8>, String> {
+) -> Result<Vec<u8>, PictureError> {
     let [width, height] = screen.size;
     let px = |v: f32, limit: usize| ((v * pixels_per_point).round().max(0.0) as usize).min(limit);
     let (x0, x1) = (px(views.min.x, width), px(views.max.x, width));
     let (y0, y1) = (px(views.min.y, height), px(views.max.y, height));
     if x1 <= x0 || y1 <= y0 {
-        return Err(format!(
-            "the views lie outside the {width}×{height} frame; nothing to save"
-        ));
+        return Err(PictureError::OutsideFrame { width, height });
     }
     let mut picture = image::RgbaImage::new((x1 - x0) as u32, (y1 - y0) as u32);
     for y in y0..y1 {
@@ -39,7 +48,7 @@ pub fn views_png(
     let mut png = Vec::new();
     picture
         .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| format!("cannot encode the picture: {e}"))?;
+        .map_err(|e| PictureError::Encode(e.to_string()))?;
     Ok(png)
 }
 

@@ -5,16 +5,14 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::dist::{assemble, copy_tree};
+use crate::dist::assemble;
+use crate::files::copy_tree;
+use crate::node::{e2e_dir, ensure_node_modules};
 use crate::web::{
     Profile, build_wasm, build_web, build_web_linted, serve_folder_in_background,
     serve_in_background,
 };
 use crate::{apt_install, cargo, root, run, run_counting, succeeds, target_dir};
-
-fn e2e_dir() -> PathBuf {
-    root().join("tests/e2e")
-}
 
 /// Node.js and Debian's chromium, installed with apt-get when run as root.
 fn ensure_browser() -> Result<(), String> {
@@ -36,27 +34,6 @@ fn ensure_browser() -> Result<(), String> {
         packages.join(", "),
         packages.join(" ")
     ))
-}
-
-/// `npm ci` in tests/e2e when its node_modules is missing or older than the lock file.
-pub fn ensure_node_modules() -> Result<(), String> {
-    let dir = e2e_dir();
-    let modules = dir.join("node_modules/.package-lock.json");
-    let lock = dir.join("package-lock.json");
-    let fresh = match (std::fs::metadata(&modules), std::fs::metadata(&lock)) {
-        (Ok(m), Ok(l)) => m.modified().ok() >= l.modified().ok(),
-        _ => false,
-    };
-    if fresh {
-        return Ok(());
-    }
-    if !succeeds("npm", &["--version"]) {
-        return Err("npm is not installed (sudo apt-get install nodejs npm)".into());
-    }
-    let mut npm = Command::new("npm");
-    npm.args(["ci", "--no-audit", "--no-fund"])
-        .current_dir(&dir);
-    run(npm)
 }
 
 /// Prepares everything the browser needs and serves the app (its build linted when `lint`);

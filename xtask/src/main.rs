@@ -6,6 +6,8 @@
 
 mod dist;
 mod e2e;
+mod files;
+mod node;
 mod vendor;
 mod web;
 

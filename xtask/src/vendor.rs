@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::files::{copy_tree, files_under};
 use crate::{root, run, target_dir};
 
 /// The patched crates: each one's name and the version its copy started from.
@@ -91,48 +92,15 @@ fn vendor_one(name: &str, version: &str, check: bool) -> Result<(), String> {
     }
 }
 
-/// Every file, relative to `dir`, sorted.
-fn files(dir: &Path) -> Result<Vec<PathBuf>, String> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        let entries =
-            std::fs::read_dir(&d).map_err(|e| format!("cannot read {}: {e}", d.display()))?;
-        for entry in entries.flatten() {
-            let path = entry.path();
-            if path.is_dir() {
-                stack.push(path);
-            } else if let Ok(relative) = path.strip_prefix(dir) {
-                out.push(relative.to_path_buf());
-            }
-        }
-    }
-    out.sort();
-    Ok(out)
-}
-
 /// The relative paths whose contents differ between two trees (or that only one has).
 fn compare(a: &Path, b: &Path) -> Result<Vec<String>, String> {
-    let (fa, fb) = (files(a)?, files(b)?);
-    let mut all: Vec<&PathBuf> = fa.iter().chain(fb.iter()).collect();
+    let (fa, fb) = (files_under(a)?, files_under(b)?);
+    let mut all: Vec<&String> = fa.iter().chain(fb.iter()).collect();
     all.sort();
     all.dedup();
     Ok(all
         .into_iter()
         .filter(|p| std::fs::read(a.join(p)).ok() != std::fs::read(b.join(p)).ok())
-        .map(|p| p.display().to_string())
+        .cloned()
         .collect())
-}
-
-fn copy_tree(from: &Path, to: &Path) -> Result<(), String> {
-    for file in files(from)? {
-        let target = to.join(&file);
-        if let Some(parent) = target.parent() {
-            std::fs::create_dir_all(parent)
-                .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
-        }
-        std::fs::copy(from.join(&file), &target)
-            .map_err(|e| format!("cannot copy to {}: {e}", target.display()))?;
-    }
-    Ok(())
 }

@@ -155,7 +155,7 @@ fn optimise(wasm: &Path) -> Result<(), String> {
     let wasm_opt = root().join("tests/e2e/node_modules/.bin/wasm-opt");
     if !wasm_opt.exists() {
         eprintln!("xtask: getting binaryen's wasm-opt: npm ci in tests/e2e");
-        crate::e2e::ensure_node_modules().map_err(|e| {
+        crate::node::ensure_node_modules().map_err(|e| {
             format!(
                 "{e}\nthe release build needs wasm-opt from npm's binaryen: install Node.js and npm \
                  (sudo apt-get install nodejs npm), or build with --dev"
