@@ -269,10 +269,7 @@ fn load_input_settings(store: &dyn SettingsStore) -> Result<Option<InputSettings
     })
 }
 
-fn save_input_settings(
-    store: &mut dyn SettingsStore,
-    bench: &Workbench,
-) -> Result<(), StoreError> {
+fn save_input_settings(store: &mut dyn SettingsStore, bench: &Workbench) -> Result<(), StoreError> {
     let text = serde_json::to_string(&bench.gamepads.settings)
         .map_err(|e| StoreError::NotJson(e.to_string()))?;
     store.set(INPUT_SETTINGS_KEY, &text)

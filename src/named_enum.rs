@@ -18,7 +18,11 @@ pub struct UnknownName {
 }
 
 impl UnknownName {
-    pub fn new(kind: &'static str, value: &str, valid: impl IntoIterator<Item = impl Into<String>>) -> Self {
+    pub fn new(
+        kind: &'static str,
+        value: &str,
+        valid: impl IntoIterator<Item = impl Into<String>>,
+    ) -> Self {
         Self {
             kind,
             value: value.to_string(),

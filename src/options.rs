@@ -4,8 +4,6 @@
 //! Parsing never fails: a bad value becomes a [`Notice`] that names it and the valid values, and
 //! the option keeps its default, so the app always starts.
 
-use std::fmt;
-
 use crate::aircraft::builtin_names;
 use crate::attitude::{Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;

@@ -542,5 +542,3 @@ impl FigureEntry {
             && (0.0..=Self::FARTHEST).contains(&self.clock)
     }
 }
-
-

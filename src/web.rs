@@ -150,7 +150,8 @@ impl WebHandle {
     /// The shown attitude in every chart, the phase and the clock (JSON of `model::Readout`).
     pub fn state(&self) -> Result<String, JsValue> {
         let shared = self.shared.borrow();
-        let mut state = serde_json::to_value(shared.model.readout()).map_err(|e| not_json("the state", &e))?;
+        let mut state =
+            serde_json::to_value(shared.model.readout()).map_err(|e| not_json("the state", &e))?;
         // Why the flight stopped on its own (ground contact, a non-finite state), or null.
         let halt = shared.model.sim().halt().map(|h| h.to_string());
         // The log replayed, or null.
@@ -300,10 +301,10 @@ impl WebHandle {
 
     /// The notices, taken out of the app (an embedding page shows them itself).
     #[wasm_bindgen(js_name = takeNotices)]
-    pub fn take_notices(&self) -> String {
-        let list = self.notices();
+    pub fn take_notices(&self) -> Result<String, JsValue> {
+        let list = self.notices()?;
         self.shared.borrow_mut().bench.notices.clear();
-        list
+        Ok(list)
     }
 
     /// Where a named widget was drawn last frame, `[x, y, w, h]` in CSS pixels of the canvas
@@ -352,7 +353,9 @@ impl WebHandle {
     /// Starts a figure by name; an unknown name is an error naming the valid ones.
     #[wasm_bindgen(js_name = runManeuver)]
     pub fn run_maneuver(&self, name: &str) -> Result<(), JsValue> {
-        let figure: Figure = name.parse().map_err(|e: String| JsValue::from_str(&e))?;
+        let figure: Figure = name
+            .parse()
+            .map_err(|e: crate::named_enum::UnknownName| JsValue::from_str(&e.to_string()))?;
         {
             let mut shared = self.shared.borrow_mut();
             shared.model.start_figure(figure);

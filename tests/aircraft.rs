@@ -147,7 +147,10 @@ fn a_tailslide_flips_the_nose_down() {
 #[test]
 fn bad_aircraft_definitions_are_named() {
     let err = Aircraft::builtin("cessna").unwrap_err();
-    assert!(matches!(&err, AircraftError::Unknown(u) if u.value == "cessna"), "{err:?}");
+    assert!(
+        matches!(&err, AircraftError::Unknown(u) if u.value == "cessna"),
+        "{err:?}"
+    );
     assert!(err.to_string().contains("extra300") && err.to_string().contains("aerosonde"));
     let text = include_str!("../assets/aircraft/extra300.toml");
     let broken = text.replace("mass_kg = 870.0", "mass_kg = -870.0");

@@ -37,7 +37,9 @@ fn layers_from_doc(doc: &str, heading: &str) -> Result<Layers, String> {
         })
         .collect();
     if rows.is_empty() {
-        return Err(format!("the table under '{heading}' has no rows of modules"));
+        return Err(format!(
+            "the table under '{heading}' has no rows of modules"
+        ));
     }
     let mut of = BTreeMap::new();
     for (i, (layer, modules)) in rows.iter().enumerate() {
@@ -154,8 +156,7 @@ fn crate_references(source: &str, depth: usize) -> Vec<(usize, String)> {
                     .join("\n");
                 let mut level = 0;
                 let mut expect_name = true;
-                let mut chars = tail.char_indices();
-                while let Some((i, c)) = chars.next() {
+                for (i, c) in tail.char_indices() {
                     match c {
                         '{' => level += 1,
                         '}' if level == 0 => break,
@@ -335,9 +336,8 @@ fn a_planted_upward_import_is_named() {
             "attitude/chart/deep.rs:1: `attitude` (attitude) uses `sim` (flight), a layer above",
         ],
     );
-    assert!(layers_from_doc(
-        "### L\n| a | `x` |\n| b | `x` |\n",
-        "### L"
-    )
-    .is_err_and(|e| e.contains("two layers")));
+    assert!(
+        layers_from_doc("### L\n| a | `x` |\n| b | `x` |\n", "### L")
+            .is_err_and(|e| e.contains("two layers"))
+    );
 }

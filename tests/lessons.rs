@@ -42,14 +42,21 @@ fn the_vertical_lesson_is_completed_step_by_step() {
     );
     let lesson = m.lessons().followed_lesson().expect("lesson= chooses one");
     assert_eq!(lesson.title, "Why the vertical breaks Euler angles");
-    assert_eq!(m.lessons().followed(), Some(1), "after the page's own");
+    assert_eq!(
+        m.lessons().followed(),
+        Some(2),
+        "the second built-in, after the page's own"
+    );
     hold(&mut m, 0.0, 85.0, 0.0);
     let lesson = m.lessons().followed_lesson().unwrap();
     assert!(
         lesson.is_done(0) && !lesson.is_done(1),
         "θ ≥ 80° done, the digits not yet"
     );
-    assert!(m.paused(), "teach mode's attitude pauses; the hold ran anyway");
+    assert!(
+        m.paused(),
+        "teach mode's attitude pauses; the hold ran anyway"
+    );
     hold(&mut m, 0.0, 89.9, 0.0);
     let lesson = m.lessons().followed_lesson().unwrap();
     let r = m.readout();
@@ -147,6 +154,8 @@ fn an_unknown_lesson_is_named_with_the_valid_ones() {
     let text: Vec<String> = notices.iter().map(ToString::to_string).collect();
     assert_eq!(
         text,
-        ["lesson: unknown lesson 'loops' (valid: sphere-and-symbol, vertical-breaks-euler, hammerhead-switching); no lesson chosen"]
+        [
+            "lesson: unknown lesson 'loops' (valid: sphere-and-symbol, vertical-breaks-euler, hammerhead-switching); no lesson chosen"
+        ]
     );
 }

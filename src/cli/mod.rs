@@ -79,7 +79,7 @@ pub struct AppArgs {
     #[arg(default_value = "")]
     pub options: String,
 }
-fn parse_scheme(s: &str) -> Result<Scheme, String> {
+fn parse_scheme(s: &str) -> Result<Scheme, crate::named_enum::UnknownName> {
     s.parse()
 }
 

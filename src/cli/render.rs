@@ -42,7 +42,7 @@ pub struct RenderArgs {
     pub out: PathBuf,
 }
 
-fn parse_view(s: &str) -> Result<crate::scene::View, String> {
+fn parse_view(s: &str) -> Result<crate::scene::View, crate::named_enum::UnknownName> {
     s.parse()
 }
 

@@ -57,7 +57,7 @@ impl Mesh {
                         .take(3)
                         .map(str::parse)
                         .collect::<Result<_, _>>()
-                        .map_err(|e| at(number, e.to_string()))?;
+                        .map_err(|e: std::num::ParseFloatError| at(number, e.to_string()))?;
                     if xyz.len() != 3 {
                         return Err(at(number, "a vertex needs three coordinates".into()));
                     }
@@ -66,18 +66,14 @@ impl Mesh {
                 Some("f") => {
                     let corners: Vec<Vec3> = words
                         .map(|w| {
-                            let index: usize = w
-                                .split('/')
-                                .next()
-                                .unwrap_or("")
-                                .parse()
-                                .map_err(|e| at(number, e.to_string()))?;
+                            let index: usize =
+                                w.split('/').next().unwrap_or("").parse().map_err(
+                                    |e: std::num::ParseIntError| at(number, e.to_string()),
+                                )?;
                             positions
                                 .get(index.wrapping_sub(1))
                                 .copied()
-                                .ok_or_else(|| {
-                                    at(number, format!("vertex {index} does not exist"))
-                                })
+                                .ok_or_else(|| at(number, format!("vertex {index} does not exist")))
                         })
                         .collect::<Result<_, _>>()?;
                     for k in 1..corners.len().saturating_sub(1) {

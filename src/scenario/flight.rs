@@ -269,7 +269,7 @@ impl File {
         let figure = self
             .maneuver
             .as_deref()
-            .map(|m| m.parse::<Figure>().map_err(invalid))
+            .map(|m| m.parse::<Figure>().map_err(|e| invalid(e.to_string())))
             .transpose()?;
         let pilot = match (figure, self.inputs.is_empty()) {
             (Some(_), false) => {
@@ -369,7 +369,7 @@ impl File {
         let scheme = self
             .scheme
             .as_deref()
-            .map(|s| s.parse::<Scheme>().map_err(invalid))
+            .map(|s| s.parse::<Scheme>().map_err(|e| invalid(e.to_string())))
             .transpose()?
             .unwrap_or(Scheme::ThreeRegime);
         let switching = SwitchingConfig::from_degrees(

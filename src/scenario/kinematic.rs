@@ -219,7 +219,7 @@ impl KinematicFile {
             .collect::<Result<Vec<_>, _>>()?;
         let scheme = self
             .scheme
-            .map(|s| s.parse::<Scheme>().map_err(invalid))
+            .map(|s| s.parse::<Scheme>().map_err(|e| invalid(e.to_string())))
             .transpose()?;
         let scenario = KinematicScenario {
             initial,

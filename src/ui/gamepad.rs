@@ -216,7 +216,7 @@ fn platform_source() -> DeviceSource {
 mod browser {
     //! `navigator.getGamepads()`, read property by property so an odd object (a test's fake, a
     //! broken driver's) is read as far as it goes and never panics.
-    use super::DeviceReading;
+    use super::{DeviceError, DeviceReading};
     use wasm_bindgen::{JsCast, JsValue};
 
     fn get(object: &JsValue, key: &str) -> JsValue {
@@ -356,7 +356,7 @@ mod native {
                     .collect())
             }),
             Err(e) => {
-                let why = DeviceError::Platform(e.to_string());
+                let why = super::DeviceError::Platform(e.to_string());
                 Box::new(move || Err(why.clone()))
             }
         }
@@ -464,6 +464,9 @@ mod tests {
         let mut g = Gamepads::default();
         g.set_source(Box::new(|| Err(DeviceError::NoGamepadApi)));
         assert!(g.poll(0.016).controls.is_none());
-        assert_eq!(g.unavailable.as_deref(), Some("no Gamepad API"));
+        assert_eq!(
+            g.unavailable.as_deref(),
+            Some("this browser has no Gamepad API")
+        );
     }
 }

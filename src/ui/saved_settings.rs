@@ -16,6 +16,8 @@ pub enum StoreError {
     Refused(String),
     #[error("this system names no data folder")]
     NoDataFolder,
+    #[error("cannot create {path}: {reason}")]
+    CreateFolder { path: String, reason: String },
     #[error("cannot write {path}: {reason}")]
     Write { path: String, reason: String },
     #[error("the settings cannot be written as JSON: {0}")]
@@ -97,14 +99,16 @@ impl SettingsStore for PlatformStore {
 
     fn set(&mut self, key: &str, value: &str) -> Result<(), StoreError> {
         let path = self.path(key).ok_or(StoreError::NoDataFolder)?;
-        let failed = |at: &std::path::Path, e: std::io::Error| StoreError::Write {
-            path: at.display().to_string(),
-            reason: e.to_string(),
-        };
         if let Some(folder) = path.parent() {
-            std::fs::create_dir_all(folder).map_err(|e| failed(folder, e))?;
+            std::fs::create_dir_all(folder).map_err(|e| StoreError::CreateFolder {
+                path: folder.display().to_string(),
+                reason: e.to_string(),
+            })?;
         }
-        std::fs::write(&path, value).map_err(|e| failed(&path, e))
+        std::fs::write(&path, value).map_err(|e| StoreError::Write {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })
     }
 }
 
@@ -130,7 +134,7 @@ mod tests {
         std::fs::write(folder.join("file"), "").unwrap();
         let mut blocked = PlatformStore::in_folder(folder.join("file/below"));
         let why = blocked.set("stereoflight.input", "{}").unwrap_err();
-        assert!(why.starts_with("cannot create"), "{why}");
+        assert!(why.to_string().starts_with("cannot create"), "{why}");
         std::fs::remove_dir_all(&folder).unwrap();
     }
 }

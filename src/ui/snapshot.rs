@@ -74,6 +74,7 @@ mod tests {
         assert!(
             views_png(&screen, outside, 2.0)
                 .unwrap_err()
+                .to_string()
                 .contains("outside the 8×4 frame")
         );
     }

@@ -14,7 +14,7 @@ use std::process::Command;
 use base64::Engine;
 use sha2::{Digest, Sha384};
 
-use crate::files::{copy_tree, files_under};
+use crate::files::{copy, copy_tree, files_under};
 use crate::web::{Profile, build_web, web_dir};
 use crate::{root, run, succeeds};
 

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 /// Copies one file, making the folders it goes in.
-fn copy(from: &Path, to: &Path) -> Result<(), String> {
+pub fn copy(from: &Path, to: &Path) -> Result<(), String> {
     if let Some(parent) = to.parent() {
         std::fs::create_dir_all(parent)
             .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
@@ -43,4 +43,3 @@ pub fn copy_tree(from: &Path, to: &Path) -> Result<(), String> {
     }
     Ok(())
 }
-

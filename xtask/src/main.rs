@@ -316,6 +316,10 @@ fn test() -> Result<(), String> {
         "--lib",
         "--test",
         "vectors",
+        "--test",
+        "lessons",
+        "--test",
+        "layers",
     ]);
     let (core_passed, core_failed) = run_counting_tests(core)?;
     passed += core_passed;

@@ -31,4 +31,3 @@ pub fn ensure_node_modules() -> Result<(), String> {
         .current_dir(&dir);
     run(npm)
 }
-

@@ -4,7 +4,7 @@
 //! each patch does and what would let it go). With `--check` it only compares, and fails on any
 //! difference.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use crate::files::{copy_tree, files_under};

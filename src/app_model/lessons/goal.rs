@@ -255,19 +255,22 @@ fn condition(v: &Value, place: &str, depth: usize) -> Result<Condition, GoalErro
             valid_quantities()
         ))
     })?;
-    let quantity = name.as_str().and_then(Quantity::named).ok_or_else(|| match name {
-        Value::String(text) => err(UnknownName::new(
-            "quantity",
-            text,
-            Quantity::ALL.iter().map(|(n, _)| *n),
-        )
-        .to_string()),
-        other => err(format!(
-            "the quantity is a name, not {} (valid: {})",
-            shown(other),
-            valid_quantities()
-        )),
-    })?;
+    let quantity = name
+        .as_str()
+        .and_then(Quantity::named)
+        .ok_or_else(|| match name {
+            Value::String(text) => {
+                err(
+                    UnknownName::new("quantity", text, Quantity::ALL.iter().map(|(n, _)| *n))
+                        .to_string(),
+                )
+            }
+            other => err(format!(
+                "the quantity is a name, not {} (valid: {})",
+                shown(other),
+                valid_quantities()
+            )),
+        })?;
     let op = object.get("op").and_then(Value::as_str).unwrap_or("");
     let value = object.get("value");
     let ops = if quantity.is_text() {

@@ -1,6 +1,6 @@
 //! Exercises that check themselves: a small declarative goal format, the same for the app and
-//! for embeds, checked against the readout every frame ([`goal`], [`check`]), goals chained into
-//! lessons with their progress ([`lesson`]), the app's own lessons ([`builtin`]), and here the
+//! for embeds, checked against the readout every frame (`goal.rs`, `check.rs`), goals chained into
+//! lessons with their progress (`lesson.rs`), the app's own lessons (`builtin.rs`), and here the
 //! lessons an app instance offers, the one followed and the goals done, which [`AppModel`]
 //! owns and advances with its flight.
 //!
@@ -19,8 +19,8 @@ pub use goal::{Condition, Goal, GoalError, MAX_GOALS, MAX_HOLD_S, Quantity, Test
 pub use lesson::{Lesson, MAX_JSON_DEPTH};
 
 use crate::app_model::Readout;
-use crate::notice::Notice;
 use crate::named_enum::UnknownName;
+use crate::notice::Notice;
 
 /// A goal done: what the page's `'goal'` event says.
 #[derive(Debug, Clone, PartialEq)]
@@ -79,7 +79,10 @@ impl Lessons {
         let Some(index) = builtin_lesson_index(id) else {
             let ids: Vec<&str> = BUILTIN_LESSONS.iter().map(|(id, _)| *id).collect();
             let unknown = UnknownName::new("lesson", id, ids);
-            return Err(Notice::new("lesson", format!("{unknown}; no lesson chosen")));
+            return Err(Notice::new(
+                "lesson",
+                format!("{unknown}; no lesson chosen"),
+            ));
         };
         let own = self.list.len() - BUILTIN_LESSONS.len();
         self.followed = Some(own + index);
@@ -261,7 +264,7 @@ mod tests {
         );
         assert_eq!(
             text[1],
-            "goal 3, when: unknown op '~' for theta_deg (valid: <, <=, >, >=, within)"
+            "goal 3, when: unknown op '~' (valid: <, <=, >, >=, within) for theta_deg"
         );
         assert_eq!(
             text[2],
