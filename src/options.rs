@@ -109,6 +109,9 @@ impl Default for AppOptions {
     }
 }
 
+/// The page's own sizes: taken (an embed's `width` and `height`) and left to the page.
+pub const SIZE_KEYS: [&str; 2] = ["width", "height"];
+
 /// The keys, in the order the documentation lists them.
 pub const KEYS: [&str; 14] = [
     "maneuver",
@@ -153,7 +156,7 @@ impl AppOptions {
         let mut unknown = Vec::new();
         for (key, value) in pairs {
             let value = value.trim();
-            if !KEYS.contains(&key) && !matches!(key, "width" | "height") {
+            if !KEYS.contains(&key) && !SIZE_KEYS.contains(&key) {
                 unknown.push(key);
             } else if let Err(notice) = options.set(key, value) {
                 notices.push(notice);
