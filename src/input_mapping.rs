@@ -84,6 +84,21 @@ impl AxisBinding {
 }
 
 /// Which axes fly the aircraft: the user's settings for one kind of device.
+///
+/// A standard gamepad, its left stick pulled back two thirds of the way: nose up, shaped by
+/// the dead zone and the expo curve; the stick at rest is no deflection.
+///
+/// ```
+/// use stereoflight::input_mapping::StickMapping;
+///
+/// let pad = StickMapping::for_device("standard", 4);
+/// let (pulled, problems) = pad.read(&[0.0, 0.66, 0.0, 0.0]);
+/// assert!(problems.is_empty());
+/// let pitch = pulled.pitch.unwrap();
+/// assert!(pitch > 0.4 && pitch < 0.66, "{pitch}");
+/// let (rest, _) = pad.read(&[0.02, -0.03, 0.0, 0.0]);
+/// assert_eq!((rest.pitch, rest.roll), (Some(0.0), Some(0.0)));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StickMapping {
     /// Stick back (+1) is nose up.

@@ -91,6 +91,30 @@ impl Segment {
 }
 
 /// A recorded flight.
+///
+/// A flight recorded step by step, written to its file, read back and flown again from its
+/// controls: every state equal to the last bit.
+///
+/// ```
+/// use stereoflight::aircraft::Aircraft;
+/// use stereoflight::autopilot::Figure;
+/// use stereoflight::recorder::{FlightRecording, Verdict};
+/// use stereoflight::sim::{SimConfig, Simulation};
+///
+/// let extra = Aircraft::builtin("extra300").unwrap();
+/// let speed = extra.speeds.trim;
+/// let mut sim = Simulation::trimmed(extra, speed, SimConfig::default()).unwrap();
+/// sim.start_figure(Figure::Loop);
+/// let mut recording = FlightRecording::start(&sim);
+/// for _ in 0..240 {
+///     sim.step();
+///     recording.record_step(&sim);
+/// }
+/// let mut file = Vec::new();
+/// recording.write(&mut file, |_, _| {}).unwrap();
+/// let (read, rows) = FlightRecording::read("loop.csv", &String::from_utf8(file).unwrap()).unwrap();
+/// assert_eq!(read.verify(&rows).unwrap(), Verdict::Same { steps: 240 });
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct FlightRecording {
     pub segments: Vec<Segment>,

@@ -156,6 +156,26 @@ enum Pilot {
 }
 
 /// A running flight.
+///
+/// The Extra 300 trimmed in level flight, the stick pulled back for two seconds of wall
+/// time (the simulation takes fixed steps of 1/240 s), climbing:
+///
+/// ```
+/// use stereoflight::aircraft::{Aircraft, ControlInputs};
+/// use stereoflight::sim::{SimConfig, Simulation};
+///
+/// let extra = Aircraft::builtin("extra300").unwrap();
+/// let speed = extra.speeds.trim;
+/// let mut sim = Simulation::trimmed(extra, speed, SimConfig::default()).unwrap();
+/// let trim = *sim.inputs();
+/// sim.set_manual_inputs(ControlInputs { pitch: 0.5, ..trim });
+/// for _ in 0..120 {
+///     sim.advance(1.0 / 60.0);
+/// }
+/// assert!((sim.t() - 2.0).abs() < 1e-9);
+/// assert!(sim.state().attitude.theta() > 20f64.to_radians());
+/// assert!(sim.halt().is_none());
+/// ```
 #[derive(Debug)]
 pub struct Simulation {
     aircraft: Aircraft,

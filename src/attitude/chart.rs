@@ -120,6 +120,19 @@ pub trait ChartCoordinates: OdeState {
 }
 
 /// An attitude held in one of the four representations.
+///
+/// ```
+/// use stereoflight::attitude::{Attitude, Chart, Euler};
+///
+/// let a = Attitude::Euler(Euler::from_degrees(0.0, 75.0, 0.0));
+/// assert_eq!(a.chart(), Chart::Euler);
+/// // The same attitude in the zenith chart, and as a quaternion (scalar first).
+/// let z = a.in_chart(Chart::Zenith).unwrap();
+/// assert_eq!(z.chart(), Chart::Zenith);
+/// assert!((z.theta() - 75f64.to_radians()).abs() < 1e-14);
+/// let q = a.to_quaternion();
+/// assert!((q.norm() - 1.0).abs() < 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Attitude {
     /// In Euler angles.

@@ -5,6 +5,17 @@
 use super::chart::Representations;
 
 /// Error amplification of Eqs. (3) and (5) at pitch θ.
+///
+/// The paper's argument for switching: about one decimal digit lost at |θ| ≈ 72°, two at 84°:
+///
+/// ```
+/// use stereoflight::attitude::EulerConditioning;
+///
+/// let at = |deg: f64| EulerConditioning::at(deg.to_radians()).digits_lost;
+/// assert!((at(72.0) - 1.02).abs() < 0.01);
+/// assert!((at(84.26) - 2.0).abs() < 0.01);
+/// assert_eq!(at(0.0), 0.0);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EulerConditioning {
     /// d(tan θ)/dθ = sec²θ: amplification of errors in θ through tan θ in Eq. (5).

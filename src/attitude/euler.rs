@@ -16,6 +16,18 @@ use super::zenith::Zenith;
 
 /// Euler angles in radians. `theta` may be non-canonical (outside [−π/2, π/2]) in a state that
 /// is being integrated; [`Euler::canonical`] gives the canonical triple of the same attitude.
+///
+/// ```
+/// use stereoflight::attitude::Euler;
+///
+/// let e = Euler::from_degrees(15.0, 30.0, 35.0);
+/// // R = earth_from_body = Rz(ψ)·Ry(θ)·Rx(φ), and back.
+/// let back = Euler::from_matrix(&e.earth_from_body());
+/// assert!((back.theta - 30f64.to_radians()).abs() < 1e-15);
+/// // The same attitude in nadir coordinates: σ = ψ + φ, Eq. (8).
+/// let n = e.to_nadir().unwrap();
+/// assert!((n.sigma - 50f64.to_radians()).abs() < 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Euler {
     /// Heading ψ: longitude of the nose point A on S.

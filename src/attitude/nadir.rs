@@ -16,6 +16,21 @@ use super::ode::OdeState;
 use super::zenith::Zenith;
 
 /// Nadir coordinates (λ_n, μ_n, σ), Eq. (8).
+///
+/// Nose straight down A_n is the centre of p_n and σ = ψ + φ holds exactly, where Euler
+/// angles are singular:
+///
+/// ```
+/// use stereoflight::attitude::{Euler, Nadir};
+///
+/// let down = Euler::from_degrees(10.0, -90.0, 20.0).earth_from_body();
+/// let n = Nadir::from_matrix(&down).unwrap();
+/// assert!(n.lambda.hypot(n.mu) < 1e-15);
+/// assert!((n.sigma - 30f64.to_radians()).abs() < 1e-15);
+/// // Nose-up is the nadir chart's own pole.
+/// let up = Euler::from_degrees(0.0, 90.0, 0.0).earth_from_body();
+/// assert!(Nadir::from_matrix(&up).is_err());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Nadir {
     /// North component of A_n on p_n.

@@ -143,6 +143,20 @@ pub struct ChartSwitch {
 
 /// The regime rule of a scheme, reduced to one precomputed comparison per chart, and the log of
 /// every switch it made.
+///
+/// The three-regime rule at Θ = 60°: Euler angles until |θ| passes Θ, then the zenith chart
+/// nose-up (or the nadir chart nose-down), back to Euler angles below Θ:
+///
+/// ```
+/// use stereoflight::attitude::{Chart, ChartSwitching, Scheme, SwitchingConfig};
+///
+/// let mut rule = ChartSwitching::new(Scheme::ThreeRegime, SwitchingConfig::default());
+/// let deg = f64::to_radians;
+/// assert_eq!(rule.follow(Chart::Euler, deg(59.0), 0.0), Chart::Euler);
+/// assert_eq!(rule.follow(Chart::Euler, deg(61.0), 1.0), Chart::Zenith);
+/// assert_eq!(rule.follow(Chart::Zenith, deg(59.0), 2.0), Chart::Euler);
+/// assert_eq!(rule.follow(Chart::Euler, deg(-61.0), 3.0), Chart::Nadir);
+/// ```
 #[derive(Debug, Clone)]
 pub struct ChartSwitching {
     scheme: Scheme,

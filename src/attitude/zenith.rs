@@ -15,6 +15,20 @@ use super::nadir::Nadir;
 use super::ode::OdeState;
 
 /// Zenith coordinates (λ_z, μ_z, δ), Eq. (14).
+///
+/// Nose straight up A_z is the centre of p_z and δ = ψ − φ holds exactly:
+///
+/// ```
+/// use stereoflight::attitude::{Euler, Zenith};
+///
+/// let up = Euler::from_degrees(40.0, 90.0, 10.0).earth_from_body();
+/// let z = Zenith::from_matrix(&up).unwrap();
+/// assert!(z.lambda.hypot(z.mu) < 1e-15);
+/// assert!((z.delta - 30f64.to_radians()).abs() < 1e-15);
+/// // And back to Euler angles on the horizon, through the most exact path.
+/// let level = Zenith::from_matrix(&Euler::from_degrees(40.0, 0.0, 10.0).earth_from_body());
+/// assert!((level.unwrap().to_euler().psi - 40f64.to_radians()).abs() < 1e-14);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Zenith {
     /// North component of A_z on p_z.

@@ -96,6 +96,27 @@ pub struct Channel {
 
 /// A flight log: attitude samples at strictly increasing times, and what was logged beside
 /// them, every channel one value per attitude sample.
+///
+/// A JSBSim CSV (its header names the columns) pitching up to 85° and back, read from memory
+/// and analysed at Θ = 60°:
+///
+/// ```
+/// use stereoflight::log::{AnalysisConfig, FlightLog, LogAnalysis, ReadOptions};
+///
+/// let mut csv = String::from("Time,Phi (deg),Theta (deg),Psi (deg)\n");
+/// for i in 0..=200 {
+///     let t = i as f64 * 0.05;
+///     let theta = 85.0 * (std::f64::consts::PI * t / 10.0).sin();
+///     csv.push_str(&format!("{t},0,{theta},30\n"));
+/// }
+/// let log = FlightLog::read_bytes("pull-up.csv", csv.as_bytes(), &ReadOptions::default()).unwrap();
+/// assert_eq!(log.len(), 201);
+/// let analysis = LogAnalysis::of(&log, AnalysisConfig::default());
+/// let summary = &analysis.summary;
+/// assert_eq!(summary.vertical_excursions, 1);
+/// assert_eq!(summary.switches, 2); // into the zenith chart and out again
+/// assert!(summary.time_beyond_threshold_s > 3.0);
+/// ```
 #[derive(Clone, PartialEq)]
 pub struct FlightLog {
     /// Where it came from.
