@@ -273,7 +273,9 @@ try {
       await shot(p, `17-phone-touch-stick-${name.replace(' ', '-')}`);
       await touches('touchEnd', []);
       // One-finger swipes in the gutter beside the views scroll the page until every view and
-      // the plot have been on screen; the touch controls never lie over the top bar.
+      // the plot have been on screen; the touch controls never lie over the top bar. At this
+      // scale in software each touch waits up to a second for its frame: a swipe is four moves,
+      // and the swipes stop once everything has been seen.
       const gutter = await widget(p, 'scroll gutter');
       const central = await widget(p, 'central');
       const names = ['view:main', 'view:sphere', 'view:nadir', 'view:zenith', 'plots'];
@@ -284,13 +286,14 @@ try {
           const r = await p.evaluate((k) => window.stereoflight.widgetRect(k), n);
           if (r && r[1] < central.y + central.h && r[1] + r[3] > central.y) seen.add(n);
         }
+        if (swipe > 0 && names.every((n) => seen.has(n))) break;
         const s = await p.evaluate(() => window.stereoflight.widgetRect('touch-stick'));
         assert(!s || s[1] >= central.y - 0.5, `swipe ${swipe}: the touch stick (y ${s && s[1]}) lies over the top bar (${central.y})`);
         const before = await widget(p, 'view:main');
         const [y0, y1] = [central.y + central.h * 0.8, central.y + central.h * 0.3];
         await touches('touchStart', [[x, y0, 4]]);
-        for (let k = 1; k <= 10; k++) {
-          await touches('touchMove', [[x, y0 + (y1 - y0) * k / 10, 4]]);
+        for (let k = 1; k <= 4; k++) {
+          await touches('touchMove', [[x, y0 + (y1 - y0) * k / 4, 4]]);
           await p.waitForTimeout(16);
         }
         await touches('touchEnd', []);
@@ -318,8 +321,8 @@ try {
       const region = { x: best.r.x, y: best.top, width: best.r.w, height: best.bottom - best.top };
       const before = await p.screenshot({ clip: region });
       await touches('touchStart', [[xv - 20, yv, 2], [xv + 20, yv, 3]]);
-      for (let k = 1; k <= 8; k++) {
-        await touches('touchMove', [[xv - 20 - 6 * k, yv, 2], [xv + 20 + 6 * k, yv, 3]]);
+      for (let k = 1; k <= 4; k++) {
+        await touches('touchMove', [[xv - 20 - 12 * k, yv, 2], [xv + 20 + 12 * k, yv, 3]]);
         await p.waitForTimeout(30);
       }
       await touches('touchEnd', []);
