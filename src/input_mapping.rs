@@ -83,6 +83,87 @@ impl AxisBinding {
     }
 }
 
+/// What each source of control gives in one frame: the keyboard, a gamepad or joystick, and a
+/// phone's touch controls.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ControlSources {
+    /// The keyboard's stick, ramped (−1…1 each), and its throttle change this frame.
+    pub keys: ControlInputs,
+    pub keys_throttle: f64,
+    /// A flight key is held now.
+    pub keys_held: bool,
+    /// The keyboard's stick was moving this frame or the last (springing back after a release).
+    pub keys_moving: bool,
+    /// The gamepad's or joystick's controls, while one is plugged in.
+    pub pad: Option<MappedControls>,
+    /// The touch stick (−1…1 each) while the touch controls are shown, and the throttle a finger
+    /// on its slider sets (0…1).
+    pub touch_stick: Option<ControlInputs>,
+    pub touch_throttle: Option<f64>,
+}
+
+/// The pilot's controls this frame from every source together: the stick's deflection (each
+/// axis the sum of the sources', within ±1) and the throttle's change, given the throttle
+/// `now`, over `dt` seconds; `None` when none of them flies.
+///
+/// A held key, a stick out of its dead zone, a finger on the touch stick or on the throttle
+/// takes the controls, from a figure too (`figure_flying`); a centred pad or touch stick and the
+/// keys' stick springing back only move the controls of a flight already flown by hand, so that
+/// a figure just started is not taken over by a device at rest.
+///
+/// ```
+/// use stereoflight::aircraft::ControlInputs;
+/// use stereoflight::input_mapping::{ControlSources, MappedControls, fuse};
+///
+/// let pad = MappedControls { pitch: Some(0.0), roll: Some(0.0), ..Default::default() };
+/// let at_rest = ControlSources { pad: Some(pad), ..Default::default() };
+/// assert_eq!(fuse(&at_rest, true, 0.6, 0.02), None, "a pad at rest leaves the figure flying");
+/// let pulled = ControlSources {
+///     pad: Some(MappedControls { pitch: Some(0.8), ..pad }),
+///     keys: ControlInputs { pitch: 0.5, ..Default::default() },
+///     keys_held: true,
+///     ..Default::default()
+/// };
+/// let (stick, _) = fuse(&pulled, true, 0.6, 0.02).unwrap();
+/// assert_eq!(stick.pitch, 1.0, "the sum, within the stick's travel");
+/// ```
+pub fn fuse(
+    sources: &ControlSources,
+    figure_flying: bool,
+    now: f64,
+    dt: f64,
+) -> Option<(ControlInputs, f64)> {
+    let zero = ControlInputs::default();
+    let deflected = |c: &ControlInputs| c.pitch != 0.0 || c.roll != 0.0 || c.yaw != 0.0;
+    let device_flies = sources.pad.is_some_and(|c| c.deflected())
+        || sources.touch_stick.as_ref().is_some_and(deflected)
+        || sources.touch_throttle.is_some();
+    let device_present = sources.pad.is_some() || sources.touch_stick.is_some();
+    let manual = !figure_flying;
+    if !(sources.keys_held || device_flies || ((sources.keys_moving || device_present) && manual)) {
+        return None;
+    }
+    let both = |a: f64, b: f64, c: f64| (a + b + c).clamp(-1.0, 1.0);
+    let pad = sources.pad.map_or(zero, |c| c.over(zero));
+    let touch = sources.touch_stick.unwrap_or(zero);
+    let keys = sources.keys;
+    let stick = ControlInputs {
+        pitch: both(keys.pitch, pad.pitch, touch.pitch),
+        roll: both(keys.roll, pad.roll, touch.roll),
+        yaw: both(keys.yaw, pad.yaw, touch.yaw),
+        throttle: 0.0,
+    };
+    let mut throttle = sources.keys_throttle;
+    if let Some(c) = sources.pad {
+        throttle +=
+            c.throttle.map_or(0.0, |lever| lever - now) + c.throttle_push * THROTTLE_RATE * dt;
+    }
+    if let Some(slider) = sources.touch_throttle {
+        throttle = slider - now;
+    }
+    Some((stick, throttle))
+}
+
 /// Which axes fly the aircraft: the user's settings for one kind of device.
 ///
 /// A standard gamepad, its left stick pulled back two thirds of the way: nose up, shaped by
@@ -479,6 +560,47 @@ pub fn ramp_toward(current: f64, target: f64, rate: f64, dt: f64) -> f64 {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn the_sources_fly_together_and_a_device_at_rest_leaves_a_figure_alone() {
+        let zero = ControlInputs::default();
+        let centred = Some(zero);
+        // The touch controls shown, nothing held: a figure flies on; a hand-flown flight's
+        // controls are set (to the trim).
+        let shown = ControlSources {
+            touch_stick: centred,
+            ..Default::default()
+        };
+        assert_eq!(fuse(&shown, true, 0.5, 0.02), None);
+        assert_eq!(fuse(&shown, false, 0.5, 0.02), Some((zero, 0.0)));
+        // A finger on the throttle takes it to the slider, figure or not.
+        let throttle = ControlSources {
+            touch_stick: centred,
+            touch_throttle: Some(0.9),
+            ..Default::default()
+        };
+        let (_, change) = fuse(&throttle, true, 0.5, 0.02).unwrap();
+        assert!((change - 0.4).abs() < 1e-12);
+        // The keys' stick springing back moves a hand-flown flight only.
+        let settling = ControlSources {
+            keys: ControlInputs { roll: 0.2, ..zero },
+            keys_moving: true,
+            ..Default::default()
+        };
+        assert_eq!(fuse(&settling, true, 0.5, 0.02), None);
+        let (stick, _) = fuse(&settling, false, 0.5, 0.02).unwrap();
+        assert_eq!(stick.roll, 0.2);
+        // A sprung throttle stick pushed: the throttle moves at its rate over dt.
+        let pushed = ControlSources {
+            pad: Some(MappedControls {
+                throttle_push: 1.0,
+                ..Default::default()
+            }),
+            ..Default::default()
+        };
+        let (_, change) = fuse(&pushed, false, 0.5, 0.1).unwrap();
+        assert!((change - THROTTLE_RATE * 0.1).abs() < 1e-12);
+    }
 
     #[test]
     fn the_dead_zone_holds_the_centre_and_the_ends_reach_full_travel() {

@@ -143,7 +143,9 @@ fn advance(bar: &indicatif::ProgressBar, done: u64, total: u64, large: u64) {
 
 /// Reads `path` with the mapping flags, a progress bar on a terminal's stderr.
 pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, CliError> {
-    let mapping = flags.mapping().map_err(CliError::Usage)?;
+    let mapping = flags
+        .mapping()
+        .map_err(|e| CliError::Usage(e.to_string()))?;
     check_recording(path)?;
     let bar = progress_bar(
         "reading {msg} {bar:30} {bytes}/{total_bytes} ({eta})",

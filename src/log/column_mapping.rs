@@ -127,25 +127,79 @@ pub struct MappingFlags {
     pub airspeed: Option<String>,
 }
 
-/// `n` columns from "A,B,C", or a message naming the flag and what it got.
-fn columns<const N: usize>(flag: &str, list: &str) -> Result<[ColumnRef; N], String> {
+/// A column flag that cannot be used, named with what it got.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum FlagError {
+    /// A list with an empty column ("w,,y,z").
+    #[error(
+        "--{flag} '{}': column {index} of the list is empty (give {wanted} columns separated by commas)",
+        crate::quoted::quoted(.list)
+    )]
+    EmptyColumn {
+        /// The flag, without its dashes.
+        flag: &'static str,
+        /// What it got.
+        list: String,
+        /// The empty column's place, from 1.
+        index: usize,
+        /// How many columns the flag takes.
+        wanted: usize,
+    },
+    /// A list of the wrong length.
+    #[error(
+        "--{flag} '{}' names {found} column(s); it takes {wanted}, separated by commas",
+        crate::quoted::quoted(.list)
+    )]
+    ColumnCount {
+        /// The flag, without its dashes.
+        flag: &'static str,
+        /// What it got.
+        list: String,
+        /// How many columns it names.
+        found: usize,
+        /// How many the flag takes.
+        wanted: usize,
+    },
+    /// `--time-unit` names no unit.
+    #[error("--time-unit: {0}")]
+    TimeUnit(crate::named_enum::UnknownName),
+    /// Columns given, but not the attitude's.
+    #[error(
+        "the column flags need the attitude's columns: one of --euler-deg PSI,THETA,PHI, --euler-rad PSI,THETA,PHI, --quaternion W,X,Y,Z or --matrix R11,…,R33"
+    )]
+    NoAttitude,
+    /// More than one flag gives the attitude (their names, without dashes).
+    #[error("{} all give the attitude; give one of them", .0.iter().map(|f| format!("--{f}")).collect::<Vec<_>>().join(" and "))]
+    SeveralAttitudes(Vec<&'static str>),
+    /// Both `--rates-deg` and `--rates-rad`.
+    #[error("--rates-deg and --rates-rad both give the body rates; give one")]
+    BothRates,
+}
+
+/// `n` columns from "A,B,C", or the error naming the flag and what it got.
+fn columns<const N: usize>(flag: &'static str, list: &str) -> Result<[ColumnRef; N], FlagError> {
     let parts: Vec<ColumnRef> = list
         .split(',')
         .map(|c| ColumnRef(c.trim().to_string()))
         .collect();
     if let Some(empty) = parts.iter().position(|c| c.0.is_empty()) {
-        return Err(format!(
-            "--{flag} '{list}': column {} of the list is empty (give {N} columns separated by commas)",
-            empty + 1
-        ));
+        return Err(FlagError::EmptyColumn {
+            flag,
+            list: list.to_string(),
+            index: empty + 1,
+            wanted: N,
+        });
     }
-    let count = parts.len();
-    parts.try_into().map_err(|_| {
-        format!("--{flag} '{list}' names {count} column(s); it takes {N}, separated by commas")
+    let found = parts.len();
+    parts.try_into().map_err(|_| FlagError::ColumnCount {
+        flag,
+        list: list.to_string(),
+        found,
+        wanted: N,
     })
 }
 
-fn single(flag: &str, value: &Option<String>) -> Result<Option<ColumnRef>, String> {
+fn single(flag: &'static str, value: &Option<String>) -> Result<Option<ColumnRef>, FlagError> {
     value
         .as_ref()
         .map(|v| columns::<1>(flag, v).map(|[c]| c))
@@ -160,17 +214,15 @@ impl MappingFlags {
 
     /// The mapping these flags describe: `None` if none was given; an error naming the flag
     /// if one is malformed, or if columns were given without the attitude.
-    pub fn mapping(&self) -> Result<Option<ColumnMapping>, String> {
+    pub fn mapping(&self) -> Result<Option<ColumnMapping>, FlagError> {
         if self.is_empty() {
             return Ok(None);
         }
         let time_unit = match &self.time_unit {
-            Some(u) => u
-                .parse::<TimeUnit>()
-                .map_err(|e| format!("--time-unit: {e}"))?,
+            Some(u) => u.parse::<TimeUnit>().map_err(FlagError::TimeUnit)?,
             None => TimeUnit::Seconds,
         };
-        let given: Vec<(&str, &String)> = [
+        let given: Vec<(&'static str, &String)> = [
             ("euler-deg", &self.euler_deg),
             ("euler-rad", &self.euler_rad),
             ("quaternion", &self.quaternion),
@@ -188,23 +240,15 @@ impl MappingFlags {
             }
             [("quaternion", v)] => AttitudeColumns::Quaternion(columns("quaternion", v)?),
             [(_, v)] => AttitudeColumns::Matrix(Box::new(columns("matrix", v)?)),
-            [] => {
-                return Err("the column flags need the attitude's columns: one of --euler-deg PSI,THETA,PHI, --euler-rad PSI,THETA,PHI, --quaternion W,X,Y,Z or --matrix R11,…,R33".to_string());
-            }
+            [] => return Err(FlagError::NoAttitude),
             several => {
-                let names: Vec<String> = several.iter().map(|(f, _)| format!("--{f}")).collect();
-                return Err(format!(
-                    "{} all give the attitude; give one of them",
-                    names.join(" and ")
+                return Err(FlagError::SeveralAttitudes(
+                    several.iter().map(|(f, _)| *f).collect(),
                 ));
             }
         };
         let rates = match (&self.rates_deg, &self.rates_rad) {
-            (Some(_), Some(_)) => {
-                return Err(
-                    "--rates-deg and --rates-rad both give the body rates; give one".to_string(),
-                );
-            }
+            (Some(_), Some(_)) => return Err(FlagError::BothRates),
             (Some(v), None) => Some((columns("rates-deg", v)?, AngleUnit::Degrees)),
             (None, Some(v)) => Some((columns("rates-rad", v)?, AngleUnit::Radians)),
             (None, None) => None,
@@ -326,6 +370,7 @@ mod tests {
                 prop_assert!(result.is_ok());
             } else {
                 let e = result.unwrap_err();
+                let e = e.to_string();
                 prop_assert!(e.contains(&format!("'{list}'")) && e.contains(&format!("takes {wanted}")) || n == 0, "{}", e);
             }
         }
@@ -339,7 +384,7 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(
-            flags.mapping().unwrap_err(),
+            flags.mapping().unwrap_err().to_string(),
             "--euler-deg and --quaternion all give the attitude; give one of them"
         );
         let time_only = MappingFlags {
@@ -350,6 +395,7 @@ mod tests {
             time_only
                 .mapping()
                 .unwrap_err()
+                .to_string()
                 .contains("--quaternion W,X,Y,Z")
         );
         let bad_unit = MappingFlags {
@@ -358,7 +404,7 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(
-            bad_unit.mapping().unwrap_err(),
+            bad_unit.mapping().unwrap_err().to_string(),
             "--time-unit: unknown time unit 'min' (valid: s, ms, us)"
         );
         let empty = MappingFlags {
@@ -369,6 +415,7 @@ mod tests {
             empty
                 .mapping()
                 .unwrap_err()
+                .to_string()
                 .contains("column 2 of the list is empty")
         );
     }

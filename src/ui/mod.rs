@@ -38,7 +38,7 @@ use eframe::egui::{self, Color32, RichText};
 use crate::aircraft::ControlInputs;
 use crate::app_model::{AppModel, Command};
 use crate::autopilot::Figure;
-use crate::input_mapping::{ButtonAction, THROTTLE_RATE};
+use crate::input_mapping::{ButtonAction, ControlSources, fuse};
 use crate::notice::Notice;
 use crate::options::{AppOptions, AppView, UiMode};
 use crate::scene::ViewSettings;
@@ -346,44 +346,20 @@ impl Workbench {
             }
         }
         let touch = self.touch.read(ctx, self.gamepads.active().is_some());
-        // A held key, a stick out of its dead zone or a finger on the touch stick takes the
-        // controls from a figure; the keys' stick springing back after a release only moves
-        // the controls of a manual flight (not a figure just started), and so does a centred
-        // pad or touch stick.
-        let manual = model.sim().maneuver().is_none();
-        let zero = ControlInputs::default();
-        let pad_stick = pad.controls.map(|c| c.over(zero));
-        let deflected = |c: &ControlInputs| c.pitch != 0.0 || c.roll != 0.0 || c.yaw != 0.0;
-        let device_flies = pad.controls.is_some_and(|c| c.deflected())
-            || touch.stick.as_ref().is_some_and(deflected)
-            || touch.throttle.is_some();
-        let device_present = pad.controls.is_some() || touch.stick.is_some();
-        if !(self.stick.held
-            || device_flies
-            || ((self.stick.active || was_active || device_present) && manual))
-        {
-            return;
-        }
-        // A pad's or the touch stick's deflection is the control's whole travel, the keys' on
-        // top of it.
-        let both = |a: f64, b: f64, c: f64| (a + b + c).clamp(-1.0, 1.0);
-        let (p, t) = (pad_stick.unwrap_or(zero), touch.stick.unwrap_or(zero));
-        let deflection = ControlInputs {
-            pitch: both(stick.pitch, p.pitch, t.pitch),
-            roll: both(stick.roll, p.roll, t.roll),
-            yaw: both(stick.yaw, p.yaw, t.yaw),
-            throttle: 0.0,
+        let sources = ControlSources {
+            keys: stick,
+            keys_throttle: throttle,
+            keys_held: self.stick.held,
+            keys_moving: self.stick.active || was_active,
+            pad: pad.controls,
+            touch_stick: touch.stick,
+            touch_throttle: touch.throttle,
         };
+        let figure_flying = model.sim().maneuver().is_some();
         let now = model.sim().inputs().throttle;
-        let mut throttle = throttle;
-        if let Some(c) = pad.controls {
-            throttle +=
-                c.throttle.map_or(0.0, |lever| lever - now) + c.throttle_push * THROTTLE_RATE * dt;
+        if let Some((deflection, throttle)) = fuse(&sources, figure_flying, now, dt) {
+            model.fly_manual(deflection, throttle);
         }
-        if let Some(slider) = touch.throttle {
-            throttle = slider - now;
-        }
-        model.fly_manual(deflection, throttle);
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui, model: &AppModel, narrow: bool) {

@@ -60,18 +60,6 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
     run_counting(node, |line| line.starts_with("e2e "))
 }
 
-/// How many browser suites run at the same time.
-const BROWSER_SUITES_AT_ONCE: usize = 2;
-
-/// [`run_node`] with its output kept and handed back ([`crate::run_counting_captured`]).
-fn run_node_captured(script: &str, args: &[&str]) -> Result<(u64, u64, bool, String), String> {
-    let mut node = Command::new("node");
-    node.arg(e2e_dir().join(script))
-        .args(args)
-        .current_dir(e2e_dir());
-    crate::run_counting_captured(node, |line| line.starts_with("e2e "))
-}
-
 /// The browser tests of the app and of embedding, on both paths; screenshots go to
 /// target/e2e-shots.
 pub fn test() -> Result<(u64, u64), String> {
@@ -79,37 +67,15 @@ pub fn test() -> Result<(u64, u64), String> {
     let shots = target_dir().join("e2e-shots");
     let shots = shots.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
-    // Two suites at a time (the machine's two cores; much of a suite is waiting for frames and
-    // timeouts), the longest first; each suite's output is printed whole when it ends.
-    let jobs: Vec<(&str, &str)> = vec![
-        ("app.test.mjs", "webgl"),
+    // One suite after another: SwiftShader keeps both cores busy, and two suites at a time
+    // took 744 s where one after another takes about 620 s (docs/performance.md).
+    for (script, variant) in [
         ("app.test.mjs", "webgpu"),
-        ("embed.test.mjs", "webgl"),
+        ("app.test.mjs", "webgl"),
         ("embed.test.mjs", "webgpu"),
-    ];
-    let queue = std::sync::Mutex::new(jobs.into_iter());
-    let results = std::sync::Mutex::new(Vec::new());
-    std::thread::scope(|scope| {
-        for _ in 0..BROWSER_SUITES_AT_ONCE {
-            scope.spawn(|| {
-                loop {
-                    let job = queue.lock().ok().and_then(|mut q| q.next());
-                    let Some((script, variant)) = job else {
-                        break;
-                    };
-                    let outcome = run_node_captured(script, &[&base, variant, &shots]);
-                    if let Ok((_, _, _, text)) = &outcome {
-                        print!("{text}");
-                    }
-                    if let Ok(mut r) = results.lock() {
-                        r.push(outcome);
-                    }
-                }
-            });
-        }
-    });
-    for outcome in results.into_inner().map_err(|e| e.to_string())? {
-        let (p, f, success, _) = outcome?;
+        ("embed.test.mjs", "webgl"),
+    ] {
+        let (p, f, success) = run_node(script, &[&base, variant, &shots])?;
         passed += p;
         failed += f;
         ok &= success;

@@ -373,32 +373,6 @@ pub(crate) fn run_counting(
     Ok((passed, failed, status.success()))
 }
 
-/// [`run_counting`] for a command run beside others: its output (stdout and stderr) kept and
-/// handed back whole, so suites run at the same time do not interleave their lines.
-pub(crate) fn run_counting_captured(
-    mut command: Command,
-    summary: impl Fn(&str) -> bool,
-) -> Result<(u64, u64, bool, String), String> {
-    let shown = format!("{command:?}");
-    let start = std::time::Instant::now();
-    let output = command
-        .output()
-        .map_err(|e| format!("cannot start {shown}: {e}"))?;
-    let mut text = format!("xtask: ran {shown}\n");
-    text.push_str(&String::from_utf8_lossy(&output.stdout));
-    text.push_str(&String::from_utf8_lossy(&output.stderr));
-    let (mut passed, mut failed) = (0, 0);
-    for line in text.lines().filter(|l| summary(l)) {
-        passed += count_before(line, " passed");
-        failed += count_before(line, " failed");
-    }
-    text.push_str(&format!(
-        "xtask: took {:.0} s\n",
-        start.elapsed().as_secs_f64()
-    ));
-    Ok((passed, failed, output.status.success(), text))
-}
-
 /// `cargo test`, with one closing count for all of its test binaries; fails with it.
 fn run_counting_tests(command: Command) -> Result<(u64, u64), String> {
     let shown = format!("{command:?}");
