@@ -2,7 +2,7 @@
 // attitude, ui, autoplay, aircraft, log). A bad value shows a notice inside the app; a browser
 // with neither WebGPU nor WebGL2 gets a readable message here instead of a blank canvas.
 import { WebHandle } from './pkg/stereoflight.js';
-import { load, logBytes, touchesOnce } from './stereoflight.js';
+import { health, load, logBytes, touchesOnce } from './stereoflight.js';
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('stereoflight-canvas');
@@ -55,20 +55,14 @@ async function main() {
   canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
   canvas.addEventListener('webglcontextrestored', () => handle.restart());
   const watch = setInterval(() => {
-    // After a panic the app is stopped and its state may be unreadable: say so, once.
-    let stopped = handle.panicMessage();
-    if (!stopped) {
-      try {
-        if (handle.gpuLost()) {
-          handle.restart().catch((e) => fail(`the GPU was lost and could not be rebuilt: ${e}`));
-        }
-        return;
-      } catch (e) {
-        stopped = String(e);
-      }
+    const now = health(handle);
+    if (now?.lost) {
+      handle.restart().catch((e) => fail(`the GPU was lost and could not be rebuilt: ${e}`));
     }
+    if (!now?.stopped) return;
+    // After a panic the app is stopped and its state may be unreadable: say so, once.
     clearInterval(watch);
-    fail(`stereoflight stopped on an internal error (${stopped.trim()}). ` +
+    fail(`stereoflight stopped on an internal error (${now.stopped}). ` +
       'Reload the page to start again; the browser console has the details.');
   }, 500);
 }

@@ -230,13 +230,23 @@ export declare const EVENTS: readonly EventName[];
 export declare function load(): Promise<void>;
 /** `value` as messages quote it: whole when short, else its start and its length. */
 export declare function quoted(value: unknown): string;
-/** The name and bytes of a log; an Error naming the source when it cannot be read. */
 /** Stops the pointer events of touches at `canvas`, so the app reads each touch once (as touch events). */
 export declare function touchesOnce(canvas: HTMLCanvasElement): void;
+
+/**
+ * How a running instance's handle is: `{ stopped }` (why) after a panic in the module,
+ * `{ lost: true }` when its GPU device or context was lost (it is rebuilt from the simulation),
+ * or `null`. Read the panic first: nothing else of a stopped handle should be called.
+ */
+export declare function health(handle: {
+  panicMessage(): string | undefined;
+  gpuLost(): boolean;
+}): { stopped: string } | { lost: true } | null;
 
 /** The largest log a page reads, in bytes (256 MiB); a larger one is refused with a message. */
 export declare const MAX_LOG_BYTES: number;
 
+/** The name and bytes of a log; an Error naming the source when it cannot be read. */
 export declare function logBytes(source: LogSource): Promise<{ name: string; bytes: Uint8Array }>;
 /** Mounts an instance in `element`. */
 export declare function mount(element: HTMLElement, options?: Options): Promise<Instance>;

@@ -186,6 +186,20 @@ export function touchesOnce(canvas) {
   }
 }
 
+/// How a running instance's handle is: `{ stopped: why }` after a panic in the module (then
+/// its state may be unreadable, and nothing else of it should be called), `{ lost: true }`
+/// when its GPU device or context was lost (it is rebuilt from the simulation's CPU state), or
+/// `null`. The panic is read before anything else: a second one would replace its message.
+export function health(handle) {
+  const panic = handle.panicMessage();
+  if (panic) return { stopped: panic.trim() };
+  try {
+    return handle.gpuLost() ? { lost: true } : null;
+  } catch (e) {
+    return { stopped: e instanceof Error ? e.message : String(e) };
+  }
+}
+
 /// The largest log a page reads: 256 MiB. A one-hour PX4 log is 50–200 MB. The module holds a
 /// copy of the bytes beside the page's while it reads them, and a page's memory is smaller than
 /// a process's: a 400 MB file takes a page down. (The command line reads up to 768 MiB.)
@@ -546,9 +560,9 @@ export class Instance {
       // state unreadable; the instances on a page share the module, and each one's runner
       // records every panic in it. So after one, every instance stops with its message, read
       // before anything else is called (a second panic would replace it).
-      const panic = this.handle.panicMessage();
-      if (panic) throw new Error(panic.trim());
-      this.#follow();
+      const now = health(this.handle);
+      if (now?.stopped) throw new Error(now.stopped);
+      this.#follow(now?.lost === true);
     } catch (e) {
       const why = e instanceof Error ? e.message : String(e);
       this.stopped = true;
@@ -560,8 +574,8 @@ export class Instance {
   };
 
   /// One frame's bookkeeping: a lost device, and the 'state' and 'switch' events.
-  #follow() {
-    if (this.handle.gpuLost()) {
+  #follow(lost) {
+    if (lost) {
       this.park();
       this.wake(true);
       return;
