@@ -147,13 +147,8 @@ fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
     let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 800.0));
     app.bench.touch.shown = true;
     app.idle(3);
-    let rect = |app: &HeadlessApp, name: &str| {
-        app.rects()
-            .into_iter()
-            .find(|(n, _)| n == name)
-            .unwrap_or_else(|| panic!("no {name}"))
-            .1
-    };
+    let rect =
+        |app: &HeadlessApp, name: &str| app.rect(name).unwrap_or_else(|| panic!("no {name}"));
     let stick = rect(&app, "touch-stick");
     let view = rect(&app, "view:main");
     assert!(
@@ -205,14 +200,8 @@ fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
     let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 844.0));
     app.bench.touch.shown = true;
     app.idle(3);
-    let rect = |app: &HeadlessApp, name: &str| {
-        app.rects()
-            .into_iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, r)| r)
-    };
-    let gutter = rect(&app, "scroll gutter").expect("a scroll gutter");
-    let central = rect(&app, "central").expect("the central area");
+    let gutter = app.rect("scroll gutter").expect("a scroll gutter");
+    let central = app.rect("central").expect("the central area");
     assert!(
         gutter.width() >= 30.0 && gutter.height() > 600.0,
         "{gutter:?}"
@@ -225,13 +214,13 @@ fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
                 seen.insert(name);
             }
         }
-        if let Some(stick) = rect(&app, "touch-stick") {
+        if let Some(stick) = app.rect("touch-stick") {
             assert!(
                 stick.top() >= central.top(),
                 "swipe {swipe}: the stick {stick:?} lies over the top bar (central {central:?})"
             );
         }
-        let before = rect(&app, "view:main").unwrap();
+        let before = app.rect("view:main").unwrap();
         let id = 20 + swipe;
         let (from, to) = (egui::pos2(x, 700.0), egui::pos2(x, 300.0));
         // As the browser's touch events reach egui: the touch, and the primary pointer with it.
@@ -254,7 +243,7 @@ fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
             egui::Event::PointerGone,
         ]);
         app.idle(2);
-        let after = rect(&app, "view:main").unwrap();
+        let after = app.rect("view:main").unwrap();
         if swipe == 0 {
             assert!(
                 after.top() < before.top() - 100.0,
@@ -274,7 +263,7 @@ fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
     // The Panels strip.
     app.bench.panels_open = Some(true);
     app.idle(3);
-    let top = rect(&app, "central").unwrap().top();
+    let top = app.rect("central").unwrap().top();
     assert!(top > 844.0 * 0.4, "the panels strip ends at {top} of 844");
 }
 
@@ -290,11 +279,7 @@ fn the_top_bar_keeps_to_one_row_at_1280_with_a_pad_and_a_long_log_name() {
     });
     app.idle(3);
     let one_row = |app: &HeadlessApp, what: &str, names: [&str; 2]| {
-        let (_, panels) = app
-            .rects()
-            .into_iter()
-            .find(|(n, _)| n == "panels")
-            .unwrap();
+        let panels = app.rect("panels").unwrap();
         let below = app
             .rects()
             .into_iter()
@@ -345,13 +330,9 @@ fn the_top_bar_keeps_to_one_row_at_1280_with_a_pad_and_a_long_log_name() {
 fn teach_comes_first_and_the_goal_at_hand_stays_in_sight() {
     let (mut app, _) = HeadlessApp::new("lesson=vertical-breaks-euler", egui::vec2(1280.0, 720.0));
     app.idle(3);
-    let rect = |app: &HeadlessApp, name: &str| {
-        app.rects()
-            .into_iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, r)| r)
-    };
-    let goal = rect(&app, "pinned-goal").expect("the goal at hand over the panels");
+    let goal = app
+        .rect("pinned-goal")
+        .expect("the goal at hand over the panels");
     // Scroll the panels down: the goal stays where it is.
     let over_panel = egui::pos2(150.0, 400.0);
     for _ in 0..6 {
@@ -368,14 +349,14 @@ fn teach_comes_first_and_the_goal_at_hand_stays_in_sight() {
     }
     app.idle(3);
     assert_eq!(
-        rect(&app, "pinned-goal"),
+        app.rect("pinned-goal"),
         Some(goal),
         "the goal scrolled away"
     );
     // Teach mode: its section at the top of the panel.
     app.bench.teach = true;
     app.idle(3);
-    let teach = rect(&app, "teach-section").expect("the teach section");
+    let teach = app.rect("teach-section").expect("the teach section");
     assert!(
         teach.top() < 200.0,
         "the teach section starts at {}",
@@ -392,18 +373,17 @@ fn on_a_phone_the_keys_window_fits_the_screen_and_hides_the_touch_controls() {
     let (mut app, _) = HeadlessApp::new("", size);
     app.bench.touch.shown = true;
     app.idle(3);
-    let find = |app: &HeadlessApp, name: &str| app.rect(name);
-    assert!(find(&app, "touch-stick").is_some(), "the stick before");
-    let help = find(&app, "help").expect("the ? button");
+    assert!(app.rect("touch-stick").is_some(), "the stick before");
+    let help = app.rect("help").expect("the ? button");
     app.tap(3, help.center());
-    let window = find(&app, "help-window").expect("the keys' window opens");
+    let window = app.rect("help-window").expect("the keys' window opens");
     let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, size);
     assert!(
         screen.contains_rect(window),
         "the keys' window {window:?} lies off the screen {screen:?}"
     );
     assert!(
-        find(&app, "touch-stick").is_none(),
+        app.rect("touch-stick").is_none(),
         "the stick lies over the keys' window"
     );
     assert!(
@@ -411,11 +391,8 @@ fn on_a_phone_the_keys_window_fits_the_screen_and_hides_the_touch_controls() {
         "the keys' window {window:?} covers the ? that closes it"
     );
     app.tap(4, help.center());
-    assert!(
-        find(&app, "help-window").is_none(),
-        "a second tap closes it"
-    );
-    assert!(find(&app, "touch-stick").is_some(), "the stick again");
+    assert!(app.rect("help-window").is_none(), "a second tap closes it");
+    assert!(app.rect("touch-stick").is_some(), "the stick again");
 }
 
 /// A quick tap is a tap however slowly the frames around it are drawn: its press and release

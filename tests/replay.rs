@@ -195,12 +195,7 @@ fn the_log_panel_and_the_way_back_are_laid_out() {
         assert!(rects.iter().any(|r| r == name), "{name} in {rects:?}");
     }
     // The Log panel's scrubber spans the panel.
-    let panel_scrub = app
-        .rects()
-        .into_iter()
-        .find(|(n, _)| n == "log-scrub")
-        .unwrap()
-        .1;
+    let panel_scrub = app.rect("log-scrub").unwrap();
     assert!(panel_scrub.width() > 250.0, "{panel_scrub:?}");
     // A click on the playhead's time beside it makes a field: a time typed there is sought.
     app.model.pause();
