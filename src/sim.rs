@@ -7,6 +7,7 @@
 #![warn(missing_docs)]
 
 use std::collections::VecDeque;
+use std::ops::ControlFlow;
 
 use nalgebra::Vector3;
 
@@ -20,6 +21,17 @@ use crate::number_text::Shown;
 pub const DEFAULT_DT: f64 = 1.0 / 240.0;
 /// Default altitude of a trimmed start, m (the figures need room above the ground).
 pub const START_ALTITUDE: f64 = 1500.0;
+
+/// Why [`Simulation::fly`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FlightStop<B> {
+    /// Its caller asked, for this reason.
+    Asked(B),
+    /// The flight halted ([`Simulation::halt`]).
+    Halted(Halt),
+    /// It flew the most steps it was allowed.
+    StepLimit,
+}
 
 /// Why a simulation stopped stepping on its own; it stays stopped until it is reset, rewound
 /// or given a new state.
@@ -436,24 +448,69 @@ impl Simulation {
     }
 
     /// Advances by `real_dt` seconds of wall time (scaled by the time scale), in fixed steps,
-    /// at most `max_steps_per_advance` of them; time beyond that is dropped, not owed. Returns
-    /// the number of steps taken.
+    /// at most `max_steps_per_advance` of them; time beyond that is dropped, not owed, and so is
+    /// time while halted. Returns the number of steps taken. The app's clock over [`Self::fly`].
     pub fn advance(&mut self, real_dt: f64) -> u32 {
         if self.paused || !real_dt.is_finite() || real_dt <= 0.0 {
             return 0;
         }
         self.accumulator += real_dt * self.time_scale;
         let dt = self.config.dt;
+        let (steps, stop) = self.fly(u64::from(self.config.max_steps_per_advance), |sim| {
+            if sim.accumulator >= dt {
+                sim.accumulator -= dt;
+                ControlFlow::Continue(())
+            } else {
+                ControlFlow::Break(())
+            }
+        });
+        match stop {
+            FlightStop::StepLimit => self.accumulator = self.accumulator.min(dt),
+            FlightStop::Halted(_) => self.accumulator = 0.0,
+            FlightStop::Asked(()) => {}
+        }
+        // At most `max_steps_per_advance`, a u32.
+        steps as u32
+    }
+
+    /// The one flight loop, of the app's clock ([`Self::advance`]) and of the command line's
+    /// flights (a scenario flown to its end): before each step `each` sets
+    /// what it must (a schedule's controls) and says whether to go on; then one fixed step
+    /// ([`Self::step`]). It stops at a halt, after `max_steps` steps, or when `each` breaks, and
+    /// returns the steps flown and why it stopped.
+    ///
+    /// ```
+    /// use std::ops::ControlFlow;
+    /// use stereoflight::aircraft::Aircraft;
+    /// use stereoflight::sim::{FlightStop, SimConfig, Simulation};
+    ///
+    /// let extra = Aircraft::builtin("extra300").unwrap();
+    /// let mut sim = Simulation::trimmed(extra, 60.0, SimConfig::default()).unwrap();
+    /// // One second of flight, 240 steps.
+    /// let (steps, stop) = sim.fly(10_000, |sim| {
+    ///     if sim.t() + 1e-9 < 1.0 { ControlFlow::Continue(()) } else { ControlFlow::Break("a second") }
+    /// });
+    /// assert_eq!((steps, stop), (240, FlightStop::Asked("a second")));
+    /// ```
+    pub fn fly<B>(
+        &mut self,
+        max_steps: u64,
+        mut each: impl FnMut(&mut Self) -> ControlFlow<B>,
+    ) -> (u64, FlightStop<B>) {
         let mut steps = 0;
-        while self.accumulator >= dt && steps < self.config.max_steps_per_advance {
+        loop {
+            if let Some(halt) = self.halt {
+                return (steps, FlightStop::Halted(halt));
+            }
+            if steps >= max_steps {
+                return (steps, FlightStop::StepLimit);
+            }
+            if let ControlFlow::Break(reason) = each(self) {
+                return (steps, FlightStop::Asked(reason));
+            }
             self.step();
-            self.accumulator -= dt;
             steps += 1;
         }
-        if steps == self.config.max_steps_per_advance {
-            self.accumulator = self.accumulator.min(dt);
-        }
-        steps
     }
 
     /// One fixed step (also while paused: the single-step button).

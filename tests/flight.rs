@@ -463,3 +463,33 @@ fn a_non_finite_state_halts_with_its_quantity_and_the_last_finite_state() {
     sim.reset();
     assert!(sim.halt().is_none());
 }
+
+/// The app's clock and a scenario's flight share one loop: it stops at a halt, and the clock
+/// then takes no steps and owes no time.
+#[test]
+fn the_flight_loop_stops_at_a_halt_and_the_clock_owes_nothing_after_it() {
+    use std::ops::ControlFlow;
+    use stereoflight::attitude::{Attitude, Euler};
+    use stereoflight::sim::{FlightStop, Halt};
+    let aircraft = Aircraft::builtin("extra300").unwrap();
+    let mut sim = Simulation::trimmed(aircraft, 70.0, SimConfig::default()).unwrap();
+    sim.set_attitude(Attitude::Euler(Euler::from_degrees(0.0, -80.0, 0.0)));
+    let mut asked = 0u64;
+    let (steps, stop) = sim.fly(240 * 120, |_| {
+        asked += 1;
+        ControlFlow::<()>::Continue(())
+    });
+    assert!(
+        matches!(stop, FlightStop::Halted(Halt::GroundContact { .. })),
+        "{stop:?} after {steps} steps"
+    );
+    assert_eq!(asked, steps, "asked once before each step, not after the halt");
+    assert!(sim.state().altitude() <= 0.0);
+    let t = sim.t();
+    assert_eq!(sim.advance(1.0), 0, "a halted flight takes no steps");
+    assert_eq!(sim.t(), t);
+    // The step limit is a stop of its own.
+    sim.reset();
+    let (steps, stop) = sim.fly(10, |_| ControlFlow::<()>::Continue(()));
+    assert_eq!((steps, stop), (10, FlightStop::StepLimit));
+}

@@ -30,6 +30,8 @@
 //! throttle = 1.0                 # 0…1
 //! ```
 
+use std::ops::ControlFlow;
+
 use nalgebra::Vector3;
 use serde::Deserialize;
 
@@ -38,7 +40,7 @@ use crate::attitude::{Attitude, Euler, Scheme, SwitchingConfig};
 use crate::autopilot::Figure;
 use crate::dynamics::FlightState;
 use crate::number_text::Shown;
-use crate::sim::{DEFAULT_DT, Halt, START_ALTITUDE, SimConfig, Simulation};
+use crate::sim::{DEFAULT_DT, FlightStop, Halt, START_ALTITUDE, SimConfig, Simulation};
 
 /// A flight scenario that could not be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -635,37 +637,46 @@ impl FlightScenario {
         emit(&sim, &mut written)?;
         let mut last_row_t = sim.t();
         let mut next_row = self.output_interval;
-        let mut steps = 0u64;
-        let ended = loop {
-            if sim.t() + 0.5 * dt >= limit {
-                break if stop.is_some_and(|s| s <= self.duration.unwrap_or(MAX_DURATION)) {
-                    FlightEnd::Stop
-                } else {
-                    FlightEnd::Duration
-                };
+        let mut stepped = false;
+        // Before each step: the row of the step before, when one is due; the end of a figure or
+        // of the time; the schedule's controls for the step.
+        let (steps, stop_reason) = sim.fly(MAX_FLIGHT_STEPS, |sim| {
+            if stepped {
+                if sim.t() + 1e-9 >= next_row {
+                    if let Err(e) = emit(sim, &mut written) {
+                        return ControlFlow::Break(Err(e));
+                    }
+                    last_row_t = sim.t();
+                    next_row += self.output_interval;
+                }
+                if self.duration.is_none() && sim.maneuver().is_some_and(|(_, done)| done) {
+                    return ControlFlow::Break(Ok(FlightEnd::FigureDone));
+                }
             }
-            if steps >= MAX_FLIGHT_STEPS {
+            stepped = true;
+            if sim.t() + 0.5 * dt >= limit {
+                return ControlFlow::Break(Ok(
+                    if stop.is_some_and(|s| s <= self.duration.unwrap_or(MAX_DURATION)) {
+                        FlightEnd::Stop
+                    } else {
+                        FlightEnd::Duration
+                    },
+                ));
+            }
+            if let Pilot::Schedule(schedule) = &self.pilot {
+                sim.set_manual_inputs(Self::scheduled_inputs(schedule, sim.t()));
+            }
+            ControlFlow::Continue(())
+        });
+        let ended = match stop_reason {
+            FlightStop::Asked(end) => end?,
+            FlightStop::Halted(halt) => FlightEnd::Halted(halt),
+            FlightStop::StepLimit => {
                 return Err(FlyError::StepLimit {
                     steps,
                     t: sim.t(),
                     dt,
                 });
-            }
-            if let Pilot::Schedule(schedule) = &self.pilot {
-                sim.set_manual_inputs(Self::scheduled_inputs(schedule, sim.t()));
-            }
-            sim.step();
-            steps += 1;
-            if let Some(halt) = sim.halt() {
-                break FlightEnd::Halted(halt);
-            }
-            if sim.t() + 1e-9 >= next_row {
-                emit(&sim, &mut written)?;
-                last_row_t = sim.t();
-                next_row += self.output_interval;
-            }
-            if self.duration.is_none() && sim.maneuver().is_some_and(|(_, done)| done) {
-                break FlightEnd::FigureDone;
             }
         };
         // The last state is always a row (a non-finite one too: it says where it went).
