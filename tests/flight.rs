@@ -483,7 +483,10 @@ fn the_flight_loop_stops_at_a_halt_and_the_clock_owes_nothing_after_it() {
         matches!(stop, FlightStop::Halted(Halt::GroundContact { .. })),
         "{stop:?} after {steps} steps"
     );
-    assert_eq!(asked, steps, "asked once before each step, not after the halt");
+    assert_eq!(
+        asked, steps,
+        "asked once before each step, not after the halt"
+    );
     assert!(sim.state().altitude() <= 0.0);
     let t = sim.t();
     assert_eq!(sim.advance(1.0), 0, "a halted flight takes no steps");

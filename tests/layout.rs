@@ -193,3 +193,46 @@ fn a_flight_into_the_ground_stops_there_and_says_so() {
     assert!(app.model.sim().halt().is_none());
     assert!(!app.rects().iter().any(|(k, _)| k == "halt"));
 }
+
+/// The characters of every line of code in `dir` (comments left out), recursively.
+fn characters_of_code(dir: &std::path::Path, into: &mut std::collections::BTreeSet<char>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            characters_of_code(&path, into);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            let text = std::fs::read_to_string(&path).unwrap();
+            for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
+                into.extend(line.chars());
+            }
+        }
+    }
+}
+
+/// Every character the UI can write (those of the code's lines, which hold its text, and of
+/// the built-in lessons) has a glyph in both of the app's font families: nothing is drawn as a
+/// box. (Each headless test also fails on a missing glyph as it draws: `HeadlessApp` sets
+/// egui's `MissingGlyphPolicy::Panic`.)
+#[test]
+fn every_character_the_ui_writes_has_a_glyph_in_both_families() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut chars: std::collections::BTreeSet<char> = (' '..='~').collect();
+    characters_of_code(&root.join("src"), &mut chars);
+    for entry in std::fs::read_dir(root.join("assets/lessons")).unwrap() {
+        chars.extend(std::fs::read_to_string(entry.unwrap().path()).unwrap().chars());
+    }
+    chars.retain(|c| !c.is_control());
+    assert!(chars.contains(&'✔') && chars.contains(&'ψ'), "the scan reads the UI's text");
+    let (mut app, _) = HeadlessApp::new("", egui::vec2(1280.0, 720.0));
+    app.run(vec![]);
+    let mut missing = Vec::new();
+    for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
+        let font = egui::FontId::new(14.0, family.clone());
+        for &c in &chars {
+            if !app.ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+                missing.push(format!("{c:?} (U+{:04X}) in {family:?}", c as u32));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "no glyph for {}", missing.join(", "));
+}

@@ -15,6 +15,7 @@ pub fn apply(ctx: &egui::Context) {
     // Dark whatever the system's theme: the views are dark, and the chart colours are chosen
     // against a dark ground.
     ctx.set_theme(egui::Theme::Dark);
+    ctx.set_fonts(super::fonts::definitions());
     // Text selection in labels is checked for every label every frame (a measurable part of
     // the page's frame), and the readouts change too fast to be selected anyway. Glyphs are
     // drawn without TrueType hinting and at whole-pixel offsets only, as egui drew them before

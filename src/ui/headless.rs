@@ -88,6 +88,9 @@ impl HeadlessApp {
         bench.gamepads.set_source(Box::new(|| Ok(Vec::new())));
         let ctx = egui::Context::default();
         super::egui_settings::apply(&ctx);
+        // Every test of the UI fails on a character that none of the app's fonts has (tofu in
+        // a screenshot is easy to miss).
+        ctx.set_missing_glyph_policy(egui::MissingGlyphPolicy::Panic);
         let app = Self {
             model,
             bench,

@@ -12,6 +12,7 @@ pub mod atlas;
 pub mod charts;
 pub mod egui_settings;
 pub mod flight;
+mod fonts;
 pub mod gamepad;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;

@@ -127,6 +127,14 @@ pub fn assemble(out: &Path) -> Result<Package, String> {
     for licence in ["LICENSE-MIT", "LICENSE-APACHE"] {
         copy(&root().join(licence), &dir.join(licence))?;
     }
+    // The wasm carries three fonts (subsets of Ubuntu Light, Hack and DejaVu Sans), each under
+    // its own licence, which must go with it.
+    for licence in ["UFL.txt", "Hack-LICENSE.txt", "DejaVu-LICENSE.txt"] {
+        copy(
+            &root().join("assets/fonts").join(licence),
+            &dir.join("fonts").join(licence),
+        )?;
+    }
     std::fs::write(dir.join("package.json"), package_json(&version)).map_err(|e| e.to_string())?;
     // The README quotes hashes of the files above, then is hashed with them.
     let mut hashes: Vec<(String, String)> = Vec::new();
