@@ -200,12 +200,12 @@ impl eframe::App for StereoflightApp {
             && let Some(png) = snapshot_slot.lock().ok().and_then(|mut s| s.take())
         {
             *snapshot_for = None;
-            if let Some(for_page) = bench.snapshot_taken(ui.ctx(), purpose, png) {
+            if let Some(for_page) = bench.outbox.snapshot_taken(ui.ctx(), purpose, png) {
                 *snapshot_result = Some(for_page);
             }
         }
         bench.ui(ui, model, self.gpu.as_mut(), dt);
-        if let Some(purpose) = bench.snapshot_wanted.take()
+        if let Some(purpose) = bench.outbox.snapshot_wanted.take()
             && snapshot_for.is_none()
         {
             // The next painted frame, cut to where the views are (labels and overlays with

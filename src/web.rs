@@ -201,7 +201,10 @@ impl WebHandle {
     /// A link to this moment (what "Copy link" copies): `base` with the moment's options.
     pub fn link(&self) -> String {
         let shared = self.shared.borrow();
-        shared.bench.share_link(&shared.model)
+        shared
+            .bench
+            .outbox
+            .share_link(&shared.model, shared.bench.view, shared.bench.mode)
     }
 
     /// Asks for a picture of the views (the next frame's); [`Self::take_snapshot`] gives it.
@@ -209,7 +212,7 @@ impl WebHandle {
     pub fn request_snapshot(&self) {
         let mut shared = self.shared.borrow_mut();
         shared.snapshot_result = None;
-        shared.bench.snapshot_wanted = Some(crate::ui::SnapshotFor::Page);
+        shared.bench.outbox.snapshot_wanted = Some(crate::ui::SnapshotFor::Page);
         if let Some(ctx) = &shared.egui_ctx {
             ctx.request_repaint();
         }
@@ -268,7 +271,7 @@ impl WebHandle {
     /// The page a link opens (an embed's: the web app's `index.html` beside its script).
     #[wasm_bindgen(js_name = setLinkBase)]
     pub fn set_link_base(&self, base: &str) {
-        self.shared.borrow_mut().bench.link_base = Some(base.to_string());
+        self.shared.borrow_mut().bench.outbox.link_base = Some(base.to_string());
     }
 
     /// The switch log: `[{"t", "from", "to", "theta_deg"}]`.

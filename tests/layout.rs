@@ -219,10 +219,17 @@ fn every_character_the_ui_writes_has_a_glyph_in_both_families() {
     let mut chars: std::collections::BTreeSet<char> = (' '..='~').collect();
     characters_of_code(&root.join("src"), &mut chars);
     for entry in std::fs::read_dir(root.join("assets/lessons")).unwrap() {
-        chars.extend(std::fs::read_to_string(entry.unwrap().path()).unwrap().chars());
+        chars.extend(
+            std::fs::read_to_string(entry.unwrap().path())
+                .unwrap()
+                .chars(),
+        );
     }
     chars.retain(|c| !c.is_control());
-    assert!(chars.contains(&'✔') && chars.contains(&'ψ'), "the scan reads the UI's text");
+    assert!(
+        chars.contains(&'✔') && chars.contains(&'ψ'),
+        "the scan reads the UI's text"
+    );
     let (mut app, _) = HeadlessApp::new("", egui::vec2(1280.0, 720.0));
     app.run(vec![]);
     let mut missing = Vec::new();

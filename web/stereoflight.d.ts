@@ -257,11 +257,15 @@ export declare class Instance {
   /** The element it draws in. */
   readonly host: HTMLElement;
   /** The log shown (what 'loaded' reported), or null for the live flight. */
-  readonly log: LoadedLog | null | undefined;
+  readonly log: LoadedLog | null;
   /** The notices shown last. */
-  readonly notices: Notice[] | undefined;
+  readonly notices: Notice[];
   /** Whether it holds a GPU context now. */
   readonly isLive: boolean;
+  /** The GPU path it draws on, or '' while it holds no context. */
+  readonly backend: 'WebGPU' | 'WebGL2' | '';
+  /** Whether its simulation is paused now. */
+  readonly paused: boolean;
   play(): void;
   pause(): void;
   /** Puts the aircraft at an attitude (the simulation pauses); throws an Error naming a bad value. */

@@ -6,17 +6,19 @@ whole and with their TrueType hinting programs) were 320 kB of its gzipped size.
 outlines itself when a font has no hinting program (skrifa's autohinter), so the programs are
 dropped, and each font keeps the scripts and symbols the app can show:
 
-- Ubuntu-Light-stereoflight.ttf, the text: Latin (with Latin-1 and Extended-A/B), Greek,
-  Cyrillic, combining marks, punctuation, super- and subscripts, currency, letterlike symbols,
-  mathematical operators. From egui's Ubuntu-Light.ttf (the Ubuntu Font Family, Dalton Maag,
+- Ubuntu-Light-stereoflight.ttf, the text: Latin (Latin-1, Extended-A, Romanian's ș ț),
+  Greek, Cyrillic (Russian, Ukrainian, Belarusian, Bulgarian, Serbian, Macedonian), combining
+  marks, punctuation, super- and subscripts, currency, letterlike symbols, mathematical
+  operators. From egui's Ubuntu-Light.ttf (the Ubuntu Font Family, Dalton Maag,
   Ubuntu Font Licence 1.0: UFL.txt).
 - Hack-stereoflight.ttf, the numbers of the readouts (monospace): ASCII, Latin-1, Greek,
-  punctuation, super- and subscripts, arrows, mathematical operators, technical and geometric
-  symbols. From egui's Hack-Regular.ttf (Hack 3.003, Source Foundry, MIT licence with the
+  punctuation, super- and subscripts, the simple arrows, the common mathematical operators
+  (− √ ∞ ≈ ≠ ≤ ≥ ∂ ∆ ∑), and the geometric shapes a gamepad's buttons are named by
+  (▶ ○ □ △ ■ ● ◆). From egui's Hack-Regular.ttf (Hack 3.003, Source Foundry, MIT licence with the
   Bitstream Vera licence of its DejaVu origin: Hack-LICENSE.txt).
 - DejaVuSans-symbols-stereoflight.ttf, the last fallback for both: the check and cross marks
-  (U+2713-U+2717), combining marks (the dot of ψ̇), modifier and subscript letters (ᵀ, ₙ),
-  arrows and geometric shapes that neither font above has. From DejaVu Sans 2.37 (Debian's
+  (U+2713-U+2717), combining marks (the dot of ψ̇) and the modifier and subscript letters
+  (ᵀ, ₙ) that neither font above has. From DejaVu Sans 2.37 (Debian's
   fonts-dejavu-core; Bitstream Vera licence and public domain: DejaVu-LICENSE.txt).
 
 As each licence asks of a modified font, every subset is renamed "<name> derivative
@@ -39,20 +41,24 @@ from fontTools.ttLib import TTFont
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 TEXT = (
-    "U+0020-007E,U+00A0-024F,U+0300-036F,U+0370-03FF,U+0400-04FF,U+2000-206F,"
-    "U+2070-209F,U+20A0-20CF,U+2100-214F,U+2200-22FF,U+FB01-FB02"
+    "U+0020-007E,U+00A0-017F,U+0218-021B,U+0300-036F,U+0370-03FF,U+0400-045F,U+0490-0491,"
+    "U+2000-206F,U+2070-209F,U+20A0-20CF,U+2100-214F,U+2200-22FF,U+FB01-FB02"
 )
+# The layout features egui's shaping (harfrust) applies by default that the fonts have; the
+# others (small figures, fractions, stylistic sets) are never asked for.
+FEATURES = ["kern", "liga", "ccmp", "locl", "mark", "mkmk"]
 MONOSPACE = (
-    "U+0020-007E,U+00A0-00FF,U+0370-03FF,U+2000-206F,U+2070-209F,U+2190-21FF,"
-    "U+2200-22FF,U+25A0-25FF"
+    "U+0020-007E,U+00A0-00FF,U+0391-03C9,U+2010-2027,U+2030-203A,U+2070-209F,U+2190-2199,"
+    "U+21BA-21BB,U+2202,U+2206,U+2211-2212,U+221A,U+221E,U+2248,U+2260,U+2264-2265,"
+    "U+25A0-25A1,U+25B2-25BD,U+25B6,U+25C0,U+25C6,U+25CB,U+25CF"
 )
-SYMBOLS = "U+0300-036F,U+1D2C-1D6A,U+2090-209C,U+2713-2717"
+SYMBOLS = "U+0300-036F,U+1D40,U+2090-209C,U+2713-2717"
 
 
 def make(source, unicodes, output):
     options = subset.Options()
     options.hinting = False
-    options.layout_features = ["*"]
+    options.layout_features = FEATURES
     options.name_IDs = ["*"]
     options.name_languages = ["*"]
     options.notdef_outline = True

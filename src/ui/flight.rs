@@ -118,13 +118,13 @@ fn recorder_row(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
             .on_hover_text("The states of every step, as `stereoflight simulate` writes them");
         bench.record_rect("export-csv", export.rect);
         if save.clicked() {
-            bench.save_recording(ui.ctx(), model, false);
+            bench.outbox.save_recording(ui.ctx(), model, false);
         }
         if export.clicked() {
-            bench.save_recording(ui.ctx(), model, true);
+            bench.outbox.save_recording(ui.ctx(), model, true);
         }
     });
-    if let Some(outcome) = bench.save_status.get() {
+    if let Some(outcome) = bench.outbox.save_status.get() {
         match outcome {
             Ok(text) => ui.label(egui::RichText::new(text).small()),
             Err(e) => ui.colored_label(egui::Color32::from_rgb(255, 140, 110), e.to_string()),

@@ -2,7 +2,7 @@
 //! by `assets/fonts/make_fonts.py` (which says what each keeps, where each comes from and under
 //! which licence), and a small symbol font for the marks neither has (✔, ✕, the dot of ψ̇,
 //! ᵀ, ₙ). egui draws glyphs unhinted here (`egui_settings`), so the programs were dead weight:
-//! the three subsets are 110 kB gzipped in the browser's download where egui's two whole fonts
+//! the three subsets are 80 kB gzipped in the browser's download where egui's two whole fonts
 //! were 320 kB.
 
 use std::sync::Arc;

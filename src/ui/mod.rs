@@ -21,6 +21,7 @@ pub mod keys;
 mod layout;
 pub mod lessons_panel;
 pub mod log_panel;
+pub mod outbox;
 mod overlays;
 pub mod plots;
 pub mod readouts;
@@ -45,6 +46,7 @@ use crate::options::{AppOptions, AppView, UiMode};
 use crate::scene::ViewSettings;
 use atlas::GpuViews;
 pub use layout::Slot;
+pub use outbox::SnapshotFor;
 use plots::PlotKind;
 
 /// Below this width (points) the side panel folds away and the views stack.
@@ -82,26 +84,10 @@ pub struct Workbench {
     pub log_inbox: log_panel::LogInbox,
     /// Gamepads and joysticks, and the user's axis settings for them.
     pub gamepads: gamepad::Gamepads,
-    /// How the last save of a file went.
-    pub save_status: save_file::SaveStatus,
-    /// The page a shared link opens (the web app's `index.html`); natively a link is the
-    /// `stereoflight app` command line.
-    pub link_base: Option<String>,
-    /// When the last link was copied (the top bar says so for a moment), s ago.
-    link_copied: Option<f64>,
-    /// A picture of the views asked for this frame, and who wants it.
-    pub snapshot_wanted: Option<SnapshotFor>,
+    /// What the app hands out: saved files, copied links, pictures of the views.
+    pub outbox: outbox::Outbox,
     /// The on-screen stick, rudder and throttle of phones and tablets.
     pub touch: touch_controls::TouchControls,
-}
-
-/// Who asked for a picture of the views.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SnapshotFor {
-    /// "Save picture…": the save dialog, or a download.
-    Save,
-    /// The page's `snapshot()`.
-    Page,
 }
 
 impl Workbench {
@@ -125,10 +111,7 @@ impl Workbench {
             rects: HashMap::new(),
             log_inbox: log_panel::LogInbox::default(),
             gamepads: gamepad::Gamepads::default(),
-            save_status: save_file::SaveStatus::default(),
-            link_base: None,
-            link_copied: None,
-            snapshot_wanted: None,
+            outbox: outbox::Outbox::default(),
             touch: touch_controls::TouchControls::default(),
         }
     }
@@ -402,7 +385,7 @@ impl Workbench {
                 .on_hover_text("The views as they are now, as one PNG");
             self.record_rect("save-picture", picture.rect);
             if picture.clicked() {
-                self.snapshot_wanted = Some(SnapshotFor::Save);
+                self.outbox.snapshot_wanted = Some(SnapshotFor::Save);
             }
             self.device_label(ui);
             ui.separator();
@@ -424,16 +407,6 @@ impl Workbench {
         });
     }
 
-    /// A link to this moment: the page with the options that show it again (natively, the
-    /// command that opens it).
-    pub fn share_link(&self, model: &AppModel) -> String {
-        let query = model.moment_query(self.view, self.mode);
-        match &self.link_base {
-            Some(base) => format!("{base}?{query}"),
-            None => format!("stereoflight app \"{query}\""),
-        }
-    }
-
     /// "Copy link": the moment's link to the clipboard.
     fn copy_link_button(&mut self, ui: &mut egui::Ui, model: &AppModel) {
         let copy = ui.button("Copy link").on_hover_text(
@@ -442,17 +415,16 @@ impl Workbench {
         );
         self.record_rect("copy-link", copy.rect);
         if copy.clicked() {
-            ui.ctx().copy_text(self.share_link(model));
-            self.link_copied = Some(0.0);
+            ui.ctx()
+                .copy_text(self.outbox.share_link(model, self.view, self.mode));
+            self.outbox.link_copied();
         }
-        if let Some(age) = &mut self.link_copied {
-            *age += f64::from(ui.input(|i| i.unstable_dt));
-            if *age < 3.0 {
-                ui.label(RichText::new("copied").small());
-                ui.ctx().request_repaint();
-            } else {
-                self.link_copied = None;
-            }
+        if self
+            .outbox
+            .show_link_copied(f64::from(ui.input(|i| i.unstable_dt)))
+        {
+            ui.label(RichText::new("copied").small());
+            ui.ctx().request_repaint();
         }
     }
 
@@ -463,82 +435,6 @@ impl Workbench {
             .filter(|(name, _)| name.starts_with("view:"))
             .map(|(_, r)| *r)
             .reduce(|a, b| a.union(b))
-    }
-
-    /// Hands a finished picture of the views to whoever asked: the save dialog (or a
-    /// download), or the page (returned).
-    pub fn snapshot_taken(
-        &mut self,
-        ctx: &egui::Context,
-        purpose: SnapshotFor,
-        png: Result<Vec<u8>, snapshot::PictureError>,
-    ) -> Option<Result<Vec<u8>, snapshot::PictureError>> {
-        match purpose {
-            SnapshotFor::Page => Some(png),
-            SnapshotFor::Save => {
-                save_file::save(
-                    save_file::SaveRequest {
-                        file_name: "stereoflight-views.png".into(),
-                        kind: ("PNG", "png"),
-                        mime: "image/png",
-                        bytes: Box::new(move || {
-                            png.map_err(|e| save_file::SaveError::Make {
-                                what: "picture",
-                                reason: e.to_string(),
-                            })
-                        }),
-                    },
-                    self.save_status.clone(),
-                    ctx.clone(),
-                );
-                None
-            }
-        }
-    }
-
-    /// Saves the live flight's recording (its own file, or `export`ed as simulate's CSV).
-    pub fn save_recording(&mut self, ctx: &egui::Context, model: &AppModel, export: bool) {
-        let recording = model.recording().clone();
-        let stem = format!("stereoflight-{}", model.sim().aircraft().name);
-        let (file_name, bytes): (String, save_file::MakeBytes) = if export {
-            (
-                format!("{stem}-states.csv"),
-                Box::new(move || {
-                    let mut out = Vec::new();
-                    recording
-                        .write_simulate_csv(&mut out)
-                        .map(|()| out)
-                        .map_err(|e| save_file::SaveError::Make {
-                            what: "CSV",
-                            reason: e.to_string(),
-                        })
-                }),
-            )
-        } else {
-            (
-                format!("{stem}-flight.csv"),
-                Box::new(move || {
-                    let mut out = Vec::new();
-                    recording
-                        .write(&mut out, |_, _| {})
-                        .map(|()| out)
-                        .map_err(|e| save_file::SaveError::Make {
-                            what: "recording",
-                            reason: e.to_string(),
-                        })
-                }),
-            )
-        };
-        save_file::save(
-            save_file::SaveRequest {
-                file_name,
-                kind: ("CSV", "csv"),
-                mime: "text/csv",
-                bytes,
-            },
-            self.save_status.clone(),
-            ctx.clone(),
-        );
     }
 
     /// The gamepad or joystick flying, or the one just unplugged.

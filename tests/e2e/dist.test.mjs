@@ -68,7 +68,7 @@ const origin = `http://127.0.0.1:${server.address().port}`;
 
 const drawing = (selector) => {
   const el = document.querySelector(selector);
-  return el && el.instance && el.instance.isLive && el.instance.handle.backend() !== '';
+  return el && el.instance && el.instance.isLive && el.instance.backend !== '';
 };
 
 async function elementStats(page, selector, name) {
@@ -187,8 +187,8 @@ try {
         const actual = `sha384-${crypto.createHash('sha384').update(fs.readFileSync(path.join(packageDir, file))).digest('base64')}`;
         assert(actual === hash, `${file}: integrity.json says ${hash}, the file is ${actual}`);
       }
-      const module = fs.readFileSync(path.join(packageDir, 'stereoflight.js'), 'utf8');
-      assert(module.includes(`const WASM_INTEGRITY = '${files['pkg/stereoflight_bg.wasm']}';`), 'the module lacks the .wasm hash');
+      const module = fs.readFileSync(path.join(packageDir, 'stereoflight/loader.js'), 'utf8');
+      assert(module.includes(`const WASM_INTEGRITY = '${files['pkg/stereoflight_bg.wasm']}';`), 'the loader lacks the .wasm hash');
       const readme = fs.readFileSync(path.join(packageDir, 'README.md'), 'utf8');
       assert(readme.includes(files['stereoflight.js']) && !readme.includes('{{'), 'the README\'s hashes');
       // The README's first snippet, as an author copies it (the package at /stereoflight/ on
@@ -209,8 +209,13 @@ try {
       assert(!defined && bad.errors.some((e) => e.includes('integrity')),
         `a wrong hash: element defined ${defined}, errors ${bad.errors.join(' | ')}`);
       await bad.context().close();
-      // The README's import map, before the snippet, covers the glue module too: as given it
-      // draws, and with the glue's hash changed the import is refused.
+      // The README's import map, before the snippet, covers the modules stereoflight.js imports
+      // (its own and the glue): as given it draws, and with the glue's or the loader's hash
+      // changed the import is refused.
+      for (const module of ['pkg/stereoflight.js', 'stereoflight/loader.js', 'stereoflight/instance.js',
+        'stereoflight/element.js', 'stereoflight/budget.js', 'stereoflight/options.js', 'stereoflight/log_source.js']) {
+        assert(readme.includes(`"/stereoflight/${module}": "${files[module]}"`), `the README's import map lacks ${module}`);
+      }
       const importMap = readme.match(/```html\n(<script type="importmap">[\s\S]*?)```/)[1].replaceAll('/stereoflight/', `/ok/${packageName}/`);
       const glue = files['pkg/stereoflight.js'];
       const wrongGlue = glue.slice(0, -2) + (glue.at(-2) === 'A' ? 'B' : 'A') + glue.at(-1);
@@ -219,12 +224,17 @@ try {
       const mapped = await openPage(browser, `${origin}/ok/readme-import-map.html`);
       await until(mapped, drawing, 'stereo-flight', 'the instance under the import map to draw');
       await mapped.context().close();
-      const badMap = await openPage(browser, `${origin}/ok/readme-import-map-wrong.html`);
-      await badMap.waitForTimeout(2000);
-      const mappedDefined = await badMap.evaluate(() => !!customElements.get('stereo-flight'));
-      assert(!mappedDefined && badMap.errors.some((e) => e.includes('integrity')),
-        `a wrong glue hash in the import map: element defined ${mappedDefined}, errors ${badMap.errors.join(' | ')}`);
-      await badMap.context().close();
+      const loader = files['stereoflight/loader.js'];
+      const wrongLoader = loader.slice(0, -2) + (loader.at(-2) === 'A' ? 'B' : 'A') + loader.at(-1);
+      fs.writeFileSync(path.join(work, 'readme-import-map-wrong-loader.html'), page(importMap.replace(loader, wrongLoader) + snippet));
+      for (const [wrongPage, what] of [['readme-import-map-wrong.html', 'glue'], ['readme-import-map-wrong-loader.html', 'loader']]) {
+        const badMap = await openPage(browser, `${origin}/ok/${wrongPage}`);
+        await badMap.waitForTimeout(2000);
+        const mappedDefined = await badMap.evaluate(() => !!customElements.get('stereo-flight'));
+        assert(!mappedDefined && badMap.errors.some((e) => e.includes('integrity')),
+          `a wrong ${what} hash in the import map: element defined ${mappedDefined}, errors ${badMap.errors.join(' | ')}`);
+        await badMap.context().close();
+      }
       const manifest = JSON.parse(fs.readFileSync(path.join(packageDir, 'package.json'), 'utf8'));
       assert(manifest.type === 'module' && manifest.types === './stereoflight.d.ts'
         && manifest.exports['.'].types === './stereoflight.d.ts' && manifest.exports['.'].default === './stereoflight.js'

@@ -14,7 +14,7 @@ const { base, variant, shots, check, finish } = suite('embed.test.mjs', 'embed '
 
 const live = (id) => {
   const el = document.getElementById(id);
-  return el && el.instance && el.instance.isLive && el.instance.handle.backend() !== '';
+  return el && el.instance && el.instance.isLive && el.instance.backend !== '';
 };
 
 /// Scrolls an element into the middle of the view. Not Playwright's scrollIntoViewIfNeeded: that
@@ -48,7 +48,7 @@ try {
       await page.waitForTimeout(1200);
       const stats = await elementStats(page, `#${id}`, `docs-${id}`);
       assert(stats.variance > 100 && stats.colours > 30, `#${id} looks blank: ${JSON.stringify(stats)}`);
-      const backend = await page.evaluate((i) => document.getElementById(i).instance.handle.backend(), id);
+      const backend = await page.evaluate((i) => document.getElementById(i).instance.backend, id);
       assert(backend === EXPECTED_BACKEND[variant], `#${id} drew on ${backend}`);
     }
   });
@@ -59,7 +59,7 @@ try {
     await until(page, (t) => document.getElementById('hammerhead').instance.state().t > t + 0.3, t0,
       'the hammerhead to run while in view');
     await page.evaluate(() => window.scrollTo(0, 0));
-    await until(page, () => document.getElementById('hammerhead').instance.handle.paused(), null,
+    await until(page, () => document.getElementById('hammerhead').instance.paused, null,
       'the hammerhead to pause out of view', 10_000);
     const tPaused = await page.evaluate(() => document.getElementById('hammerhead').instance.state().t);
     await page.waitForTimeout(800);
@@ -106,7 +106,7 @@ try {
     const paused = await page.evaluate(() => {
       const v = document.getElementById('fig1').instance;
       v.pause();
-      return v.handle.paused();
+      return v.paused;
     });
     assert(paused, 'pause()');
   });
@@ -376,11 +376,11 @@ try {
         40, 0, 0x42, ...new Array(40).fill(0), 0, 0, 0x41]);
       out.crafted = await rejected(crafted);
       out.stillShown = v.state().log.name;
-      out.notice = v.root.querySelector('.notice')?.textContent ?? '';
+      out.notice = v.host.shadowRoot.querySelector('.notice')?.textContent ?? '';
       // A file dropped on the instance.
       const data = new DataTransfer();
       data.items.add(new File([bytes], 'dropped.ulg'));
-      const frame = v.root.querySelector('.frame');
+      const frame = v.host.shadowRoot.querySelector('.frame');
       const dropped = new Promise((resolve) => v.on('loaded', resolve));
       for (const type of ['dragenter', 'dragover', 'drop']) {
         frame.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));

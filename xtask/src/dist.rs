@@ -19,8 +19,14 @@ use crate::web::{Profile, build_web, web_dir};
 use crate::{root, run, succeeds};
 
 /// The web files the package carries, from `web/` (and all of `web/pkg/`).
-const WEB_FILES: [&str; 9] = [
+const WEB_FILES: [&str; 15] = [
     "stereoflight.js",
+    "stereoflight/budget.js",
+    "stereoflight/element.js",
+    "stereoflight/instance.js",
+    "stereoflight/loader.js",
+    "stereoflight/log_source.js",
+    "stereoflight/options.js",
     "stereoflight.d.ts",
     "embed.html",
     "embed.js",
@@ -31,7 +37,8 @@ const WEB_FILES: [&str; 9] = [
     "favicon.svg",
 ];
 
-/// The line of `web/stereoflight.js` the package fills with the module's hash.
+/// The module that fetches the WebAssembly, and its line the package fills with the hash.
+const WASM_LOADER: &str = "stereoflight/loader.js";
 const WASM_INTEGRITY_LINE: &str = "const WASM_INTEGRITY = '';";
 
 /// A package made: its folder and its tarball.
@@ -111,11 +118,11 @@ pub fn assemble(out: &Path) -> Result<Package, String> {
         copy(&web.join(file), &dir.join(file))?;
     }
     // The module fetches the WebAssembly with its hash.
-    let module = dir.join("stereoflight.js");
+    let module = dir.join(WASM_LOADER);
     let text = std::fs::read_to_string(&module).map_err(|e| e.to_string())?;
     if text.matches(WASM_INTEGRITY_LINE).count() != 1 {
         return Err(format!(
-            "web/stereoflight.js must hold the line `{WASM_INTEGRITY_LINE}` once, for the package to fill"
+            "web/{WASM_LOADER} must hold the line `{WASM_INTEGRITY_LINE}` once, for the package to fill"
         ));
     }
     let filled = text.replace(
@@ -183,10 +190,11 @@ fn package_json(version: &str) -> String {
     "./embed.js": "./embed.js",
     "./index.html": "./index.html",
     "./pkg/*": "./pkg/*",
+    "./stereoflight/*": "./stereoflight/*",
     "./integrity.json": "./integrity.json",
     "./package.json": "./package.json"
   }},
-  "sideEffects": ["./stereoflight.js"],
+  "sideEffects": ["./stereoflight.js", "./stereoflight/element.js"],
   "keywords": ["attitude", "euler-angles", "stereographic-projection", "flight-mechanics", "webassembly", "web-component"]
 }}
 "#
