@@ -63,6 +63,9 @@ pub struct AppOptions {
     pub attitude: Option<Euler>,
     pub ui: UiMode,
     pub autoplay: bool,
+    /// Simulated seconds per second of wall time, ×0.1–×4 (`speed=0.25`: the vertical in
+    /// slow motion).
+    pub speed: f64,
     pub aircraft: String,
     /// A flight log to replay at the start: a path natively, a URL in the browser (which the
     /// page's script fetches; the log never leaves the user's machine otherwise).
@@ -85,6 +88,9 @@ pub struct AppOptions {
     pub lesson: Option<String>,
 }
 
+/// The speeds a page may ask for, times real time (the time panel's slider's range).
+pub const SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=4.0;
+
 /// The longest `t` a link may ask the app to fly before it shows: 5 minutes of steps.
 pub const MAX_FIGURE_TIME_S: f64 = 300.0;
 
@@ -97,6 +103,7 @@ impl Default for AppOptions {
             attitude: None,
             ui: UiMode::Full,
             autoplay: true,
+            speed: 1.0,
             aircraft: "extra300".into(),
             log: None,
             scheme: None,
@@ -113,13 +120,14 @@ impl Default for AppOptions {
 pub const SIZE_KEYS: [&str; 2] = ["width", "height"];
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 14] = [
+pub const KEYS: [&str; 15] = [
     "maneuver",
     "view",
     "threshold",
     "attitude",
     "ui",
     "autoplay",
+    "speed",
     "aircraft",
     "log",
     "scheme",
@@ -265,6 +273,21 @@ impl AppOptions {
                     }
                 }
             }
+            "speed" => {
+                let speed: f64 = value
+                    .parse()
+                    .ok()
+                    .filter(|s| SPEEDS.contains(s))
+                    .ok_or_else(|| {
+                        notice(format!(
+                            "'{}' is not a speed (valid: {} to {} times real time); using 1",
+                            quoted(value),
+                            SPEEDS.start(),
+                            SPEEDS.end()
+                        ))
+                    })?;
+                self.speed = speed;
+            }
             "aircraft" => {
                 let names = builtin_names();
                 if !names.contains(&value) {
@@ -403,6 +426,23 @@ mod tests {
         let (o, notices) = AppOptions::from_query("");
         assert!(notices.is_empty());
         assert_eq!(o, AppOptions::default());
+    }
+
+    #[test]
+    fn speed_is_a_factor_of_real_time_within_the_sliders_range() {
+        let (o, notices) = AppOptions::from_query("speed=0.25");
+        assert!(notices.is_empty(), "{notices:?}");
+        assert_eq!(o.speed, 0.25);
+        for bad in ["0", "5", "fast", "NaN", "inf", "-1"] {
+            let (o, notices) = AppOptions::from_query(&format!("speed={bad}"));
+            assert_eq!(o.speed, 1.0, "{bad}");
+            assert_eq!(notices.len(), 1, "{bad}");
+            let text = notices[0].to_string();
+            assert!(
+                text.contains(bad) && text.contains("0.1 to 4"),
+                "{bad}: {text}"
+            );
+        }
     }
 
     #[test]

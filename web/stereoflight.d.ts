@@ -72,6 +72,8 @@ export interface Options {
   attitude?: string | [number, number, number] | Attitude;
   aircraft?: AircraftName;
   autoplay?: boolean | 0 | 1 | '0' | '1' | 'true' | 'false';
+  /** Simulated seconds per second, 0.1–4 (0.25: the vertical in slow motion). */
+  speed?: number | string;
   /** A flight log (ULog or CSV) to replay, by URL. */
   log?: string;
   scheme?: SchemeName;
@@ -99,6 +101,7 @@ export interface StereoFlightAttributes {
   attitude?: string;
   aircraft?: AircraftName;
   autoplay?: string;
+  speed?: string;
   log?: string;
   scheme?: SchemeName;
   hysteresis?: string;

@@ -210,6 +210,11 @@ impl AppModel {
         if let (Some(_), Some(t)) = (options.maneuver, options.figure_time) {
             model.fly_for(t);
         }
+        // Checked by the options against the time slider's range, which a replayed log's
+        // range contains.
+        if let Err(e) = model.set_time_scale(options.speed) {
+            notices.push(notice("speed", format!("{e}; using 1")));
+        }
         if !options.autoplay {
             model.pause();
         }

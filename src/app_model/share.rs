@@ -73,6 +73,10 @@ impl AppModel {
         }
         let s = self.settings();
         pairs.push(("view", view.name().to_string()));
+        let speed = self.sim().time_scale();
+        if speed != 1.0 {
+            pairs.push(("speed", exact(speed)));
+        }
         pairs.push(("threshold", exact(s.threshold_deg)));
         if s.hysteresis_deg != 0.0 {
             pairs.push(("hysteresis", exact(s.hysteresis_deg)));

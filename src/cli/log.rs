@@ -146,12 +146,16 @@ pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, C
     let mapping = flags
         .mapping()
         .map_err(|e| CliError::Usage(e.to_string()))?;
-    check_recording(path)?;
+    let options = ReadOptions { mapping };
+    if let Some(text) = recording_text(path)? {
+        return FlightLog::read_bytes(&path.display().to_string(), text.as_bytes(), &options)
+            .map_err(|e| CliError::Usage(e.to_string()));
+    }
     let bar = progress_bar(
         "reading {msg} {bar:30} {bytes}/{total_bytes} ({eta})",
         path.display().to_string(),
     );
-    let log = FlightLog::read_file(path, &ReadOptions { mapping }, &mut |done, total| {
+    let log = FlightLog::read_file(path, &options, &mut |done, total| {
         // A small file reads before a bar would be seen.
         advance(&bar, done, total, 16 << 20);
     });
@@ -159,21 +163,22 @@ pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, C
     log.map_err(|e| CliError::Usage(e.to_string()))
 }
 
-/// A flight recording (a regular file) is read as the app reads it too, so a damaged one
-/// (another format, step counts that do not match its rows, a cut file) is refused here as it is
-/// there, not read as a plain CSV.
-fn check_recording(path: &Path) -> Result<(), CliError> {
+/// The text of `path` when it is a flight recording (a regular file that starts as one), read
+/// once and checked as the app reads it, so a damaged one (another format, step counts that do
+/// not match its rows, a cut file) is refused here as it is there, not read as a plain CSV;
+/// `None` for any other file.
+fn recording_text(path: &Path) -> Result<Option<String>, CliError> {
     use std::io::Read;
     if !crate::recorder::file_is_recording(path) {
-        return Ok(());
+        return Ok(None);
     }
     let mut text = String::new();
     std::fs::File::open(path)
         .and_then(|f| f.take(crate::log::MAX_LOG_BYTES).read_to_string(&mut text))
         .map_err(|e| CliError::Usage(format!("cannot read '{}': {e}", path.display())))?;
     crate::recorder::FlightRecording::read(&path.display().to_string(), &text)
-        .map(|_| ())
-        .map_err(|e| CliError::Usage(e.to_string()))
+        .map_err(|e| CliError::Usage(e.to_string()))?;
+    Ok(Some(text))
 }
 
 pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {

@@ -82,12 +82,25 @@ pub async fn wgpu_setup() -> WgpuSetup {
     }
 }
 
+/// Why the page has no WebGPU device to share (it draws with WebGL2 then).
+#[derive(Debug, thiserror::Error)]
+enum NoWebGpu {
+    #[error("WebGPU needs a secure context")]
+    InsecureContext,
+    #[error("no WebGPU adapter: {0}")]
+    Adapter(#[from] wgpu::RequestAdapterError),
+    #[error("the adapter is {0:?}, not the browser's WebGPU")]
+    NotWebGpu(wgpu::Backend),
+    #[error("no WebGPU device: {0}")]
+    Device(#[from] wgpu::RequestDeviceError),
+}
+
 /// An adapter and a device as eframe would request them (its power preference and device
 /// descriptor), on WebGPU only.
-async fn request() -> Result<WgpuSetupExisting, String> {
+async fn request() -> Result<WgpuSetupExisting, NoWebGpu> {
     let secure = web_sys::window().is_some_and(|w| w.is_secure_context());
     if !secure {
-        return Err("WebGPU needs a secure context".into());
+        return Err(NoWebGpu::InsecureContext);
     }
     let defaults = WgpuSetupCreateNew::without_display_handle();
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
@@ -99,15 +112,13 @@ async fn request() -> Result<WgpuSetupExisting, String> {
             power_preference: defaults.power_preference,
             ..Default::default()
         })
-        .await
-        .map_err(|e| e.to_string())?;
+        .await?;
     if adapter.get_info().backend != wgpu::Backend::BrowserWebGpu {
-        return Err(format!("the adapter is {:?}", adapter.get_info().backend));
+        return Err(NoWebGpu::NotWebGpu(adapter.get_info().backend));
     }
     let (device, queue) = adapter
         .request_device(&(defaults.device_descriptor)(&adapter))
-        .await
-        .map_err(|e| e.to_string())?;
+        .await?;
     Ok(WgpuSetupExisting {
         instance,
         adapter,

@@ -36,18 +36,31 @@ fn ensure_browser() -> Result<(), String> {
     ))
 }
 
-/// Prepares everything the browser needs and serves the app (its build linted when `lint`);
-/// returns the base URL.
-pub fn prepare(profile: Profile, lint: bool) -> Result<String, String> {
+/// Prepares everything the browser needs and serves the app; returns the base URL.
+pub fn prepare(profile: Profile) -> Result<String, String> {
     ensure_browser()?;
     ensure_node_modules()?;
-    if lint {
-        build_web_linted(profile)?;
-    } else {
-        build_web(profile)?;
-    }
+    build_web(profile)?;
     let port = serve_in_background(0)?;
     Ok(format!("http://127.0.0.1:{port}"))
+}
+
+/// What the browser tests need, made while the suite's native part runs: chromium and the npm
+/// packages, the app's wasm dev build (linted), mdBook and Sphinx for the package's examples.
+/// Each cargo's output goes to a file under target/ (shown when it fails).
+pub fn prepare_in_background() -> Result<Prepared, String> {
+    ensure_browser()?;
+    ensure_node_modules()?;
+    build_web_linted(Profile::Dev, &target_dir().join("web-build.log"))?;
+    let mdbook = mdbook(Some(&target_dir().join("mdbook-install.log")))?;
+    let sphinx = sphinx_build()?;
+    Ok(Prepared { mdbook, sphinx })
+}
+
+/// The tools [`prepare_in_background`] made ready.
+pub struct Prepared {
+    mdbook: PathBuf,
+    sphinx: PathBuf,
 }
 
 /// Runs a node script, passing its output through; returns the counts of its closing
@@ -60,10 +73,11 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
     run_counting(node, |line| line.starts_with("e2e "))
 }
 
-/// The browser tests of the app and of embedding, on both paths; screenshots go to
-/// target/e2e-shots.
-pub fn test() -> Result<(u64, u64), String> {
-    let base = prepare(Profile::Dev, true)?;
+/// The browser tests of the app and of embedding, on both paths, on what `prepared` made ready;
+/// screenshots go to target/e2e-shots.
+pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
+    let port = serve_in_background(0)?;
+    let base = format!("http://127.0.0.1:{port}");
     let shots = target_dir().join("e2e-shots");
     let shots = shots.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
@@ -81,7 +95,7 @@ pub fn test() -> Result<(u64, u64), String> {
         ok &= success;
     }
     // The package for authors, made from the same build.
-    let (p, f, success) = dist_checks(&shots)?;
+    let (p, f, success) = dist_checks(&shots, &prepared)?;
     passed += p;
     failed += f;
     ok &= success;
@@ -114,7 +128,7 @@ fn prepare_baseline(profile: Profile) -> Result<String, String> {
 /// with every view showing, each beside the same measure of the baseline app and as a ratio
 /// to it; then a one-hour flight log dropped on the page (`log-bench.mjs`).
 pub fn bench() -> Result<(), String> {
-    let base = prepare(Profile::Release, false)?;
+    let base = prepare(Profile::Release)?;
     let baseline = prepare_baseline(Profile::Release)?;
     let wasm = root().join("web/pkg/stereoflight_bg.wasm");
     let wasm = wasm.to_string_lossy();
@@ -139,10 +153,11 @@ fn reports_version(bin: &Path, version: &str) -> bool {
 }
 
 /// The mdBook the package's example is built with: `cargo install`ed once into target/tools
-/// (without its `serve` and `watch` features, which a build does not need).
+/// (without its `serve` and `watch` features, which a build does not need, and unoptimised).
 const MDBOOK_VERSION: &str = "0.5.4";
 
-fn mdbook() -> Result<PathBuf, String> {
+/// `cargo install`'s output goes to `log` when given.
+fn mdbook(log: Option<&Path>) -> Result<PathBuf, String> {
     let tools = target_dir().join("tools");
     let bin = tools.join("bin/mdbook");
     if !reports_version(&bin, MDBOOK_VERSION) {
@@ -153,12 +168,17 @@ fn mdbook() -> Result<PathBuf, String> {
                 "mdbook",
                 "--locked",
                 "--no-default-features",
+                // Unoptimised: it builds in half the time, and a book of two pages in no time.
+                "--debug",
                 "--version",
             ])
             .arg(MDBOOK_VERSION)
             .arg("--root")
             .arg(&tools);
-        run(install)?;
+        match log {
+            Some(log) => crate::run_logged(install, log)?,
+            None => run(install)?,
+        }
     }
     Ok(bin)
 }
@@ -199,7 +219,7 @@ fn sphinx_build() -> Result<PathBuf, String> {
 /// built for the browser tests, in target/dist-test: its mdBook and Sphinx examples built with
 /// the package copied into them as its README says, and its typed example with the tarball
 /// installed by npm.
-pub fn dist_checks(shots: &str) -> Result<(u64, u64, bool), String> {
+pub fn dist_checks(shots: &str, tools: &Prepared) -> Result<(u64, u64, bool), String> {
     let work = target_dir().join("dist-test");
     if work.exists() {
         std::fs::remove_dir_all(&work)
@@ -209,7 +229,7 @@ pub fn dist_checks(shots: &str) -> Result<(u64, u64, bool), String> {
     let book = work.join("book-source");
     copy_tree(&package.dir.join("examples/mdbook"), &book)?;
     copy_tree(&package.dir, &book.join("src/stereoflight"))?;
-    let mut build = Command::new(mdbook()?);
+    let mut build = Command::new(&tools.mdbook);
     build
         .arg("build")
         .arg(&book)
@@ -219,7 +239,7 @@ pub fn dist_checks(shots: &str) -> Result<(u64, u64, bool), String> {
     let sphinx = work.join("sphinx-source");
     copy_tree(&package.dir.join("examples/sphinx"), &sphinx)?;
     copy_tree(&package.dir, &sphinx.join("_static/stereoflight"))?;
-    let mut build = Command::new(sphinx_build()?);
+    let mut build = Command::new(&tools.sphinx);
     build
         .args(["-q", "-W", "-b", "html"])
         .arg(&sphinx)
@@ -253,8 +273,12 @@ pub fn test_dist() -> Result<(), String> {
     ensure_browser()?;
     ensure_node_modules()?;
     build_web(Profile::Dev)?;
+    let tools = Prepared {
+        mdbook: mdbook(None)?,
+        sphinx: sphinx_build()?,
+    };
     let shots = target_dir().join("e2e-shots");
-    let (passed, failed, ok) = dist_checks(&shots.to_string_lossy())?;
+    let (passed, failed, ok) = dist_checks(&shots.to_string_lossy(), &tools)?;
     println!("xtask: the package's tests: {passed} passed, {failed} failed");
     if ok {
         Ok(())

@@ -118,6 +118,38 @@ pub(crate) fn run(mut command: Command) -> Result<(), String> {
     }
 }
 
+/// [`run`], with the command's output written to the file `log` instead of shown (a command
+/// run beside another, whose output would be mixed with it).
+pub(crate) fn run_logged(mut command: Command, log: &Path) -> Result<(), String> {
+    let shown = format!("{command:?}");
+    let file =
+        std::fs::File::create(log).map_err(|e| format!("cannot create {}: {e}", log.display()))?;
+    let copy = file.try_clone().map_err(|e| e.to_string())?;
+    eprintln!("xtask: running {shown} (its output: {})", log.display());
+    let start = std::time::Instant::now();
+    let status = command
+        .stdout(copy)
+        .stderr(file)
+        .status()
+        .map_err(|e| format!("cannot start {shown}: {e}"))?;
+    eprintln!(
+        "xtask: took {:.0} s: {shown}",
+        start.elapsed().as_secs_f64()
+    );
+    if status.success() {
+        Ok(())
+    } else {
+        let tail = std::fs::read_to_string(log).unwrap_or_default();
+        let lines: Vec<&str> = tail.lines().collect();
+        let from = lines.len().saturating_sub(60);
+        Err(format!(
+            "{shown} failed with {status}; the end of its output ({}):\n{}",
+            log.display(),
+            lines[from..].join("\n")
+        ))
+    }
+}
+
 pub(crate) fn succeeds(program: &str, args: &[&str]) -> bool {
     Command::new(program)
         .args(args)
@@ -284,6 +316,10 @@ fn test() -> Result<(), String> {
     let mut xtask = linted_cargo()?;
     xtask.args(["build", "--package", "xtask"]);
     run(xtask)?;
+    // What the browser tests need, built beside the native build and tests (in its own cargo
+    // folder): the native build leaves a core idle while one crate's front end runs, a binary
+    // links or the tests run, and the wasm build and the package's tools fill it.
+    let browser = std::thread::spawn(e2e::prepare_in_background);
     // The workspace's tests in the suite's one native configuration (xtask has none).
     const WORKSPACE_TESTS: [&str; 6] = [
         "test",
@@ -326,7 +362,11 @@ fn test() -> Result<(), String> {
     failed += core_failed;
     // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
     // entry point, src/web.rs and src/web/, which only build for wasm).
-    match e2e::test() {
+    let prepared = browser
+        .join()
+        .map_err(|_| "the browser tests' preparation panicked".to_string())
+        .and_then(|prepared| prepared);
+    match prepared.and_then(e2e::test) {
         Ok((p, f)) => {
             passed += p;
             failed += f;

@@ -1,5 +1,5 @@
-//! `build-web` and `serve`: the wasm build of the app, and `web/` served by rouille's static
-//! files on 127.0.0.1.
+//! `build-web` and `serve`: the wasm build of the app, and a static server of `web/` on
+//! 127.0.0.1 (tiny_http for HTTP, mime_guess for the content types).
 //!
 //! The wasm is built with `cargo rustc --lib --crate-type cdylib` (a `["cdylib", "rlib"]`
 //! crate type would silently skip LTO), bound with wasm-bindgen-cli-support used as a library at
@@ -54,10 +54,24 @@ pub fn build_web(profile: Profile) -> Result<PathBuf, String> {
     build_wasm("stereoflight", &web_dir().join("pkg"), profile, false)
 }
 
-/// The same, its build linted as the tests' builds are ([`crate::linted_cargo`]).
-pub fn build_web_linted(profile: Profile) -> Result<PathBuf, String> {
+/// The same, its build linted as the tests' builds are ([`crate::linted_cargo`]), its cargo's
+/// output written to `log`.
+pub fn build_web_linted(profile: Profile, log: &Path) -> Result<PathBuf, String> {
     copy_sample_logs()?;
-    build_wasm("stereoflight", &web_dir().join("pkg"), profile, true)
+    build_wasm_to(
+        "stereoflight",
+        &web_dir().join("pkg"),
+        profile,
+        true,
+        Some(log),
+    )
+}
+
+/// Cargo's build folder for the browser's builds, beside the native one (`target/web/`): a
+/// cargo of its own can build there while the native build runs (one folder takes one cargo
+/// at a time), and nothing is shared between the two anyway but a few build scripts.
+pub fn wasm_target_dir() -> PathBuf {
+    target_dir().join("web")
 }
 
 /// The logs the pages replay, copied from `tests/logs/` (kept once in the repository) to
@@ -86,27 +100,43 @@ pub fn build_wasm(
     profile: Profile,
     lint: bool,
 ) -> Result<PathBuf, String> {
+    build_wasm_to(package, out, profile, lint, None)
+}
+
+/// [`build_wasm`], with cargo's output written to `log` when given.
+fn build_wasm_to(
+    package: &str,
+    out: &Path,
+    profile: Profile,
+    lint: bool,
+    log: Option<&Path>,
+) -> Result<PathBuf, String> {
     ensure_wasm_target()?;
     let mut build = if lint {
         crate::linted_cargo()?
     } else {
         cargo()
     };
-    build.args([
-        "rustc",
-        "-p",
-        package,
-        "--lib",
-        "--crate-type",
-        "cdylib",
-        "--target",
-        "wasm32-unknown-unknown",
-        "--profile",
-        profile.cargo_profile(),
-    ]);
-    run(build)?;
+    build
+        .args([
+            "rustc",
+            "-p",
+            package,
+            "--lib",
+            "--crate-type",
+            "cdylib",
+            "--target",
+            "wasm32-unknown-unknown",
+            "--profile",
+            profile.cargo_profile(),
+        ])
+        .env("CARGO_TARGET_DIR", wasm_target_dir());
+    match log {
+        Some(log) => crate::run_logged(build, log)?,
+        None => run(build)?,
+    }
     let name = package.replace('-', "_");
-    let wasm = target_dir()
+    let wasm = wasm_target_dir()
         .join("wasm32-unknown-unknown")
         .join(profile.cargo_profile())
         .join(format!("{name}.wasm"));
@@ -180,21 +210,58 @@ fn optimise(wasm: &Path) -> Result<(), String> {
     std::fs::rename(&optimised, wasm).map_err(|e| format!("cannot replace {}: {e}", wasm.display()))
 }
 
-/// The response to one request for a file under `root`: rouille's asset matching (nothing
-/// outside `root`; the content type from the extension), `index.html` for a folder, and no
-/// caching (the suite rebuilds the files it serves).
-fn respond(request: &rouille::Request, root: &Path) -> rouille::Response {
-    if request.method() != "GET" && request.method() != "HEAD" {
-        return rouille::Response::text("GET only").with_status_code(405);
-    }
-    let url = request.url();
-    let response = if url.ends_with('/') {
-        let index = rouille::Request::fake_http("GET", format!("{url}index.html"), vec![], vec![]);
-        rouille::match_assets(&index, root)
+/// The content type of a file the server sends, by its extension (mime_guess's table, with
+/// `charset=utf-8` on text: the pages, modules and logs are UTF-8).
+fn content_type(path: &Path) -> String {
+    let mime = mime_guess::from_path(path).first_or_octet_stream();
+    if mime.type_() == "text" || mime.subtype() == "javascript" {
+        format!("{mime}; charset=utf-8")
     } else {
-        rouille::match_assets(request, root)
+        mime.to_string()
+    }
+}
+
+/// The file a request's URL names under `root` (a folder's `index.html`), or `None`: outside
+/// it (a `..` step or a backslash, escaped or not), or missing.
+fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
+    let path = url.split(['?', '#']).next().unwrap_or("/");
+    let decoded = percent_encoding::percent_decode_str(path)
+        .decode_utf8()
+        .ok()?;
+    if decoded
+        .split('/')
+        .any(|part| part == ".." || part.contains('\\'))
+    {
+        return None;
+    }
+    let mut file = root.join(decoded.trim_start_matches('/'));
+    if file.is_dir() {
+        file = file.join("index.html");
+    }
+    file.is_file().then_some(file)
+}
+
+/// Answers one request for a file under `root` (tiny_http speaks HTTP, HEAD included); no
+/// caching, since the suite rebuilds the files it serves.
+fn respond(request: tiny_http::Request, root: &Path) {
+    let header = |name: &str, value: &str| {
+        tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes())
+            .expect("a header of plain ASCII")
     };
-    response.with_no_cache()
+    let get = matches!(
+        request.method(),
+        tiny_http::Method::Get | tiny_http::Method::Head
+    );
+    let response = match (get, resolve(root, request.url())) {
+        (true, Some(file)) => match std::fs::read(&file) {
+            Ok(bytes) => tiny_http::Response::from_data(bytes)
+                .with_header(header("Content-Type", &content_type(&file))),
+            Err(_) => tiny_http::Response::from_string("cannot read").with_status_code(500),
+        },
+        (true, None) => tiny_http::Response::from_string("not found").with_status_code(404),
+        (false, _) => tiny_http::Response::from_string("GET only").with_status_code(405),
+    };
+    let _ = request.respond(response.with_header(header("Cache-Control", "no-cache")));
 }
 
 /// Serves `web/` on 127.0.0.1:`port` (0: any free port) in background threads; returns the
@@ -206,10 +273,19 @@ pub fn serve_in_background(port: u16) -> Result<u16, String> {
 /// Serves the files under `root` on 127.0.0.1:`port` (0: any free port) in background threads;
 /// returns the bound port.
 pub fn serve_folder_in_background(root: PathBuf, port: u16) -> Result<u16, String> {
-    let server = rouille::Server::new(("127.0.0.1", port), move |request| respond(request, &root))
+    let server = tiny_http::Server::http(("127.0.0.1", port))
         .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
-    let port = server.server_addr().port();
-    std::thread::spawn(move || server.run());
+    let port = server
+        .server_addr()
+        .to_ip()
+        .map(|a| a.port())
+        .ok_or("the server is not on an IP address")?;
+    std::thread::spawn(move || {
+        for request in server.incoming_requests() {
+            let root = root.clone();
+            std::thread::spawn(move || respond(request, &root));
+        }
+    });
     Ok(port)
 }
 
