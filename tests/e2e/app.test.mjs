@@ -49,7 +49,8 @@ async function until(page, predicate, what, timeout = 60_000) {
 
 const browser = await launch(variant);
 try {
-  const page = await openPage(browser, `${base}/index.html`);
+  // At four times real time (speed=4) wherever a check waits for the flight to get somewhere.
+  const page = await openPage(browser, `${base}/index.html?speed=4`);
 
   await check('loads on the expected backend without console errors', async () => {
     const backend = await waitForApp(page);
@@ -122,7 +123,7 @@ try {
       };
       navigator.getGamepads = () => window.__pads;
     };
-    const p = await openPage(browser, `${base}/index.html`, {}, init);
+    const p = await openPage(browser, `${base}/index.html?speed=4`, {}, init);
     await waitForApp(p);
     await p.evaluate(() => window.__setPad([0, 0, 0, 0]));
     const plugged = await until(p, (s) => s.gamepad !== null, 'the pad to be seen', 20_000);
@@ -166,7 +167,7 @@ try {
   });
 
   await check('a flown hammerhead saved as a file, dropped on another page, replays and flies again to the bit', async () => {
-    const p = await openPage(browser, `${base}/index.html?maneuver=hammerhead`, { acceptDownloads: true });
+    const p = await openPage(browser, `${base}/index.html?maneuver=hammerhead&speed=4`, { acceptDownloads: true });
     await waitForApp(p);
     await until(p, (s) => s.t > 3, 'three seconds of the hammerhead', 120_000);
     await p.evaluate(() => window.stereoflight.pause());
@@ -198,7 +199,7 @@ try {
   });
 
   await check('a link copied in one page shows the same moment, to the digit, in another', async () => {
-    const a = await openPage(browser, `${base}/index.html?maneuver=hammerhead&view=overview&threshold=55`,
+    const a = await openPage(browser, `${base}/index.html?maneuver=hammerhead&view=overview&threshold=55&speed=4`,
       { acceptDownloads: true });
     await waitForApp(a);
     await until(a, (s) => s.t > 4, 'four seconds of the hammerhead', 120_000);
@@ -207,7 +208,7 @@ try {
     const here = await state(a);
     const link = await a.evaluate(() => window.stereoflight.link());
     assert(link.startsWith(`${base}/index.html?maneuver=hammerhead&t=`) && link.includes('view=overview')
-      && link.includes('threshold=55') && link.includes('autoplay=0'), link);
+      && link.includes('threshold=55') && link.includes('speed=4') && link.includes('autoplay=0'), link);
     const copy = await widget(a, 'copy-link');
     assert(copy.w > 20, 'the Copy link button');
     // Save picture: a PNG of the views, downloaded.

@@ -150,6 +150,14 @@ pub(crate) fn run_logged(mut command: Command, log: &Path) -> Result<(), String>
     }
 }
 
+/// [`run`], or [`run_logged`] into `log` when given.
+pub(crate) fn run_to(command: Command, log: Option<&Path>) -> Result<(), String> {
+    match log {
+        Some(log) => run_logged(command, log),
+        None => run(command),
+    }
+}
+
 pub(crate) fn succeeds(program: &str, args: &[&str]) -> bool {
     Command::new(program)
         .args(args)
@@ -319,7 +327,7 @@ fn test() -> Result<(), String> {
     // What the browser tests need, built beside the native build and tests (in its own cargo
     // folder): the native build leaves a core idle while one crate's front end runs, a binary
     // links or the tests run, and the wasm build and the package's tools fill it.
-    let browser = std::thread::spawn(e2e::prepare_in_background);
+    let beside = std::thread::spawn(beside_the_native_build);
     // The workspace's tests in the suite's one native configuration (xtask has none).
     const WORKSPACE_TESTS: [&str; 6] = [
         "test",
@@ -342,31 +350,29 @@ fn test() -> Result<(), String> {
     doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
         .env("RUSTDOCFLAGS", "-D warnings");
     run(doc)?;
-    // The simulation core must build and pass on its own, without the renderer.
-    let mut core = linted_cargo()?;
-    core.args([
-        "test",
-        "--profile",
-        "ci",
-        "--no-default-features",
-        "--lib",
-        "--test",
-        "vectors",
-        "--test",
-        "lessons",
-        "--test",
-        "layers",
-    ]);
-    let (core_passed, core_failed) = run_counting_tests(core)?;
-    passed += core_passed;
-    failed += core_failed;
     // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
     // entry point, src/web.rs and src/web/, which only build for wasm).
-    let prepared = browser
+    let beside = beside
         .join()
-        .map_err(|_| "the browser tests' preparation panicked".to_string())
-        .and_then(|prepared| prepared);
-    match prepared.and_then(e2e::test) {
+        .map_err(|_| "the work beside the native build panicked".to_string())
+        .and_then(|done| done);
+    let ready = match beside {
+        Ok(Beside {
+            passed: p,
+            failed: f,
+            ok,
+        }) => {
+            passed += p;
+            failed += f;
+            if ok {
+                Ok(())
+            } else {
+                Err("the core alone or the package's tests failed (their output is above)".into())
+            }
+        }
+        Err(e) => Err(e),
+    };
+    match ready.and_then(|()| e2e::test()) {
         Ok((p, f)) => {
             passed += p;
             failed += f;
@@ -381,6 +387,78 @@ fn test() -> Result<(), String> {
         start.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// What ran beside the native build (the browser's build and tools, the core alone, the
+/// package's tests): their counts, and whether all passed.
+struct Beside {
+    passed: u64,
+    failed: u64,
+    ok: bool,
+}
+
+/// The suite's work that needs nothing of the native build, in cargo folders of their own, so
+/// it runs while the native build and tests do (they leave a core idle while one crate's front
+/// end runs, a binary links or the tests run): the browser tests' wasm build and tools, the
+/// simulation core built and tested on its own, without the renderer (`target/core/`), and the
+/// package for authors with its tests. Each part's output goes to a file under `target/`,
+/// printed when the part ends.
+fn beside_the_native_build() -> Result<Beside, String> {
+    let prepared = e2e::prepare_in_background()?;
+    let log = target_dir().join("core-tests.log");
+    let _ = std::fs::remove_file(&log);
+    let mut core = linted_cargo()?;
+    core.args([
+        "test",
+        "--profile",
+        "ci",
+        "--no-default-features",
+        "--lib",
+        "--test",
+        "vectors",
+        "--test",
+        "lessons",
+        "--test",
+        "layers",
+    ])
+    .env("CARGO_TARGET_DIR", target_dir().join("core"));
+    let core_ok = run_logged(core, &log).is_ok();
+    let (mut passed, mut failed) = counts_in(&log, |line| line.starts_with("test result: "));
+    print_part("the core alone, without the renderer", &log);
+    let shots = target_dir().join("e2e-shots");
+    let dist_log = target_dir().join("package-tests.log");
+    let _ = std::fs::remove_file(&dist_log);
+    let (p, f, dist_ok) = e2e::dist_checks(&shots.to_string_lossy(), &prepared, Some(&dist_log))?;
+    print_part("the package for authors", &dist_log);
+    passed += p;
+    failed += f;
+    Ok(Beside {
+        passed,
+        failed,
+        ok: core_ok && dist_ok,
+    })
+}
+
+/// Prints a part's output file, whole, between two rules.
+fn print_part(what: &str, log: &Path) {
+    let text = std::fs::read_to_string(log).unwrap_or_default();
+    println!(
+        "xtask: ── {what} ({}) ──\n{text}xtask: ── end of {what} ──",
+        log.display()
+    );
+}
+
+/// The counts of the summary lines of a file (see [`run_counting`]).
+pub(crate) fn counts_in(log: &Path, summary: impl Fn(&str) -> bool) -> (u64, u64) {
+    let text = std::fs::read_to_string(log).unwrap_or_default();
+    text.lines()
+        .filter(|l| summary(l))
+        .fold((0, 0), |(p, f), line| {
+            (
+                p + count_before(line, " passed"),
+                f + count_before(line, " failed"),
+            )
+        })
 }
 
 /// Runs a command, passing its output through, and adds up the counts of its summary lines
