@@ -12,7 +12,7 @@ use crate::web::{
     Profile, build_wasm, build_web, build_web_linted, serve_folder_in_background,
     serve_in_background,
 };
-use crate::{apt_install, cargo, root, run, run_counting, run_to, succeeds, target_dir};
+use crate::{apt_install, cargo, root, run, run_counting, succeeds, target_dir};
 
 /// Node.js and Debian's chromium, installed with apt-get when run as root.
 fn ensure_browser() -> Result<(), String> {
@@ -51,8 +51,15 @@ pub fn prepare(profile: Profile) -> Result<String, String> {
 pub fn prepare_in_background() -> Result<Prepared, String> {
     ensure_browser()?;
     ensure_node_modules()?;
-    build_web_linted(Profile::Dev, &target_dir().join("web-build.log"))?;
-    let mdbook = mdbook(Some(&target_dir().join("mdbook-install.log")))?;
+    let (build_log, install_log) = (
+        target_dir().join("web-build.log"),
+        target_dir().join("mdbook-install.log"),
+    );
+    for log in [&build_log, &install_log] {
+        let _ = std::fs::remove_file(log);
+    }
+    build_web_linted(Profile::Dev, &build_log)?;
+    let mdbook = mdbook(Some(&install_log))?;
     let sphinx = sphinx_build()?;
     Ok(Prepared { mdbook, sphinx })
 }
@@ -73,24 +80,9 @@ fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
     run_counting(node, |line| line.starts_with("e2e "))
 }
 
-/// The counts of the closing "e2e …: N passed, M failed" lines written to `log` after its first
-/// `from` bytes.
-fn counts_after(log: &Path, from: u64) -> (u64, u64) {
-    let text = std::fs::read(log).unwrap_or_default();
-    let tail = String::from_utf8_lossy(text.get(from as usize..).unwrap_or_default());
-    tail.lines()
-        .filter(|l| l.starts_with("e2e "))
-        .fold((0, 0), |(p, f), line| {
-            (
-                p + crate::count_before(line, " passed"),
-                f + crate::count_before(line, " failed"),
-            )
-        })
-}
-
-/// The browser tests of the app and of embedding, on both paths, on the build
-/// [`prepare_in_background`] made; screenshots go to target/e2e-shots.
-pub fn test() -> Result<(u64, u64), String> {
+/// The browser tests of the app, of embedding and of the package, on both paths, on the build
+/// and tools [`prepare_in_background`] made; screenshots go to target/e2e-shots.
+pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
     let port = serve_in_background(0)?;
     let base = format!("http://127.0.0.1:{port}");
     let shots = target_dir().join("e2e-shots");
@@ -109,6 +101,11 @@ pub fn test() -> Result<(u64, u64), String> {
         failed += f;
         ok &= success;
     }
+    // The package for authors, made from the same build.
+    let (p, f, success) = dist_checks(&shots, &prepared)?;
+    passed += p;
+    failed += f;
+    ok &= success;
     println!("xtask: browser screenshots are in {shots}");
     if ok {
         Ok((passed, failed))
@@ -229,12 +226,7 @@ fn sphinx_build() -> Result<PathBuf, String> {
 /// built for the browser tests, in target/dist-test: its mdBook and Sphinx examples built with
 /// the package copied into them as its README says, and its typed example with the tarball
 /// installed by npm.
-/// With `log`, every command's output goes to that file instead of being shown.
-pub fn dist_checks(
-    shots: &str,
-    tools: &Prepared,
-    log: Option<&Path>,
-) -> Result<(u64, u64, bool), String> {
+pub fn dist_checks(shots: &str, tools: &Prepared) -> Result<(u64, u64, bool), String> {
     let work = target_dir().join("dist-test");
     if work.exists() {
         std::fs::remove_dir_all(&work)
@@ -250,7 +242,7 @@ pub fn dist_checks(
         .arg(&book)
         .arg("--dest-dir")
         .arg(work.join("book"));
-    run_to(build, log)?;
+    run(build)?;
     let sphinx = work.join("sphinx-source");
     copy_tree(&package.dir.join("examples/sphinx"), &sphinx)?;
     copy_tree(&package.dir, &sphinx.join("_static/stereoflight"))?;
@@ -259,7 +251,7 @@ pub fn dist_checks(
         .args(["-q", "-W", "-b", "html"])
         .arg(&sphinx)
         .arg(work.join("sphinx"));
-    run_to(build, log)?;
+    run(build)?;
     let typed = work.join("typed");
     copy_tree(&package.dir.join("examples/typescript"), &typed)?;
     std::fs::write(
@@ -271,23 +263,11 @@ pub fn dist_checks(
     npm.args(["install", "--no-audit", "--no-fund", "--offline"])
         .arg(&package.tarball)
         .current_dir(&typed);
-    run_to(npm, log)?;
+    run(npm)?;
     let work = work.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
     for variant in ["webgpu", "webgl"] {
-        let (p, f, success) = match log {
-            None => run_node("dist.test.mjs", &[&work, variant, shots])?,
-            Some(log) => {
-                let mut node = Command::new("node");
-                node.arg(e2e_dir().join("dist.test.mjs"))
-                    .args([&*work, variant, shots])
-                    .current_dir(e2e_dir());
-                let before = std::fs::metadata(log).map(|m| m.len()).unwrap_or(0);
-                let success = run_to(node, Some(log)).is_ok();
-                let (p, f) = counts_after(log, before);
-                (p, f, success)
-            }
-        };
+        let (p, f, success) = run_node("dist.test.mjs", &[&work, variant, shots])?;
         passed += p;
         failed += f;
         ok &= success;
@@ -305,7 +285,7 @@ pub fn test_dist() -> Result<(), String> {
         sphinx: sphinx_build()?,
     };
     let shots = target_dir().join("e2e-shots");
-    let (passed, failed, ok) = dist_checks(&shots.to_string_lossy(), &tools, None)?;
+    let (passed, failed, ok) = dist_checks(&shots.to_string_lossy(), &tools)?;
     println!("xtask: the package's tests: {passed} passed, {failed} failed");
     if ok {
         Ok(())

@@ -118,12 +118,15 @@ pub(crate) fn run(mut command: Command) -> Result<(), String> {
     }
 }
 
-/// [`run`], with the command's output written to the file `log` instead of shown (a command
-/// run beside another, whose output would be mixed with it).
+/// [`run`], with the command's output added to the end of the file `log` instead of shown (a
+/// command run beside another, whose output would be mixed with it).
 pub(crate) fn run_logged(mut command: Command, log: &Path) -> Result<(), String> {
     let shown = format!("{command:?}");
-    let file =
-        std::fs::File::create(log).map_err(|e| format!("cannot create {}: {e}", log.display()))?;
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(log)
+        .map_err(|e| format!("cannot open {}: {e}", log.display()))?;
     let copy = file.try_clone().map_err(|e| e.to_string())?;
     eprintln!("xtask: running {shown} (its output: {})", log.display());
     let start = std::time::Instant::now();
@@ -147,14 +150,6 @@ pub(crate) fn run_logged(mut command: Command, log: &Path) -> Result<(), String>
             log.display(),
             lines[from..].join("\n")
         ))
-    }
-}
-
-/// [`run`], or [`run_logged`] into `log` when given.
-pub(crate) fn run_to(command: Command, log: Option<&Path>) -> Result<(), String> {
-    match log {
-        Some(log) => run_logged(command, log),
-        None => run(command),
     }
 }
 
@@ -324,9 +319,8 @@ fn test() -> Result<(), String> {
     let mut xtask = linted_cargo()?;
     xtask.args(["build", "--package", "xtask"]);
     run(xtask)?;
-    // What the browser tests need, built beside the native build and tests (in its own cargo
-    // folder): the native build leaves a core idle while one crate's front end runs, a binary
-    // links or the tests run, and the wasm build and the package's tools fill it.
+    // The browser tests' build and tools and the API docs, made beside the native build and
+    // tests (see `beside_the_native_build`).
     let beside = std::thread::spawn(beside_the_native_build);
     // The workspace's tests in the suite's one native configuration (xtask has none).
     const WORKSPACE_TESTS: [&str; 6] = [
@@ -345,11 +339,24 @@ fn test() -> Result<(), String> {
     let (p, f) = run_counting_tests(doctests)?;
     passed += p;
     failed += f;
-    // The library's documentation builds without a warning (broken links, missing docs).
-    let mut doc = linted_cargo()?;
-    doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
-        .env("RUSTDOCFLAGS", "-D warnings");
-    run(doc)?;
+    // The simulation core must build and pass on its own, without the renderer.
+    let mut core = linted_cargo()?;
+    core.args([
+        "test",
+        "--profile",
+        "ci",
+        "--no-default-features",
+        "--lib",
+        "--test",
+        "vectors",
+        "--test",
+        "lessons",
+        "--test",
+        "layers",
+    ]);
+    let (core_passed, core_failed) = run_counting_tests(core)?;
+    passed += core_passed;
+    failed += core_failed;
     // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
     // entry point, src/web.rs and src/web/, which only build for wasm).
     let beside = beside
@@ -357,22 +364,16 @@ fn test() -> Result<(), String> {
         .map_err(|_| "the work beside the native build panicked".to_string())
         .and_then(|done| done);
     let ready = match beside {
-        Ok(Beside {
-            passed: p,
-            failed: f,
-            ok,
-        }) => {
-            passed += p;
-            failed += f;
-            if ok {
-                Ok(())
+        Ok(Beside { prepared, docs_ok }) => {
+            if docs_ok {
+                Ok(prepared)
             } else {
-                Err("the core alone or the package's tests failed (their output is above)".into())
+                Err("cargo doc -D warnings failed (its output is above)".to_string())
             }
         }
         Err(e) => Err(e),
     };
-    match ready.and_then(|()| e2e::test()) {
+    match ready.and_then(e2e::test) {
         Ok((p, f)) => {
             passed += p;
             failed += f;
@@ -389,54 +390,33 @@ fn test() -> Result<(), String> {
     Ok(())
 }
 
-/// What ran beside the native build (the browser's build and tools, the core alone, the
-/// package's tests): their counts, and whether all passed.
+/// What ran beside the native build: the browser tests' build and tools, and whether the API
+/// docs built without a warning.
 struct Beside {
-    passed: u64,
-    failed: u64,
-    ok: bool,
+    prepared: e2e::Prepared,
+    docs_ok: bool,
 }
 
 /// The suite's work that needs nothing of the native build, in cargo folders of their own, so
 /// it runs while the native build and tests do (they leave a core idle while one crate's front
-/// end runs, a binary links or the tests run): the browser tests' wasm build and tools, the
-/// simulation core built and tested on its own, without the renderer (`target/core/`), and the
-/// package for authors with its tests. Each part's output goes to a file under `target/`,
-/// printed when the part ends.
+/// end runs, a binary links or the tests run): the browser tests' wasm build and tools, and
+/// `cargo doc -D warnings` (`target/docs/`: it checks every dependency for their metadata,
+/// which the native build's artefacts do not give it). What runs here must be light on the
+/// second core: the core alone (which builds the dev-dependencies again in a folder of its
+/// own) and the package's browser tests, run here, made the native build 400 s slower. Each
+/// part's output goes to a file under `target/`, printed when the part ends.
 fn beside_the_native_build() -> Result<Beside, String> {
     let prepared = e2e::prepare_in_background()?;
-    let log = target_dir().join("core-tests.log");
+    let log = target_dir().join("docs.log");
     let _ = std::fs::remove_file(&log);
-    let mut core = linted_cargo()?;
-    core.args([
-        "test",
-        "--profile",
-        "ci",
-        "--no-default-features",
-        "--lib",
-        "--test",
-        "vectors",
-        "--test",
-        "lessons",
-        "--test",
-        "layers",
-    ])
-    .env("CARGO_TARGET_DIR", target_dir().join("core"));
-    let core_ok = run_logged(core, &log).is_ok();
-    let (mut passed, mut failed) = counts_in(&log, |line| line.starts_with("test result: "));
-    print_part("the core alone, without the renderer", &log);
-    let shots = target_dir().join("e2e-shots");
-    let dist_log = target_dir().join("package-tests.log");
-    let _ = std::fs::remove_file(&dist_log);
-    let (p, f, dist_ok) = e2e::dist_checks(&shots.to_string_lossy(), &prepared, Some(&dist_log))?;
-    print_part("the package for authors", &dist_log);
-    passed += p;
-    failed += f;
-    Ok(Beside {
-        passed,
-        failed,
-        ok: core_ok && dist_ok,
-    })
+    // The library's documentation builds without a warning (broken links, missing docs).
+    let mut doc = linted_cargo()?;
+    doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
+        .env("RUSTDOCFLAGS", "-D warnings")
+        .env("CARGO_TARGET_DIR", target_dir().join("docs"));
+    let docs_ok = run_logged(doc, &log).is_ok();
+    print_part("cargo doc -D warnings", &log);
+    Ok(Beside { prepared, docs_ok })
 }
 
 /// Prints a part's output file, whole, between two rules.
@@ -446,19 +426,6 @@ fn print_part(what: &str, log: &Path) {
         "xtask: ── {what} ({}) ──\n{text}xtask: ── end of {what} ──",
         log.display()
     );
-}
-
-/// The counts of the summary lines of a file (see [`run_counting`]).
-pub(crate) fn counts_in(log: &Path, summary: impl Fn(&str) -> bool) -> (u64, u64) {
-    let text = std::fs::read_to_string(log).unwrap_or_default();
-    text.lines()
-        .filter(|l| summary(l))
-        .fold((0, 0), |(p, f), line| {
-            (
-                p + count_before(line, " passed"),
-                f + count_before(line, " failed"),
-            )
-        })
 }
 
 /// Runs a command, passing its output through, and adds up the counts of its summary lines
