@@ -319,9 +319,11 @@ fn test() -> Result<(), String> {
     let mut xtask = linted_cargo()?;
     xtask.args(["build", "--package", "xtask"]);
     run(xtask)?;
-    // The browser tests' build and tools and the API docs, made beside the native build and
-    // tests (see `beside_the_native_build`).
-    let beside = std::thread::spawn(beside_the_native_build);
+    // What the browser tests need, made beside the native build and tests in cargo folders of
+    // their own: the native build leaves a core idle while one crate's front end runs, a binary
+    // links or the tests run, and the wasm build (target/web) and the package's tools fill it
+    // (docs/performance.md: what else was tried there made the native build slower).
+    let browser = std::thread::spawn(e2e::prepare_in_background);
     // The workspace's tests in the suite's one native configuration (xtask has none).
     const WORKSPACE_TESTS: [&str; 6] = [
         "test",
@@ -339,6 +341,11 @@ fn test() -> Result<(), String> {
     let (p, f) = run_counting_tests(doctests)?;
     passed += p;
     failed += f;
+    // The library's documentation builds without a warning (broken links, missing docs).
+    let mut doc = linted_cargo()?;
+    doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
+        .env("RUSTDOCFLAGS", "-D warnings");
+    run(doc)?;
     // The simulation core must build and pass on its own, without the renderer.
     let mut core = linted_cargo()?;
     core.args([
@@ -359,21 +366,11 @@ fn test() -> Result<(), String> {
     failed += core_failed;
     // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
     // entry point, src/web.rs and src/web/, which only build for wasm).
-    let beside = beside
+    let prepared = browser
         .join()
-        .map_err(|_| "the work beside the native build panicked".to_string())
-        .and_then(|done| done);
-    let ready = match beside {
-        Ok(Beside { prepared, docs_ok }) => {
-            if docs_ok {
-                Ok(prepared)
-            } else {
-                Err("cargo doc -D warnings failed (its output is above)".to_string())
-            }
-        }
-        Err(e) => Err(e),
-    };
-    match ready.and_then(e2e::test) {
+        .map_err(|_| "the browser tests' preparation panicked".to_string())
+        .and_then(|prepared| prepared);
+    match prepared.and_then(e2e::test) {
         Ok((p, f)) => {
             passed += p;
             failed += f;
@@ -388,44 +385,6 @@ fn test() -> Result<(), String> {
         start.elapsed().as_secs_f64()
     );
     Ok(())
-}
-
-/// What ran beside the native build: the browser tests' build and tools, and whether the API
-/// docs built without a warning.
-struct Beside {
-    prepared: e2e::Prepared,
-    docs_ok: bool,
-}
-
-/// The suite's work that needs nothing of the native build, in cargo folders of their own, so
-/// it runs while the native build and tests do (they leave a core idle while one crate's front
-/// end runs, a binary links or the tests run): the browser tests' wasm build and tools, and
-/// `cargo doc -D warnings` (`target/docs/`: it checks every dependency for their metadata,
-/// which the native build's artefacts do not give it). What runs here must be light on the
-/// second core: the core alone (which builds the dev-dependencies again in a folder of its
-/// own) and the package's browser tests, run here, made the native build 400 s slower. Each
-/// part's output goes to a file under `target/`, printed when the part ends.
-fn beside_the_native_build() -> Result<Beside, String> {
-    let prepared = e2e::prepare_in_background()?;
-    let log = target_dir().join("docs.log");
-    let _ = std::fs::remove_file(&log);
-    // The library's documentation builds without a warning (broken links, missing docs).
-    let mut doc = linted_cargo()?;
-    doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
-        .env("RUSTDOCFLAGS", "-D warnings")
-        .env("CARGO_TARGET_DIR", target_dir().join("docs"));
-    let docs_ok = run_logged(doc, &log).is_ok();
-    print_part("cargo doc -D warnings", &log);
-    Ok(Beside { prepared, docs_ok })
-}
-
-/// Prints a part's output file, whole, between two rules.
-fn print_part(what: &str, log: &Path) {
-    let text = std::fs::read_to_string(log).unwrap_or_default();
-    println!(
-        "xtask: ── {what} ({}) ──\n{text}xtask: ── end of {what} ──",
-        log.display()
-    );
 }
 
 /// Runs a command, passing its output through, and adds up the counts of its summary lines

@@ -1,11 +1,12 @@
-//! `build-web` and `serve`: the wasm build of the app, and a static server of `web/` on
-//! 127.0.0.1 (tiny_http for HTTP, mime_guess for the content types).
+//! `build-web` and `serve`: the wasm build of the app and a small static file server for `web/`.
 //!
 //! The wasm is built with `cargo rustc --lib --crate-type cdylib` (a `["cdylib", "rlib"]`
 //! crate type would silently skip LTO), bound with wasm-bindgen-cli-support used as a library at
 //! the version in Cargo.lock, and, for release, shrunk with npm's binaryen `wasm-opt` when it
 //! is installed in tests/e2e (Debian's binaryen 108 makes a wasm that Chromium rejects).
 
+use std::io::{BufRead, BufReader, Write};
+use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -210,24 +211,24 @@ fn optimise(wasm: &Path) -> Result<(), String> {
     std::fs::rename(&optimised, wasm).map_err(|e| format!("cannot replace {}: {e}", wasm.display()))
 }
 
-/// The content type of a file the server sends, by its extension (mime_guess's table, with
-/// `charset=utf-8` on text: the pages, modules and logs are UTF-8).
-fn content_type(path: &Path) -> String {
-    let mime = mime_guess::from_path(path).first_or_octet_stream();
-    if mime.type_() == "text" || mime.subtype() == "javascript" {
-        format!("{mime}; charset=utf-8")
-    } else {
-        mime.to_string()
+fn content_type(path: &Path) -> &'static str {
+    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
+        "html" => "text/html; charset=utf-8",
+        "js" | "mjs" => "text/javascript; charset=utf-8",
+        "wasm" => "application/wasm",
+        "css" => "text/css; charset=utf-8",
+        "json" => "application/json",
+        "png" => "image/png",
+        "svg" => "image/svg+xml",
+        "txt" | "md" => "text/plain; charset=utf-8",
+        _ => "application/octet-stream",
     }
 }
 
-/// The file a request's URL names under `root` (a folder's `index.html`), or `None`: outside
-/// it (a `..` step or a backslash, escaped or not), or missing.
-fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
-    let path = url.split(['?', '#']).next().unwrap_or("/");
-    let decoded = percent_encoding::percent_decode_str(path)
-        .decode_utf8()
-        .ok()?;
+/// The file a request path names under `web/`, or `None` (outside it, or missing).
+fn resolve(root: &Path, request_path: &str) -> Option<PathBuf> {
+    let path = request_path.split(['?', '#']).next().unwrap_or("/");
+    let decoded = path.replace("%20", " ");
     if decoded
         .split('/')
         .any(|part| part == ".." || part.contains('\\'))
@@ -241,27 +242,42 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     file.is_file().then_some(file)
 }
 
-/// Answers one request for a file under `root` (tiny_http speaks HTTP, HEAD included); no
-/// caching, since the suite rebuilds the files it serves.
-fn respond(request: tiny_http::Request, root: &Path) {
-    let header = |name: &str, value: &str| {
-        tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes())
-            .expect("a header of plain ASCII")
-    };
-    let get = matches!(
-        request.method(),
-        tiny_http::Method::Get | tiny_http::Method::Head
-    );
-    let response = match (get, resolve(root, request.url())) {
-        (true, Some(file)) => match std::fs::read(&file) {
-            Ok(bytes) => tiny_http::Response::from_data(bytes)
-                .with_header(header("Content-Type", &content_type(&file))),
-            Err(_) => tiny_http::Response::from_string("cannot read").with_status_code(500),
+fn respond(mut stream: TcpStream, root: &Path) {
+    let mut reader = BufReader::new(match stream.try_clone() {
+        Ok(s) => s,
+        Err(_) => return,
+    });
+    let mut request_line = String::new();
+    if reader.read_line(&mut request_line).is_err() {
+        return;
+    }
+    // Read (and ignore) the headers.
+    let mut line = String::new();
+    while reader.read_line(&mut line).map(|n| n > 2).unwrap_or(false) {
+        line.clear();
+    }
+    let mut parts = request_line.split_whitespace();
+    let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
+    let (status, body, kind) = match (method, resolve(root, target)) {
+        ("GET" | "HEAD", Some(file)) => match std::fs::read(&file) {
+            Ok(bytes) => ("200 OK", bytes, content_type(&file)),
+            Err(_) => (
+                "500 Internal Server Error",
+                b"cannot read".to_vec(),
+                "text/plain",
+            ),
         },
-        (true, None) => tiny_http::Response::from_string("not found").with_status_code(404),
-        (false, _) => tiny_http::Response::from_string("GET only").with_status_code(405),
+        ("GET" | "HEAD", None) => ("404 Not Found", b"not found".to_vec(), "text/plain"),
+        _ => ("405 Method Not Allowed", b"GET only".to_vec(), "text/plain"),
     };
-    let _ = request.respond(response.with_header(header("Cache-Control", "no-cache")));
+    let header = format!(
+        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    let _ = stream.write_all(header.as_bytes());
+    if method != "HEAD" {
+        let _ = stream.write_all(&body);
+    }
 }
 
 /// Serves `web/` on 127.0.0.1:`port` (0: any free port) in background threads; returns the
@@ -273,17 +289,13 @@ pub fn serve_in_background(port: u16) -> Result<u16, String> {
 /// Serves the files under `root` on 127.0.0.1:`port` (0: any free port) in background threads;
 /// returns the bound port.
 pub fn serve_folder_in_background(root: PathBuf, port: u16) -> Result<u16, String> {
-    let server = tiny_http::Server::http(("127.0.0.1", port))
+    let listener = TcpListener::bind(("127.0.0.1", port))
         .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
-    let port = server
-        .server_addr()
-        .to_ip()
-        .map(|a| a.port())
-        .ok_or("the server is not on an IP address")?;
+    let port = listener.local_addr().map_err(|e| e.to_string())?.port();
     std::thread::spawn(move || {
-        for request in server.incoming_requests() {
+        for stream in listener.incoming().flatten() {
             let root = root.clone();
-            std::thread::spawn(move || respond(request, &root));
+            std::thread::spawn(move || respond(stream, &root));
         }
     });
     Ok(port)
