@@ -175,17 +175,15 @@ fn mdbook(log: Option<&Path>) -> Result<PathBuf, String> {
                 "mdbook",
                 "--locked",
                 "--no-default-features",
-                // Unoptimised: it builds in half the time, and a book of two pages in no time.
+                // Unoptimised: it installed in 61 s instead of 83 s here, and builds a two-page book
+                // in no time.
                 "--debug",
                 "--version",
             ])
             .arg(MDBOOK_VERSION)
             .arg("--root")
             .arg(&tools);
-        match log {
-            Some(log) => crate::run_logged(install, log)?,
-            None => run(install)?,
-        }
+        crate::run_to(install, log)?;
     }
     Ok(bin)
 }

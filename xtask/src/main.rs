@@ -153,6 +153,14 @@ pub(crate) fn run_logged(mut command: Command, log: &Path) -> Result<(), String>
     }
 }
 
+/// [`run`], or [`run_logged`] into `log` when given.
+pub(crate) fn run_to(command: Command, log: Option<&Path>) -> Result<(), String> {
+    match log {
+        Some(log) => run_logged(command, log),
+        None => run(command),
+    }
+}
+
 pub(crate) fn succeeds(program: &str, args: &[&str]) -> bool {
     Command::new(program)
         .args(args)

@@ -132,10 +132,7 @@ fn build_wasm_to(
             profile.cargo_profile(),
         ])
         .env("CARGO_TARGET_DIR", wasm_target_dir());
-    match log {
-        Some(log) => crate::run_logged(build, log)?,
-        None => run(build)?,
-    }
+    crate::run_to(build, log)?;
     let name = package.replace('-', "_");
     let wasm = wasm_target_dir()
         .join("wasm32-unknown-unknown")
