@@ -142,6 +142,7 @@ pub mod autopilot;
 pub mod cli;
 pub mod dynamics;
 pub mod input_mapping;
+pub mod live;
 pub mod log;
 pub mod named_enum;
 pub mod notice;

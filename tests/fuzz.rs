@@ -1,5 +1,5 @@
-//! Fuzzing every parser of outside bytes: ULog and CSV logs, flight recordings, goal lists and
-//! links (page options). Each target mutates its seeds (the logs in tests/logs, the lessons,
+//! Fuzzing every parser of outside bytes: ULog and CSV logs, flight recordings, goal lists,
+//! links (page options) and live MAVLink streams. Each target mutates its seeds (the logs in tests/logs, the lessons,
 //! the files in tests/fuzz/seeds/) for a fixed time and checks that the parser neither panics
 //! nor takes unbounded time, and that what it returns is sound: a log's times finite and
 //! increasing and its attitudes unit quaternions, every message one line.
@@ -302,6 +302,52 @@ fn check_link(bytes: &[u8]) -> Result<(), String> {
     notices.iter().try_for_each(|n| one_line(&n.to_string()))
 }
 
+fn check_mavlink(bytes: &[u8]) -> Result<(), String> {
+    use stereoflight::live::{LiveConfig, LiveStream};
+    // Fed as a link delivers it: in pieces, their sizes taken from the bytes themselves.
+    let mut stream = LiveStream::new(LiveConfig {
+        window_s: 5.0,
+        ..LiveConfig::default()
+    });
+    let mut rest = bytes;
+    while !rest.is_empty() {
+        let piece = (usize::from(rest[0]) % 97 + 1).min(rest.len());
+        stream.feed(&rest[..piece]);
+        rest = &rest[piece..];
+    }
+    let counts = stream.counts();
+    if counts.link.bytes != bytes.len() as u64 {
+        return Err(format!(
+            "{} bytes counted of {}",
+            counts.link.bytes,
+            bytes.len()
+        ));
+    }
+    if counts.link.bytes_outside_frames > counts.link.bytes {
+        return Err(format!("{counts:?}"));
+    }
+    for note in stream.notes() {
+        one_line(note)?;
+    }
+    let Some(log) = stream.to_log("fuzz") else {
+        return if stream.is_empty() {
+            Ok(())
+        } else {
+            Err("samples but no log".into())
+        };
+    };
+    let t = log.times();
+    if let Some(w) = t.windows(2).find(|w| !(w[1] > w[0] && w[1].is_finite())) {
+        return Err(format!("times {} then {}", w[0], w[1]));
+    }
+    for q in log.attitudes() {
+        if (q.norm() - 1.0).abs() >= 1e-9 || q.norm().is_nan() {
+            return Err(format!("a quaternion of norm {}: {q:?}", q.norm()));
+        }
+    }
+    Ok(())
+}
+
 fn fixture(path: &str) -> Vec<u8> {
     std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
 }
@@ -483,5 +529,44 @@ fn fuzz_links() {
         .map(|t| t.as_bytes().to_vec())
         .collect(),
         check: check_link,
+    });
+}
+
+#[test]
+fn fuzz_mavlink() {
+    use mavlink::dialects::common::{MavAutopilot, MavType};
+    use support::mavlink_stream::{Sender, pull_over};
+    let mut two = Sender::new(9);
+    two.heartbeat(
+        MavType::MAV_TYPE_VTOL_TAILSITTER_QUADROTOR,
+        MavAutopilot::MAV_AUTOPILOT_PX4,
+    );
+    for i in 0..40u32 {
+        two.euler(5 * i, 0.1, 1.5, 0.2);
+        two.quaternion(5 * i, [0.5, 0.5, 0.5, 0.5], [0.7, 0.0, 0.7, 0.0]);
+    }
+    let mut frame = Sender::new(1);
+    frame.pitch(7, 45.0);
+    let mut heartbeat = Sender::new(2);
+    heartbeat.heartbeat(
+        MavType::MAV_TYPE_FIXED_WING,
+        MavAutopilot::MAV_AUTOPILOT_PX4,
+    );
+    fuzz(Target {
+        name: "mavlink",
+        seeds: vec![
+            pull_over(1, MavType::MAV_TYPE_FIXED_WING)[..6000].to_vec(),
+            two.bytes,
+        ],
+        tokens: vec![
+            vec![0xfd],
+            vec![0xfe],
+            vec![0xfd, 0xff],
+            vec![0xfd, 0x00, 0x01],
+            frame.bytes,
+            heartbeat.bytes,
+            vec![0xff; 4],
+        ],
+        check: check_mavlink,
     });
 }

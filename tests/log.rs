@@ -734,3 +734,31 @@ fn px4s_attitude_turns_the_way_its_gyro_says() {
         "turned {turned} rad, the gyro says {integrated} rad"
     );
 }
+
+#[test]
+fn a_log_written_as_csv_reads_back_to_the_bit_and_a_frame_turns_it() {
+    use stereoflight::log::body_frame::BodyFrame;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/logs/ulog/loop-250hz.ulg");
+    let log = FlightLog::read_file(&path, &ReadOptions::default(), &mut |_, _| {}).unwrap();
+    let mut text = Vec::new();
+    stereoflight::log::csv_file::write(&log, &["a comment".to_string()], &mut text).unwrap();
+    let back = FlightLog::read_bytes("back.csv", &text, &ReadOptions::default()).unwrap();
+    assert_eq!(back.times(), log.times());
+    assert_eq!(back.rates(), log.rates());
+    assert_eq!(back.altitudes(), log.altitudes());
+    assert_eq!(back.airspeeds(), log.airspeeds());
+    for (a, b) in back.attitudes().iter().zip(log.attitudes()) {
+        // Read back and normalised again: within an ulp of the written unit quaternion.
+        assert!(a.distance(b) < 1e-15, "{a:?} {b:?}");
+    }
+    // The tailsitter frame turns every attitude by +90° about the body's pitch axis.
+    let turned = log.clone().in_frame(BodyFrame::Tailsitter);
+    let (q0, t0) = (log.attitudes()[0], turned.attitudes()[0]);
+    let nose = t0.earth_from_body() * nalgebra::Vector3::x();
+    let up = q0.earth_from_body() * nalgebra::Vector3::new(0.0, 0.0, -1.0);
+    assert!(
+        (nose - up).norm() < 1e-12,
+        "the fixed-wing nose is the multicopter's up"
+    );
+    assert!(turned.source.notes.iter().any(|n| n.contains("tailsitter")));
+}

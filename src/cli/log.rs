@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use crate::attitude::SwitchingConfig;
 use crate::log::analysis::LossyInterval;
+use crate::log::body_frame::BodyFrame;
 use crate::log::column_mapping::MappingFlags;
 use crate::log::export::{SampleRecord, write_csv};
 use crate::log::{AnalysisConfig, FlightLog, LogAnalysis, LogSource, ReadOptions, Summary};
@@ -16,13 +17,9 @@ use crate::log::{AnalysisConfig, FlightLog, LogAnalysis, LogSource, ReadOptions,
 use super::json::{SwitchOutput, to_json};
 use super::{CliError, output_file, parse_finite};
 
+/// The analysis's flags, shared by `log` and `live`.
 #[derive(Debug, Args)]
-pub struct LogArgs {
-    /// The log: a PX4 ULog (.ulg), a JSBSim or stereoflight CSV, or any CSV with the column flags
-    pub file: PathBuf,
-    /// Per-sample analysis file: .csv or .json [default: none, the summary only]
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+pub struct AnalysisFlags {
     /// Switching threshold Θ in degrees, 30–75
     #[arg(long, value_parser = parse_finite, default_value_t = SwitchingConfig::THRESHOLD_DEFAULT_DEG)]
     pub threshold_deg: f64,
@@ -32,6 +29,28 @@ pub struct LogArgs {
     /// Report the intervals where Euler angles lose more than this many digits (0–15)
     #[arg(long, value_parser = parse_finite, default_value_t = AnalysisConfig::LOSSY_DIGITS_DEFAULT)]
     pub digits: f64,
+}
+
+impl AnalysisFlags {
+    /// The parameters, checked.
+    pub(super) fn config(&self) -> Result<AnalysisConfig, CliError> {
+        analysis_config(self.threshold_deg, self.hysteresis_deg, self.digits)
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct LogArgs {
+    /// The log: a PX4 ULog (.ulg), a JSBSim or stereoflight CSV, or any CSV with the column flags
+    pub file: PathBuf,
+    /// Per-sample analysis file: .csv or .json [default: none, the summary only]
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub analysis: AnalysisFlags,
+    /// Body frame: as-logged, tailsitter (a VTOL tailsitter's fixed-wing frame, from PX4's
+    /// multicopter frame) or rotate:PSI,THETA,PHI in degrees
+    #[arg(long, default_value = "as-logged")]
+    pub frame: String,
     /// CSV: the time column (name, or number from 1) [default: t, time or timestamp]
     #[arg(long, value_name = "COL", help_heading = "Column mapping (CSV)")]
     pub time: Option<String>,
@@ -189,8 +208,12 @@ pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {
             Some(output_file::is_json(out)?)
         }
     };
-    let config = analysis_config(args.threshold_deg, args.hysteresis_deg, args.digits)?;
-    let log = read_log(&args.file, &args.mapping_flags())?;
+    let config = args.analysis.config()?;
+    let frame: BodyFrame = args
+        .frame
+        .parse()
+        .map_err(|e: crate::log::body_frame::FrameError| CliError::Usage(e.to_string()))?;
+    let log = read_log(&args.file, &args.mapping_flags())?.in_frame(frame);
     for skipped in &log.source.skipped {
         eprintln!("note: {skipped}");
     }

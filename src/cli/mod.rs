@@ -5,6 +5,7 @@
 mod convert;
 mod integrate;
 mod json;
+mod live;
 mod log;
 mod output_file;
 #[cfg(feature = "app")]
@@ -21,6 +22,7 @@ use crate::attitude::Scheme;
 
 pub use convert::{ConvertArgs, InputChart};
 pub use integrate::IntegrateArgs;
+pub use live::LiveArgs;
 pub use log::LogArgs;
 #[cfg(feature = "app")]
 pub use render::RenderArgs;
@@ -58,6 +60,11 @@ pub enum Command {
     ///
     /// Example: stereoflight log flight.ulg --out flight-analysis.csv
     Log(Box<LogArgs>),
+    /// Follow a vehicle live over MAVLink (UDP, TCP, serial or WebSocket): one JSON line per
+    /// chart switch as it happens, and at the end the summary `log` gives of the same samples.
+    ///
+    /// Example: stereoflight live udpin:0.0.0.0:14550 --duration 60 --out flight.csv
+    Live(Box<LiveArgs>),
     /// Render a view of an attitude (or of a flight scenario at time t) to a PNG, offscreen.
     ///
     /// Example (the paper's Fig. 1): stereoflight render --view sphere --deg 15 0 35 --out fig1.png
@@ -226,6 +233,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Command::Integrate(args) => integrate::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Log(args) => log::run(&args),
+        Command::Live(args) => live::run(&args),
         #[cfg(feature = "app")]
         Command::Render(args) => render::run(&args),
     };

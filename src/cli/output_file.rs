@@ -90,6 +90,19 @@ pub(super) fn write_streamed<T>(
 /// an interrupted run leaves nothing behind, as a failed one does.
 static PARTIALS: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
 
+/// Removes the temporary files being written and ends the process, as an interrupt (Ctrl-C)
+/// does; a command with its own interrupt handler calls it on the interrupt that should end it.
+pub(super) fn interrupted() -> ! {
+    let partials = PARTIALS
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    for p in partials.iter() {
+        std::fs::remove_file(p).ok();
+    }
+    eprintln!("stereoflight: interrupted; no output written");
+    std::process::exit(130);
+}
+
 /// A temporary file registered for removal on interrupt while it lives.
 struct Partial(std::path::PathBuf);
 
@@ -101,17 +114,7 @@ impl Partial {
         static HANDLER: std::sync::Once = std::sync::Once::new();
         HANDLER.call_once(|| {
             // If no handler can be set (one is already), Ctrl-C ends the process as before.
-            ctrlc::set_handler(|| {
-                let partials = PARTIALS
-                    .lock()
-                    .unwrap_or_else(|poisoned| poisoned.into_inner());
-                for p in partials.iter() {
-                    std::fs::remove_file(p).ok();
-                }
-                eprintln!("stereoflight: interrupted; no output written");
-                std::process::exit(130);
-            })
-            .ok();
+            ctrlc::set_handler(|| interrupted()).ok();
         });
         let mut partials = PARTIALS
             .lock()

@@ -10,7 +10,7 @@
 //! property path (`/fdm/jsbsim/attitude/phi-rad`). The quaternion is preferred (no rounding
 //! through angles), then the Euler columns, then the attitude properties.
 
-use std::io::{BufRead, BufReader, Read};
+use std::io::{BufRead, BufReader, Read, Write};
 
 use crate::attitude::{Euler, Quaternion};
 
@@ -47,6 +47,59 @@ const MAX_COMMENT_LINES: usize = 64;
 /// bound keeps the memory of one record (its bytes and the index of its fields) in proportion,
 /// whatever a file holds: without it, one 200 MB row of commas became 200 million fields.
 pub const MAX_RECORD_BYTES: usize = 1 << 20;
+
+/// Writes `log` as this program's own CSV (`t,qw,qx,qy,qz`, then `p,q,r`, `north_m,east_m,down_m`,
+/// `altitude_m` and `airspeed` where it has them), every number in the shortest text that reads
+/// back as the same f64, so that [`read`] gives the same samples to the bit. `comments` go
+/// above the header as `#` lines (a recording's description).
+pub fn write(log: &FlightLog, comments: &[String], out: &mut dyn Write) -> std::io::Result<()> {
+    for c in comments {
+        for line in c.lines() {
+            writeln!(out, "# {line}")?;
+        }
+    }
+    let mut header = vec!["t", "qw", "qx", "qy", "qz"];
+    if log.rates().is_some() {
+        header.extend(["p", "q", "r"]);
+    }
+    if log.positions().is_some() {
+        header.extend(["north_m", "east_m", "down_m"]);
+    }
+    if log.altitudes().is_some() {
+        header.push("altitude_m");
+    }
+    if log.airspeeds().is_some() {
+        header.push("airspeed");
+    }
+    writeln!(out, "{}", header.join(","))?;
+    let mut number = ryu::Buffer::new();
+    let mut row = String::new();
+    for i in 0..log.len() {
+        row.clear();
+        let q = log.attitudes()[i];
+        let mut cells = vec![log.times()[i], q.w, q.x, q.y, q.z];
+        if let Some(r) = log.rates() {
+            cells.extend(r[i].iter());
+        }
+        if let Some(p) = log.positions() {
+            cells.extend(p[i].iter());
+        }
+        if let Some(a) = log.altitudes() {
+            cells.push(a[i]);
+        }
+        if let Some(a) = log.airspeeds() {
+            cells.push(a[i]);
+        }
+        for (k, v) in cells.iter().enumerate() {
+            if k > 0 {
+                row.push(',');
+            }
+            row.push_str(number.format(*v));
+        }
+        writeln!(out, "{row}")?;
+    }
+    Ok(())
+}
 
 /// Reads a CSV log: the format from its header, unless `mapping` says where the columns are.
 pub fn read(

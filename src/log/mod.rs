@@ -16,6 +16,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod body_frame;
 pub mod byte_limit;
 pub mod column_mapping;
 pub mod csv_file;
@@ -54,6 +55,8 @@ pub enum LogFormat {
     StereoflightCsv,
     /// Any other CSV, through a column mapping.
     MappedCsv,
+    /// A live MAVLink stream (or a recording of one).
+    Mavlink,
 }
 
 named_enum!(LogFormat, "log format", {
@@ -61,6 +64,7 @@ named_enum!(LogFormat, "log format", {
     JsbsimCsv => "jsbsim-csv",
     StereoflightCsv => "stereoflight-csv",
     MappedCsv => "csv",
+    Mavlink => "mavlink",
 });
 
 /// Where a log came from and what was made of it: which topic or columns gave each channel,
@@ -344,6 +348,30 @@ impl FlightLog {
         } else {
             too_long(csv_file::read(name, whole, options.mapping.as_ref()))
         }
+    }
+
+    /// The same log in another body frame: every attitude `q ⊗ Q` and rate `Qᵀ ω` (module
+    /// [`body_frame`]), said in its source's notes.
+    pub fn in_frame(mut self, frame: body_frame::BodyFrame) -> Self {
+        if frame == body_frame::BodyFrame::AsLogged {
+            return self;
+        }
+        for q in &mut self.attitude {
+            *q = frame.attitude(q).normalized();
+        }
+        if let Some(rates) = &mut self.rates {
+            for w in rates.iter_mut() {
+                *w = frame.rates(w);
+            }
+        }
+        let what = match frame {
+            body_frame::BodyFrame::Tailsitter => {
+                "shown in a tailsitter's fixed-wing frame: the logged frame turned +90° about its pitch axis".to_string()
+            }
+            other => format!("shown in the frame {other}: the logged frame turned by ψ, θ, φ"),
+        };
+        self.source.notes.push(what);
+        self
     }
 
     /// The number of attitude samples (at least one).

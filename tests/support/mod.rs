@@ -3,6 +3,7 @@
 //! headless frame runner, which the benches share, is `stereoflight::ui::headless`.)
 #![allow(dead_code)]
 
+pub mod mavlink_stream;
 pub mod ulog_records;
 
 use std::path::{Path, PathBuf};

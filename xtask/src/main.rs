@@ -368,6 +368,8 @@ fn test() -> Result<(), String> {
         "lessons",
         "--test",
         "layers",
+        "--test",
+        "live",
     ]);
     let (core_passed, core_failed) = run_counting_tests(core)?;
     passed += core_passed;
