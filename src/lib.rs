@@ -137,6 +137,9 @@ pub mod aircraft;
 pub mod app_model;
 pub mod attitude;
 pub mod autopilot;
+/// The read-only bridge from a vehicle's link to pages (not in the browser build).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod bridge;
 /// The command line (not in the browser build).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

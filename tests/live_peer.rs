@@ -1,6 +1,6 @@
-//! `stereoflight live` against a real MAVLink peer: pymavlink (PyPI, in a virtual environment
-//! under target/tools, made on first use) as the vehicle, streaming fixture flights over UDP
-//! and TCP (tests/mavlink/vehicle.py). What the live command follows must be what the log
+//! `stereoflight live` and `stereoflight bridge` against a real MAVLink peer: pymavlink (PyPI,
+//! in a virtual environment under target/tools, made on first use) as the vehicle, streaming
+//! fixture flights over UDP and TCP (tests/mavlink/vehicle.py), directly and through the bridge. What the live command follows must be what the log
 //! reader reads from the same flight: the same chart sequence, switch times within one sample,
 //! and the attitudes to the last bit (float32 on the wire, exactly representable in f64).
 
@@ -478,5 +478,233 @@ fn damaged_streams_are_counted_not_fatal_and_nothing_is_sent_back() {
             _ => unreachable!(),
         }
         assert!(!stderr.iter().any(|l| l.contains("panicked")), "{stderr:?}");
+    }
+}
+
+/// A running `stereoflight bridge` from `source`, on a free port.
+struct BridgeRun {
+    child: Child,
+    port: u16,
+}
+
+impl BridgeRun {
+    fn start(source: &str, extra: &[&str]) -> Self {
+        let port = free_port(false);
+        let listen = format!("127.0.0.1:{port}");
+        let child = Command::new(env!("CARGO_BIN_EXE_stereoflight"))
+            .args(["bridge", source, "--listen", &listen])
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let until = Instant::now() + Duration::from_secs(10);
+        while std::net::TcpStream::connect(&listen).is_err() {
+            assert!(Instant::now() < until, "the bridge did not start");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        Self { child, port }
+    }
+
+    fn websocket(&self) -> String {
+        format!("ws://127.0.0.1:{}/mavlink", self.port)
+    }
+
+    /// Opens the WebSocket as a page of `origin` would.
+    fn connect(
+        &self,
+        origin: &str,
+    ) -> Result<
+        tungstenite::WebSocket<tungstenite::stream::MaybeTlsStream<std::net::TcpStream>>,
+        tungstenite::Error,
+    > {
+        use tungstenite::client::IntoClientRequest;
+        let mut request = self.websocket().into_client_request().unwrap();
+        request
+            .headers_mut()
+            .insert("Origin", origin.parse().unwrap());
+        tungstenite::connect(request).map(|(socket, _)| socket)
+    }
+
+    /// Stops it (SIGINT, as Ctrl-C) and returns its summary line and stderr.
+    fn stop(self) -> (Value, String) {
+        interrupt(self.child.id());
+        let out = self.child.wait_with_output().unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+        let summary = serde_json::from_str(stdout.trim()).unwrap_or(Value::Null);
+        (summary, String::from_utf8_lossy(&out.stderr).to_string())
+    }
+}
+
+/// Sends SIGINT to `pid`, as Ctrl-C does.
+fn interrupt(pid: u32) {
+    Command::new("kill")
+        .args(["-INT", &pid.to_string()])
+        .status()
+        .unwrap();
+}
+
+#[test]
+fn through_the_bridge_a_websocket_reader_follows_the_same_flight_and_pages_cannot_write() {
+    let dir = TempDir::new("bridge-peer");
+    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/logs/jsbsim/f16-loop.csv");
+    let (reference, _) = log_of(&fixture, &dir, "fixture.json");
+    let udp = free_port(true);
+    let bridge = BridgeRun::start(&format!("udpin:127.0.0.1:{udp}"), &[]);
+    // A page of another site is refused at the handshake; one of this machine is let in.
+    match bridge.connect("http://evil.example") {
+        Err(tungstenite::Error::Http(response)) => assert_eq!(response.status(), 403),
+        other => panic!("a foreign origin was let in: {:?}", other.map(|_| ())),
+    }
+    let mut page = bridge
+        .connect("http://localhost:8080")
+        .expect("a local page");
+    // What the page sends (a command to arm, as MAVLink) goes nowhere.
+    let mut arm = support::mavlink_stream::Sender::new(255);
+    arm.send(&mavlink::dialects::common::MavMessage::COMMAND_LONG(
+        mavlink::dialects::common::COMMAND_LONG_DATA {
+            command: mavlink::dialects::common::MavCmd::MAV_CMD_COMPONENT_ARM_DISARM,
+            param1: 1.0,
+            target_system: 1,
+            ..Default::default()
+        },
+    ));
+    for _ in 0..20 {
+        page.send(tungstenite::Message::Binary(arm.bytes.clone().into()))
+            .unwrap();
+    }
+    let recorded = dir.join("through-bridge.csv");
+    let mut live = Live::start(&[
+        &bridge.websocket(),
+        "--until-silent",
+        "2",
+        "--out",
+        recorded.to_str().unwrap(),
+    ]);
+    live.wait_for("waiting for data");
+    let sent = vehicle(&[
+        "--samples",
+        dir.join("fixture.json").to_str().unwrap(),
+        "--to",
+        &format!("udpout:127.0.0.1:{udp}"),
+        "--speed",
+        "8",
+        "--listen-for",
+        "1.0",
+    ]);
+    let heard: Value = serde_json::from_slice(&sent.stdout).unwrap();
+    assert_eq!(
+        heard["messages_received"], 0,
+        "the vehicle heard nothing from the bridge"
+    );
+    let (stdout, _) = live.finish();
+    let (summary, _) = summary_and_switch_lines(&stdout);
+    assert_eq!(summary["counts"]["samples"], 1921);
+    assert_eq!(
+        switch_charts(&summary["switches"]),
+        switch_charts(&reference["switches"])
+    );
+    // The page that was left open got the stream too.
+    let mut got = 0usize;
+    if let tungstenite::stream::MaybeTlsStream::Plain(s) = page.get_ref() {
+        s.set_read_timeout(Some(Duration::from_millis(300)))
+            .unwrap();
+    }
+    while let Ok(message) = page.read() {
+        got += message.len();
+    }
+    assert!(got > 100_000, "the open page was sent {got} bytes");
+    drop(page);
+    let (summary, stderr) = bridge.stop();
+    let stats = &summary["stats"];
+    assert_eq!(stats["refused_origin"], 1, "{stderr}");
+    assert_eq!(stats["page_messages_dropped"], 20, "{stderr}");
+    assert!(stderr.contains("read-only"), "{stderr}");
+}
+
+#[test]
+fn the_bridge_takes_so_many_pages_serves_the_app_and_nothing_outside_it() {
+    let dir = TempDir::new("bridge-serve");
+    std::fs::write(dir.join("index.html"), "<title>stereoflight</title>").unwrap();
+    let udp = free_port(true);
+    let bridge = BridgeRun::start(
+        &format!("udpin:127.0.0.1:{udp}"),
+        &[
+            "--max-clients",
+            "1",
+            "--serve",
+            dir.path().to_str().unwrap(),
+        ],
+    );
+    let first = bridge
+        .connect("http://127.0.0.1:9")
+        .expect("the first page");
+    match bridge.connect("http://127.0.0.1:9") {
+        Err(tungstenite::Error::Http(response)) => assert_eq!(response.status(), 503),
+        other => panic!("a second page was let in: {:?}", other.map(|_| ())),
+    }
+    drop(first);
+    let get = |path: &str| {
+        use std::io::{Read, Write};
+        let mut s = std::net::TcpStream::connect(("127.0.0.1", bridge.port)).unwrap();
+        write!(s, "GET {path} HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+        let mut text = String::new();
+        s.read_to_string(&mut text).unwrap();
+        text
+    };
+    assert!(get("/").contains("<title>stereoflight</title>"));
+    assert!(get("/index.html?live=ws://x").starts_with("HTTP/1.1 200"));
+    for outside in [
+        "/../Cargo.toml",
+        "/%2e%2e/Cargo.toml",
+        "/..%5cCargo.toml",
+        "/nothing.js",
+    ] {
+        assert!(get(outside).starts_with("HTTP/1.1 404"), "{outside}");
+    }
+    let (summary, _) = bridge.stop();
+    assert_eq!(summary["stats"]["refused_full"], 1);
+}
+
+#[test]
+fn bad_bridge_arguments_are_named() {
+    for (args, says) in [
+        (
+            vec!["bridge", "ws://127.0.0.1:1/mavlink"],
+            "not another WebSocket",
+        ),
+        (
+            vec!["bridge", "udpin:127.0.0.1:1", "--listen", "everywhere"],
+            "--listen 'everywhere'",
+        ),
+        (
+            vec!["bridge", "udpin:127.0.0.1:1", "--max-clients", "0"],
+            "--max-clients 0",
+        ),
+        (
+            vec!["bridge", "udpin:127.0.0.1:1", "--allow-origin", "evil"],
+            "--allow-origin 'evil'",
+        ),
+        (
+            vec!["bridge", "udpin:127.0.0.1:1", "--serve", "/no/such/folder"],
+            "no such folder",
+        ),
+        (
+            vec!["live", "udpin:127.0.0.1:1", "--out", "x.json"],
+            "a live recording is a CSV",
+        ),
+        (
+            vec!["live", "udpin:127.0.0.1:1", "--frame", "sideways"],
+            "unknown frame 'sideways'",
+        ),
+        (
+            vec!["live", "udpin:127.0.0.1:1", "--duration", "0"],
+            "--duration 0",
+        ),
+    ] {
+        let out = support::run_cli(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
     }
 }

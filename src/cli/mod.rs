@@ -2,6 +2,7 @@
 //! with a JSON contract (docs/spec/interfaces.md), one file a subcommand. Bad input gives a
 //! one-line error naming the value and the valid choices, and exit status 2.
 
+mod bridge;
 mod convert;
 mod integrate;
 mod json;
@@ -20,6 +21,7 @@ use clap::{Parser, Subcommand};
 
 use crate::attitude::Scheme;
 
+pub use bridge::BridgeArgs;
 pub use convert::{ConvertArgs, InputChart};
 pub use integrate::IntegrateArgs;
 pub use live::LiveArgs;
@@ -65,6 +67,11 @@ pub enum Command {
     ///
     /// Example: stereoflight live udpin:0.0.0.0:14550 --duration 60 --out flight.csv
     Live(Box<LiveArgs>),
+    /// Offer a vehicle's MAVLink to pages as a read-only WebSocket (ws://127.0.0.1:8765/mavlink),
+    /// and with --serve the app beside it: one command from a vehicle to a browser.
+    ///
+    /// Example: stereoflight bridge udpin:0.0.0.0:14550 --serve
+    Bridge(Box<BridgeArgs>),
     /// Render a view of an attitude (or of a flight scenario at time t) to a PNG, offscreen.
     ///
     /// Example (the paper's Fig. 1): stereoflight render --view sphere --deg 15 0 35 --out fig1.png
@@ -234,6 +241,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Command::Simulate(args) => simulate::run(&args),
         Command::Log(args) => log::run(&args),
         Command::Live(args) => live::run(&args),
+        Command::Bridge(args) => bridge::run(&args),
         #[cfg(feature = "app")]
         Command::Render(args) => render::run(&args),
     };
