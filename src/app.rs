@@ -92,6 +92,89 @@ fn now_ms() -> f64 {
     }
 }
 
+/// What the model's live source sent, waiting for the next frame.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LiveInput {
+    /// Bytes, as they came.
+    Bytes(Vec<u8>),
+    /// The link's news.
+    State(crate::live::LinkState),
+}
+
+/// The most bytes held for the next frame: a hidden page's frames stop while its WebSocket
+/// goes on (250 Hz of telemetry is about 60 kB a second).
+pub const MAX_LIVE_PENDING: usize = 8 << 20;
+
+/// The bytes and link news of the model's live source, taken in at the start of each frame on
+/// the frame's clock: natively from a link read on a thread of its own (opened and closed as
+/// the model starts and stops following a source), in the browser from the page's WebSocket.
+#[derive(Default)]
+pub struct LiveFeed {
+    #[cfg(not(target_arch = "wasm32"))]
+    reader: Option<(String, crate::live::link::LinkReader)>,
+    pending: VecDeque<LiveInput>,
+    pending_bytes: usize,
+    /// Bytes let go because frames did not run to take them (a hidden page).
+    pub dropped_bytes: u64,
+}
+
+impl LiveFeed {
+    /// Queues what the page's WebSocket gave, the oldest let go past [`MAX_LIVE_PENDING`].
+    pub fn push(&mut self, input: LiveInput) {
+        if let LiveInput::Bytes(b) = &input {
+            self.pending_bytes += b.len();
+        }
+        self.pending.push_back(input);
+        while self.pending_bytes > MAX_LIVE_PENDING {
+            match self.pending.pop_front() {
+                Some(LiveInput::Bytes(b)) => {
+                    self.pending_bytes -= b.len();
+                    self.dropped_bytes += b.len() as u64;
+                }
+                Some(_) => {}
+                None => break,
+            }
+        }
+    }
+
+    /// Hands everything waiting to `model` at `now`; true if anything came.
+    pub fn take_into(&mut self, model: &mut AppModel, now: f64) -> bool {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let wanted = model.live().map(|l| l.address().to_string());
+            if self.reader.as_ref().map(|(a, _)| a) != wanted.as_ref() {
+                self.reader = wanted.and_then(|address| {
+                    let parsed: crate::live::LiveAddress = address.parse().ok()?;
+                    Some((address, crate::live::link::LinkReader::spawn(parsed)))
+                });
+            }
+            if let Some((_, reader)) = &self.reader {
+                for event in reader.drain() {
+                    match event {
+                        crate::live::link::LinkEvent::Bytes(b) => {
+                            self.pending_bytes += b.len();
+                            self.pending.push_back(LiveInput::Bytes(b));
+                        }
+                        crate::live::link::LinkEvent::State(s) => {
+                            self.pending.push_back(LiveInput::State(s));
+                        }
+                        crate::live::link::LinkEvent::Ignored(_) => {}
+                    }
+                }
+            }
+        }
+        let any = !self.pending.is_empty();
+        for input in self.pending.drain(..) {
+            match input {
+                LiveInput::Bytes(b) => model.feed_live(&b, now),
+                LiveInput::State(s) => model.live_link_state(s, now),
+            }
+        }
+        self.pending_bytes = 0;
+        any
+    }
+}
+
 /// Everything that survives a rebuilt GPU context: the model and the UI state.
 pub struct Shared {
     pub model: AppModel,
@@ -117,6 +200,8 @@ pub struct Shared {
     snapshot_for: Option<SnapshotFor>,
     /// Where egui's screenshot callback leaves the picture.
     snapshot_slot: crate::ui::snapshot::PictureSlot,
+    /// What the live source sent since the last frame.
+    pub live_feed: LiveFeed,
 }
 
 impl Shared {
@@ -136,6 +221,7 @@ impl Shared {
             snapshot_result: None,
             snapshot_for: None,
             snapshot_slot: Default::default(),
+            live_feed: LiveFeed::default(),
         }
     }
 }
@@ -193,9 +279,19 @@ impl eframe::App for StereoflightApp {
             snapshot_result,
             snapshot_for,
             snapshot_slot,
+            live_feed,
             ..
         } = &mut *shared;
         let start = now_ms();
+        // The live source's bytes on the frame's clock, before the step: a message shown in
+        // the frame after it came.
+        let now = ui.input(|i| i.time);
+        live_feed.take_into(model, now);
+        if model.live().is_some() {
+            // The link's state ("no data for 3 s") moves on without messages.
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_millis(100));
+        }
         if let Some(purpose) = *snapshot_for
             && let Some(png) = snapshot_slot.lock().ok().and_then(|mut s| s.take())
         {

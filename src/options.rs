@@ -86,6 +86,12 @@ pub struct AppOptions {
     /// One of the app's own lessons to follow from the start, by its id
     /// (`lesson=vertical-breaks-euler`), checked where the lessons are made (`AppModel::new`).
     pub lesson: Option<String>,
+    /// A live vehicle to follow from the start (`live=udpin:0.0.0.0:14550`; in the browser a
+    /// WebSocket, `live=ws://127.0.0.1:8765/mavlink`).
+    pub live: Option<crate::live::LiveAddress>,
+    /// The body frame a live vehicle is shown in (`frame=tailsitter`); chosen by its type
+    /// unless set.
+    pub frame: Option<crate::log::body_frame::BodyFrame>,
 }
 
 /// The speeds a page may ask for, times real time (the time panel's slider's range).
@@ -112,6 +118,8 @@ impl Default for AppOptions {
             entry: None,
             goals: None,
             lesson: None,
+            live: None,
+            frame: None,
         }
     }
 }
@@ -120,7 +128,7 @@ impl Default for AppOptions {
 pub const SIZE_KEYS: [&str; 2] = ["width", "height"];
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 15] = [
+pub const KEYS: [&str; 17] = [
     "maneuver",
     "view",
     "threshold",
@@ -136,6 +144,8 @@ pub const KEYS: [&str; 15] = [
     "entry",
     "goals",
     "lesson",
+    "live",
+    "frame",
 ];
 
 /// The most notices one set of options gives; more are folded into the last.
@@ -366,6 +376,29 @@ impl AppOptions {
                     ));
                 }
                 self.log = Some(value.to_string());
+            }
+            "live" => {
+                let address: crate::live::LiveAddress =
+                    value.parse().map_err(|e: crate::live::AddressError| {
+                        notice(format!("{e}; not connected"))
+                    })?;
+                if cfg!(target_arch = "wasm32")
+                    && !matches!(address, crate::live::LiveAddress::WebSocket(_))
+                {
+                    return Err(notice(format!(
+                        "'{}': a page reads a live vehicle through a WebSocket (ws://HOST:PORT/PATH); `stereoflight bridge {}` offers one; not connected",
+                        quoted(value),
+                        quoted(value)
+                    )));
+                }
+                self.live = Some(address);
+            }
+            "frame" => {
+                self.frame = Some(value.parse().map_err(
+                    |e: crate::log::body_frame::FrameError| {
+                        notice(format!("{e}; chosen by the vehicle's type"))
+                    },
+                )?);
             }
             // Sizes belong to the page, not to the app.
             "width" | "height" => {}

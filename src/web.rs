@@ -450,6 +450,107 @@ impl WebHandle {
         self.repaint();
     }
 
+    /// Follows a live vehicle through the WebSocket at `url` (the page opens it and feeds its
+    /// bytes with [`Self::feed_live`]); a log or another source shown before is closed. Fails
+    /// naming a URL that is not a WebSocket's.
+    #[wasm_bindgen(js_name = connectLive)]
+    pub fn connect_live(&self, url: &str, frame: Option<String>) -> Result<(), JsValue> {
+        let address: crate::live::LiveAddress = url
+            .parse()
+            .map_err(|e: crate::live::AddressError| JsValue::from_str(&e.to_string()))?;
+        if !matches!(address, crate::live::LiveAddress::WebSocket(_)) {
+            return Err(JsValue::from_str(&format!(
+                "'{}': a page reads a live vehicle through a WebSocket (ws://HOST:PORT/PATH, e.g. stereoflight bridge's)",
+                crate::quoted::quoted(url)
+            )));
+        }
+        let frame = frame
+            .map(|f| f.parse::<crate::log::body_frame::BodyFrame>())
+            .transpose()
+            .map_err(|e| JsValue::from_str(&e.to_string()))?;
+        self.shared.borrow_mut().model.connect_live(
+            &address.to_string(),
+            crate::live::LiveConfig {
+                frame,
+                ..Default::default()
+            },
+        );
+        self.repaint();
+        Ok(())
+    }
+
+    /// Stops following the live vehicle: back to the simulation.
+    #[wasm_bindgen(js_name = disconnectLive)]
+    pub fn disconnect_live(&self) {
+        self.shared.borrow_mut().model.disconnect_live();
+        self.repaint();
+    }
+
+    /// The WebSocket URL the app follows now (the page keeps a socket open to it), or none.
+    #[wasm_bindgen(js_name = liveAddress)]
+    pub fn live_address(&self) -> Option<String> {
+        let shared = self.shared.borrow();
+        shared.model.live().map(|l| l.address().to_string())
+    }
+
+    /// Bytes that arrived on the live WebSocket (a binary message), taken in at the next frame.
+    #[wasm_bindgen(js_name = feedLive)]
+    pub fn feed_live(&self, bytes: &[u8]) {
+        self.shared
+            .borrow_mut()
+            .live_feed
+            .push(crate::app::LiveInput::Bytes(bytes.to_vec()));
+        self.repaint();
+    }
+
+    /// The live WebSocket's state: "connecting", "open" or "closed" (with `reason`).
+    #[wasm_bindgen(js_name = liveLinkState)]
+    pub fn live_link_state(&self, state: &str, reason: &str) {
+        let state = match state {
+            "open" => crate::live::LinkState::Open,
+            "connecting" => crate::live::LinkState::Connecting,
+            _ => crate::live::LinkState::Closed {
+                reason: reason.to_string(),
+            },
+        };
+        self.shared
+            .borrow_mut()
+            .live_feed
+            .push(crate::app::LiveInput::State(state));
+        self.repaint();
+    }
+
+    /// The live source: its URL, the link's status, the system followed and those heard, the
+    /// frame, the counts, the dropouts and the last message's age (JSON), or null.
+    #[wasm_bindgen(js_name = liveStatus)]
+    pub fn live_status(&self) -> Result<String, JsValue> {
+        let shared = self.shared.borrow();
+        let Some(live) = shared.model.live() else {
+            return Ok("null".to_string());
+        };
+        let now = shared
+            .egui_ctx
+            .as_ref()
+            .map_or(0.0, |ctx| ctx.input(|i| i.time));
+        let stream = live.stream();
+        json_text(
+            "the live status",
+            &serde_json::json!({
+                "url": live.address(),
+                "status": shared.model.live_status(now),
+                "followed": stream.followed(),
+                "vehicles": stream.vehicles(),
+                "frame": stream.frame(),
+                "counts": stream.counts(),
+                "dropouts": live.dropouts(),
+                "last_message_age_s": live.last_message_age(now),
+                "quaternion": stream.has_quaternion(),
+                "notes": stream.notes(),
+                "dropped_bytes": shared.live_feed.dropped_bytes,
+            }),
+        )
+    }
+
     /// Shows a notice in the app (the page's own messages, such as a log it could not fetch).
     #[wasm_bindgen(js_name = addNotice)]
     pub fn add_notice(&self, key: &str, message: &str) {

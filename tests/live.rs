@@ -382,3 +382,66 @@ fn mavlink_one_and_two_are_both_read() {
     let versions: Vec<_> = out.iter().map(|r| r.version).collect();
     assert_eq!(versions, [1, 2]);
 }
+
+#[test]
+fn the_app_model_follows_a_live_stream_in_place_of_the_simulation_and_goes_back_to_it() {
+    use stereoflight::app_model::AppModel;
+    use stereoflight::options::AppOptions;
+    let (mut model, _) = AppModel::new(&AppOptions::default());
+    let before = model.readout();
+    model.connect_live("udpin:0.0.0.0:14550", LiveConfig::default());
+    model.live_link_state(stereoflight::live::LinkState::Open, 0.0);
+    assert_eq!(
+        model.live_status(0.5).unwrap().to_string(),
+        "open, waiting for data"
+    );
+    let bytes = pull_over(1, MavType::MAV_TYPE_FIXED_WING);
+    // Fed as it would arrive: a frame's worth of bytes at a time, the views read after each.
+    let pieces: Vec<&[u8]> = bytes.chunks(bytes.len() / 60 + 1).collect();
+    let mut charts = Vec::new();
+    for (k, piece) in pieces.iter().enumerate() {
+        let now = 1.0 + k as f64 / 60.0;
+        model.feed_live(piece, now);
+        model.advance(1.0 / 60.0);
+        let r = model.readout();
+        assert_eq!(r.phase, "log");
+        if charts.last() != Some(&r.chart) {
+            charts.push(r.chart);
+        }
+        // The readout is the latest sample received.
+        let live = model.live().unwrap();
+        let (t, _) = live.stream().latest().unwrap();
+        assert_eq!(r.t, t);
+    }
+    assert_eq!(charts, [Chart::Euler, Chart::Zenith, Chart::Euler]);
+    assert_eq!(model.switches().count(), 2);
+    assert!(matches!(
+        model.live_status(2.0).unwrap(),
+        stereoflight::live::LiveStatus::Live { .. }
+    ));
+    let recording = model.live_recording().unwrap();
+    let log = stereoflight::log::FlightLog::read_bytes(
+        "rec.csv",
+        recording.as_bytes(),
+        &Default::default(),
+    )
+    .unwrap();
+    assert_eq!(log.len(), 400);
+    // Pausing holds the view while the stream goes on; playing goes to the latest.
+    model.pause();
+    let held = model.readout().t;
+    let mut more = Sender::new(1);
+    more.sequence = 205;
+    for i in 400..450u32 {
+        more.pitch(10 * i, 10.0);
+    }
+    model.feed_live(&more.bytes, 3.0);
+    model.advance(1.0 / 60.0);
+    assert_eq!(model.readout().t, held);
+    model.play();
+    model.advance(1.0 / 60.0);
+    assert_eq!(model.readout().t, 4.49);
+    model.disconnect_live();
+    assert!(model.live().is_none() && model.replay().is_none());
+    assert_eq!(model.readout().t, before.t, "the simulation waited");
+}

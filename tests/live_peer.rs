@@ -708,3 +708,56 @@ fn bad_bridge_arguments_are_named() {
         assert!(stderr.contains(says), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn the_live_panel_shows_the_link_the_vehicle_and_the_way_back() {
+    use eframe::egui;
+    use stereoflight::ui::headless::HeadlessApp;
+    let (mut app, notices) = HeadlessApp::new(
+        "live=udpin:127.0.0.1:9&frame=as-logged",
+        egui::vec2(1280.0, 1400.0),
+    );
+    assert!(notices.is_empty(), "{notices:?}");
+    assert!(app.model.live().is_some());
+    app.ctx.enable_accesskit();
+    app.model
+        .live_link_state(stereoflight::live::LinkState::Open, 0.0);
+    let bytes = support::mavlink_stream::pull_over(
+        1,
+        mavlink::dialects::common::MavType::MAV_TYPE_FIXED_WING,
+    );
+    for piece in bytes.chunks(4096) {
+        // The frame's clock: the headless runner's input time starts at 0 and grows 1/60 s a frame.
+        app.model.feed_live(piece, 0.0);
+        app.idle(1);
+    }
+    let output = app.run(vec![]);
+    let nodes = output.platform_output.accesskit_update.unwrap().nodes;
+    let labels: Vec<String> = nodes
+        .iter()
+        .filter_map(|(_, n)| n.label().or(n.value()).map(str::to_string))
+        .collect();
+    for wanted in [
+        "udpin:127.0.0.1:9",
+        "system 1: fixed wing (MAV_TYPE 1)",
+        "Record…",
+        "Back to live flight",
+    ] {
+        assert!(
+            labels.iter().any(|l| l.contains(wanted)),
+            "no '{wanted}' in {labels:?}"
+        );
+    }
+    assert!(
+        labels
+            .iter()
+            .any(|l| l.starts_with("live at") || l.starts_with("no data")),
+        "{labels:?}"
+    );
+    assert_eq!(app.model.readout().phase, "log");
+    let back = app.rect("close-live").expect("the way back");
+    app.click(back.center());
+    app.idle(2);
+    assert!(app.model.live().is_none());
+    assert_ne!(app.model.readout().phase, "log");
+}

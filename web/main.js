@@ -2,7 +2,7 @@
 // attitude, ui, autoplay, aircraft, log). A bad value shows a notice inside the app; a browser
 // with neither WebGPU nor WebGL2 gets a readable message here instead of a blank canvas.
 import { WebHandle } from './pkg/stereoflight.js';
-import { health, load, logBytes, touchesOnce } from './stereoflight.js';
+import { health, LiveSocket, load, logBytes, touchesOnce } from './stereoflight.js';
 
 const status = document.getElementById('status');
 const canvas = document.getElementById('stereoflight-canvas');
@@ -51,6 +51,11 @@ async function main() {
       .then(({ name, bytes }) => handle.loadLog(name, bytes))
       .catch((e) => handle.addNotice('log', e instanceof Error ? e.message : String(e)));
   }
+  // A live vehicle's WebSocket, opened when the app follows one (`live=`, the Live panel's
+  // Connect); its bytes go to the app as they come.
+  const live = new LiveSocket(handle);
+  live.follow();
+  setInterval(() => live.follow(), 100);
   // A lost GPU device or WebGL context is rebuilt from the simulation's CPU state.
   canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
   canvas.addEventListener('webglcontextrestored', () => handle.restart());

@@ -87,6 +87,11 @@ export interface Options {
   goals?: Goal[] | GoalLesson | string;
   /** A built-in lesson to follow from the start. */
   lesson?: LessonId;
+  /** A live vehicle to follow from the start: a WebSocket carrying raw MAVLink, such as
+   * `stereoflight bridge`'s `ws://127.0.0.1:8765/mavlink`. */
+  live?: string;
+  /** The body frame a live vehicle is shown in: by its type unless given. */
+  frame?: BodyFrameName;
   /** A CSS length (a number is pixels); otherwise the element's own CSS size. */
   width?: number | string;
   height?: number | string;
@@ -109,8 +114,56 @@ export interface StereoFlightAttributes {
   entry?: string;
   goals?: string;
   lesson?: LessonId;
+  live?: string;
+  frame?: BodyFrameName;
   width?: string;
   height?: string;
+}
+
+/** 'as-logged', 'tailsitter' (a VTOL tailsitter's fixed-wing frame), or `rotate:PSI,THETA,PHI` (degrees). */
+export type BodyFrameName = 'as-logged' | 'tailsitter' | `rotate:${string}`;
+
+/** A system heard on a live link. */
+export interface LiveVehicle {
+  system: number;
+  /** MAV_TYPE from its heartbeat (1 fixed wing, 19/20/23 tailsitters), once heard. */
+  vehicle_type: number | null;
+  /** MAV_AUTOPILOT from its heartbeat, once heard. */
+  autopilot: number | null;
+  messages: number;
+}
+
+/** A live link's state as a reader reads it. */
+export type LiveLinkStatus =
+  | { state: 'connecting' }
+  | { state: 'waiting'; for_s: number }
+  | { state: 'live'; hz: number }
+  | { state: 'no-data'; for_s: number }
+  | { state: 'closed'; reason: string };
+
+/** The live source followed. */
+export interface LiveStatus {
+  url: string;
+  status: LiveLinkStatus | null;
+  followed: number | null;
+  vehicles: LiveVehicle[];
+  frame: BodyFrameName;
+  counts: {
+    link: { bytes: number; frames: number; bytes_outside_frames: number; undecodable: number; lost_frames: number };
+    attitude_quaternion: number;
+    attitude_euler: number;
+    samples: number;
+    skipped: number;
+    other_systems: number;
+    let_go: number;
+  };
+  dropouts: number;
+  last_message_age_s: number | null;
+  /** Whether the attitude comes from ATTITUDE_QUATERNION (else ATTITUDE's Euler angles). */
+  quaternion: boolean;
+  notes: string[];
+  /** Bytes let go while the page did not draw (a hidden tab). */
+  dropped_bytes: number;
 }
 
 /** The attitude in every chart, and the flight around it, at one moment. */
@@ -216,6 +269,8 @@ export interface StereoFlightEventMap {
   error: string;
   /** An exercise done. */
   goal: GoalDone;
+  /** The live link's state, URL or followed system changed (null: no longer following). */
+  live: LiveStatus | null;
 }
 
 /** What `loadLog` reads: a URL (fetched), an ArrayBuffer, a typed array or a File/Blob. */
@@ -251,6 +306,24 @@ export declare const MAX_LOG_BYTES: number;
 
 /** The name and bytes of a log; an Error naming the source when it cannot be read. */
 export declare function logBytes(source: LogSource): Promise<{ name: string; bytes: Uint8Array }>;
+/** The page's WebSocket to the live vehicle a handle follows: opened to `handle.liveAddress()`,
+ * its binary messages fed to the handle, reopened after a loss; nothing is sent on it. Instances
+ * hold their own; the whole app's page makes one. */
+export declare class LiveSocket {
+  constructor(handle: {
+    liveAddress(): string | undefined;
+    liveLinkState(state: 'connecting' | 'open' | 'closed', reason: string): void;
+    feedLive(bytes: Uint8Array): void;
+    addNotice(key: string, message: string): void;
+  });
+  /** Opens, reopens or closes the socket as the handle's live source says. */
+  follow(): void;
+  /** Closes it for good. */
+  close(): void;
+  /** Text messages passed over. */
+  readonly textMessages: number;
+}
+
 /** Mounts an instance in `element`. */
 export declare function mount(element: HTMLElement, options?: Options): Promise<Instance>;
 
@@ -280,6 +353,13 @@ export declare class Instance {
   loadLog(source: LogSource): Promise<LoadedLog>;
   /** Back to the live flight. */
   closeLog(): void;
+  /** Follows a live vehicle through the WebSocket at `url`, in place of the flight; throws an
+   * Error naming a bad URL or frame. */
+  connectLive(url: string, frame?: BodyFrameName): void;
+  /** Stops following the live vehicle. */
+  disconnectLive(): void;
+  /** The live source now, or null. */
+  liveStatus(): LiveStatus | null;
   /** Replaces the exercises; throws one Error naming every goal that cannot be used (the others still work). */
   setGoals(goals: Goal[] | GoalLesson | string): void;
   /** The lesson followed, or null. */

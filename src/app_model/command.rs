@@ -40,6 +40,16 @@ pub enum Command {
     FollowLesson(Option<usize>),
     /// Start the followed lesson's goals again.
     RestartLesson,
+    /// Follow a live vehicle (an address as `stereoflight live` takes it), in this frame
+    /// (`None`: chosen by its type), in place of the simulation.
+    ConnectLive(
+        crate::live::LiveAddress,
+        Option<crate::log::body_frame::BodyFrame>,
+    ),
+    /// Stop following it: back to the simulation.
+    DisconnectLive,
+    /// Follow this system of those heard on the live link.
+    FollowLiveSystem(u32),
 }
 
 impl AppModel {
@@ -69,6 +79,15 @@ impl AppModel {
             Command::SeekLog(t) => self.seek_log(t),
             Command::FollowLesson(index) => self.lessons.follow(index),
             Command::RestartLesson => self.lessons.restart(),
+            Command::ConnectLive(address, frame) => self.connect_live(
+                &address.to_string(),
+                crate::live::LiveConfig {
+                    frame,
+                    ..Default::default()
+                },
+            ),
+            Command::DisconnectLive => self.disconnect_live(),
+            Command::FollowLiveSystem(system) => self.follow_live_system(system),
         }
         Ok(())
     }

@@ -11,6 +11,7 @@
 mod command;
 pub mod history_memo;
 pub mod lessons;
+pub mod live;
 pub mod readout;
 pub mod replay;
 mod settings;
@@ -68,6 +69,7 @@ pub struct AppModel {
     twin_plot_memo: Memo<PlotPoint>,
     /// A flight log shown instead of the live flight (which waits, paused).
     replay: Option<Replay>,
+    live: Option<live::LiveSession>,
     /// Whether the live flight was running when a log was opened: closing the log lets it run
     /// on as it was.
     live_was_running: bool,
@@ -172,6 +174,7 @@ impl AppModel {
             plot_memo: Memo::new(),
             twin_plot_memo: Memo::new(),
             replay: None,
+            live: None,
             live_was_running: false,
             recording: FlightRecording::default(),
             figure_flight: None,
@@ -217,6 +220,21 @@ impl AppModel {
         }
         if !options.autoplay {
             model.pause();
+        }
+        if let Some(address) = &options.live {
+            model.connect_live(
+                &address.to_string(),
+                crate::live::LiveConfig {
+                    frame: options.frame,
+                    ..Default::default()
+                },
+            );
+        } else if options.frame.is_some() {
+            notices.push(notice(
+                "frame",
+                "says the frame a live vehicle is shown in, but no live source is given; ignored"
+                    .to_string(),
+            ));
         }
         (model, notices)
     }

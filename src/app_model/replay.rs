@@ -34,6 +34,8 @@ pub struct Replay {
     t: f64,
     playing: bool,
     time_scale: f64,
+    /// A live stream's log: it grows, and the playhead stays at its end while playing.
+    live: bool,
 }
 
 /// Where the aircraft is at the playhead, for the views.
@@ -59,6 +61,54 @@ impl Replay {
             t: 0.0,
             playing: true,
             time_scale: 1.0,
+            live: false,
+        }
+    }
+
+    /// A live stream's growing log, its playhead at the end (no drift integration: the rates
+    /// keep coming; `stereoflight log` on the recording gives it).
+    pub fn live(log: FlightLog, switching: SwitchingConfig) -> Self {
+        let analysis = LogAnalysis::without_drift(&log, config(switching));
+        let t = log.duration();
+        Self {
+            log,
+            analysis,
+            pending: Vec::new(),
+            t,
+            playing: true,
+            time_scale: 1.0,
+            live: true,
+        }
+    }
+
+    /// Whether this is a live stream's log.
+    pub fn is_live(&self) -> bool {
+        self.live
+    }
+
+    /// Adds a live stream's new samples, analysed as they come, and lets go of those older
+    /// than `window_s` before the latest; a playing playhead moves to the new end.
+    pub fn append<'a>(
+        &mut self,
+        samples: impl Iterator<Item = &'a crate::live::stream::Sample>,
+        window_s: f64,
+    ) {
+        for s in samples {
+            if self.log.times().last().is_some_and(|&last| s.t <= last) {
+                continue;
+            }
+            self.log.push(s.t, s.q, s.side());
+        }
+        self.analysis.extend(&self.log);
+        let end = self.log.duration();
+        let old = self.log.times().partition_point(|&t| end - t > window_s);
+        // Let go in slices of a tenth of the window, not a sample a frame.
+        if old > self.log.len() / 10 {
+            self.log.drop_front(old);
+            self.analysis.drop_front(old, self.log.times()[0]);
+        }
+        if self.playing {
+            self.t = end;
         }
     }
 
@@ -131,9 +181,11 @@ impl Replay {
         !self.playing
     }
 
-    /// Plays on (from the start again if at the end).
+    /// Plays on (from the start again if at the end); live, at the latest sample.
     pub fn play(&mut self) {
-        if self.t >= self.log.duration() {
+        if self.live {
+            self.t = self.log.duration();
+        } else if self.t >= self.log.duration() {
             self.t = 0.0;
         }
         self.playing = true;
@@ -158,6 +210,12 @@ impl Replay {
 
     /// Moves the playhead by `real_dt` s of wall time at the time scale, stopping at the end.
     pub fn advance(&mut self, real_dt: f64) {
+        if self.live {
+            if self.playing {
+                self.t = self.log.duration();
+            }
+            return;
+        }
         if self.playing && real_dt.is_finite() {
             self.t += real_dt * self.time_scale;
             if self.t >= self.log.duration() {
@@ -170,7 +228,7 @@ impl Replay {
     /// Puts the playhead at `t` (clamped to the log), paused.
     pub fn seek(&mut self, t: f64) {
         if t.is_finite() {
-            self.t = t.clamp(0.0, self.log.duration());
+            self.t = t.clamp(self.log.times()[0].min(0.0), self.log.duration());
         }
         self.playing = false;
     }
@@ -189,9 +247,15 @@ impl Replay {
 
     /// The position at sample `i`: the log's, else straight above the origin at its altitude.
     fn position(&self, i: usize) -> Vector3<f64> {
-        match (self.log.positions(), self.log.altitudes()) {
-            (Some(p), _) => p[i],
-            (None, Some(a)) => Vector3::new(0.0, 0.0, -a[i]),
+        let position = self
+            .log
+            .positions()
+            .map(|p| p[i])
+            .filter(|p| p.iter().all(|c| c.is_finite()));
+        let altitude = self.log.altitudes().map(|a| a[i]).filter(|a| a.is_finite());
+        match (position, altitude) {
+            (Some(p), _) => p,
+            (None, Some(a)) => Vector3::new(0.0, 0.0, -a),
             (None, None) => Vector3::new(0.0, 0.0, -crate::sim::START_ALTITUDE),
         }
     }
@@ -299,6 +363,7 @@ impl super::AppModel {
     /// Shows `log` instead of the live flight, from its start, playing; the live flight pauses
     /// and waits as it is. Another log open before is closed.
     pub fn open_log(&mut self, log: crate::log::FlightLog) {
+        self.live = None;
         if self.replay.is_none() {
             self.live_was_running = !self.paused();
         }
@@ -308,8 +373,9 @@ impl super::AppModel {
     }
 
     /// Back to the live flight where it was, running again if it was running when the log was
-    /// opened (paused if it was paused).
+    /// opened (paused if it was paused); a live source followed is let go.
     pub fn close_log(&mut self) {
+        self.live = None;
         if self.replay.take().is_some() && self.live_was_running {
             self.play();
         }

@@ -12,7 +12,7 @@ pub const SILENCE_S: f64 = 1.0;
 /// The rate is counted over this last stretch.
 const RATE_WINDOW_S: f64 = 1.0;
 
-/// The most arrival times held (a flood is counted, not remembered).
+/// The most arrival moments held (a flood is counted, not remembered).
 const MAX_ARRIVALS: usize = 20_000;
 
 /// What the transport last said.
@@ -75,9 +75,9 @@ impl std::fmt::Display for LiveStatus {
 pub struct LinkHealth {
     state: LinkState,
     since: f64,
-    arrivals: VecDeque<f64>,
+    /// (time, messages) of the last second's arrivals.
+    arrivals: VecDeque<(f64, usize)>,
     last_message: Option<f64>,
-    silent: bool,
     dropouts: u64,
     messages: u64,
 }
@@ -89,7 +89,6 @@ impl Default for LinkHealth {
             since: 0.0,
             arrivals: VecDeque::new(),
             last_message: None,
-            silent: false,
             dropouts: 0,
             messages: 0,
         }
@@ -105,31 +104,40 @@ impl LinkHealth {
         }
     }
 
-    /// `count` messages arrived at `now`.
+    /// `count` messages arrived at `now`; the first after a silence of more than
+    /// [`SILENCE_S`] counts a dropout.
     pub fn arrived(&mut self, count: usize, now: f64) {
         if count == 0 {
             return;
         }
-        self.silent = false;
+        if self
+            .last_message
+            .is_some_and(|last| now - last.max(self.since) > SILENCE_S)
+        {
+            self.dropouts += 1;
+        }
         self.messages += count as u64;
         self.last_message = Some(now);
-        for _ in 0..count.min(MAX_ARRIVALS) {
-            if self.arrivals.len() == MAX_ARRIVALS {
-                self.arrivals.pop_front();
-            }
-            self.arrivals.push_back(now);
-        }
-    }
-
-    /// The status at `now`; a silence that begins is counted as a dropout.
-    pub fn status(&mut self, now: f64) -> LiveStatus {
         while self
             .arrivals
             .front()
-            .is_some_and(|&t| now - t > RATE_WINDOW_S)
+            .is_some_and(|&(t, _)| now - t > RATE_WINDOW_S)
         {
             self.arrivals.pop_front();
         }
+        match self.arrivals.back_mut() {
+            Some((t, n)) if *t == now => *n += count,
+            _ => {
+                if self.arrivals.len() == MAX_ARRIVALS {
+                    self.arrivals.pop_front();
+                }
+                self.arrivals.push_back((now, count));
+            }
+        }
+    }
+
+    /// The status at `now`.
+    pub fn status(&self, now: f64) -> LiveStatus {
         match &self.state {
             LinkState::Connecting => LiveStatus::Connecting,
             LinkState::Closed { reason } => LiveStatus::Closed {
@@ -141,22 +149,24 @@ impl LinkHealth {
                 if self.last_message.is_none() {
                     LiveStatus::Waiting { for_s: quiet }
                 } else if quiet > SILENCE_S {
-                    if !self.silent && self.last_message.is_some() {
-                        self.dropouts += 1;
-                    }
-                    self.silent = true;
                     LiveStatus::NoData { for_s: quiet }
                 } else {
+                    let recent: usize = self
+                        .arrivals
+                        .iter()
+                        .filter(|&&(t, _)| now - t <= RATE_WINDOW_S)
+                        .map(|&(_, n)| n)
+                        .sum();
                     let span = RATE_WINDOW_S.min(now - self.since).max(1e-3);
                     LiveStatus::Live {
-                        hz: self.arrivals.len() as f64 / span,
+                        hz: recent as f64 / span,
                     }
                 }
             }
         }
     }
 
-    /// Times the messages stopped for more than [`SILENCE_S`] while the link was open.
+    /// Times the messages stopped for more than [`SILENCE_S`] and came back.
     pub fn dropouts(&self) -> u64 {
         self.dropouts
     }
@@ -188,8 +198,9 @@ mod tests {
         assert_eq!(h.status(1.5).to_string(), "live at 250 Hz");
         assert_eq!(h.status(3.0).to_string(), "no data for 1.5 s");
         assert_eq!(h.status(4.0).to_string(), "no data for 2.5 s");
-        assert_eq!(h.dropouts(), 1, "one silence, however long");
+        assert_eq!(h.dropouts(), 0, "a silence counts when the data comes back");
         h.arrived(1, 4.1);
+        assert_eq!(h.dropouts(), 1);
         assert!(matches!(h.status(4.1), LiveStatus::Live { .. }));
         h.set_state(
             LinkState::Closed {

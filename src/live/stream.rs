@@ -142,15 +142,33 @@ pub struct StreamCounts {
     pub let_go: u64,
 }
 
-/// One attitude sample in the shown frame.
+/// One attitude sample in the shown frame, with what was known beside it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Sample {
-    t: f64,
-    q: Quaternion,
-    rates: Vector3<f64>,
-    position: Option<Vector3<f64>>,
-    altitude: Option<f64>,
-    airspeed: Option<f64>,
+pub struct Sample {
+    /// Seconds from the followed system's first sample.
+    pub t: f64,
+    /// earth_from_body, unit.
+    pub q: Quaternion,
+    /// p q r, rad/s.
+    pub rates: Vector3<f64>,
+    /// The latest position, north east down, m.
+    pub position: Option<Vector3<f64>>,
+    /// The latest altitude, m.
+    pub altitude: Option<f64>,
+    /// The latest airspeed, m/s.
+    pub airspeed: Option<f64>,
+}
+
+impl Sample {
+    /// What came beside the attitude, as a log's sample holds it.
+    pub fn side(&self) -> crate::log::SampleSide {
+        crate::log::SampleSide {
+            rates: Some(self.rates),
+            position: self.position,
+            altitude: self.altitude,
+            airspeed: self.airspeed,
+        }
+    }
 }
 
 /// A live vehicle's stream: bytes in, the followed vehicle's samples and chart switches out.
@@ -206,6 +224,7 @@ pub struct LiveStream {
     altitude_gps: Option<f64>,
     altitude_hud: Option<f64>,
     airspeed: Option<f64>,
+    generation: u64,
 }
 
 /// The followed sender's clock: its `time_boot_ms` at our t = `offset_s`.
@@ -240,6 +259,7 @@ impl LiveStream {
             altitude_gps: None,
             altitude_hud: None,
             airspeed: None,
+            generation: 0,
         }
     }
 
@@ -388,6 +408,7 @@ impl LiveStream {
             s.rates = change.earth_from_body().transpose() * s.rates;
         }
         self.frame = frame;
+        self.generation += 1;
         if tailsitter {
             self.note(
                 "the vehicle is a tailsitter (its heartbeat's MAV_TYPE): shown in its fixed-wing frame, the reported frame turned +90° about the pitch axis".to_string(),
@@ -436,6 +457,7 @@ impl LiveStream {
             // ATTITUDE and ATTITUDE_QUATERNION of the same instant: the quaternion's replaces.
             if self.counts.attitude_quaternion == 1 && self.counts.attitude_euler > 0 {
                 self.samples.pop_back();
+                self.generation += 1;
             } else {
                 self.skip(SkipReason::RepeatedTime, at(t));
                 return;
@@ -538,6 +560,19 @@ impl LiveStream {
         self.samples.back().map(|s| s.t)
     }
 
+    /// Changes each time the kept samples are changed rather than added to (turned into
+    /// another frame, or let go for another system): a copy of them must be made again.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The kept samples that came after the first `seen` of the stream (all of
+    /// [`StreamCounts::samples`] when it is 0), oldest first.
+    pub fn samples_after(&self, seen: u64) -> impl Iterator<Item = &Sample> {
+        let new = (self.counts.samples.saturating_sub(seen) as usize).min(self.samples.len());
+        self.samples.range(self.samples.len() - new..)
+    }
+
     /// Chart switches since the last call, in time order.
     pub fn take_switches(&mut self) -> Vec<ChartSwitch> {
         std::mem::take(&mut self.new_switches)
@@ -584,7 +619,9 @@ impl LiveStream {
         };
         let decoder = std::mem::take(&mut self.decoder);
         let vehicles = std::mem::take(&mut self.vehicles);
+        let generation = self.generation + 1;
         *self = Self::new(config);
+        self.generation = generation;
         self.counts.link = decoder.counts();
         self.decoder = decoder;
         self.vehicles = vehicles;

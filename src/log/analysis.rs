@@ -144,6 +144,81 @@ pub struct LogAnalysis {
     pub drift: Vec<SchemeDrift>,
     /// The numbers.
     pub summary: Summary,
+    follower: Follower,
+}
+
+/// The state of the analysis between one sample and the next.
+#[derive(Debug, Clone)]
+struct Follower {
+    switching: ChartSwitching,
+    held: Chart,
+    /// Samples analysed in all, and those let go from the front.
+    seen: usize,
+    dropped: usize,
+    in_lossy: bool,
+    worst: WorstConditioning,
+    time_beyond: f64,
+    beyond_since: Option<f64>,
+    excursion_heading: Option<f64>,
+    excursions: usize,
+    passages: usize,
+    /// The sample count when the timing was last measured.
+    timed: usize,
+}
+
+impl Follower {
+    fn new(config: AnalysisConfig) -> Self {
+        Self {
+            switching: ChartSwitching::new(Scheme::ThreeRegime, config.switching),
+            held: Chart::Quaternion,
+            seen: 0,
+            dropped: 0,
+            in_lossy: false,
+            worst: WorstConditioning {
+                digits_lost: -1.0,
+                t: 0.0,
+                theta_deg: 0.0,
+            },
+            time_beyond: 0.0,
+            beyond_since: None,
+            excursion_heading: None,
+            excursions: 0,
+            passages: 0,
+            timed: 0,
+        }
+    }
+}
+
+impl Summary {
+    /// The summary of nothing yet, for `config`.
+    fn empty(config: AnalysisConfig) -> Self {
+        Self {
+            samples: 0,
+            duration_s: 0.0,
+            sample_rate_hz: None,
+            gaps: Gaps {
+                count: 0,
+                longest_s: 0.0,
+                longest_at_s: 0.0,
+            },
+            skipped: 0,
+            threshold_deg: as_given_degrees(config.switching.threshold()),
+            hysteresis_deg: as_given_degrees(config.switching.hysteresis()),
+            time_beyond_threshold_s: 0.0,
+            vertical_excursions: 0,
+            vertical_passages: 0,
+            worst_euler: WorstConditioning {
+                digits_lost: -1.0,
+                t: 0.0,
+                theta_deg: 0.0,
+            },
+            switches: 0,
+            lossy_digits: config.lossy_digits,
+            lossy_intervals: 0,
+            lossy_time_s: 0.0,
+            drift: Vec::new(),
+        }
+    }
 }
 
 /// One sample in every chart.
@@ -177,109 +252,124 @@ impl LogAnalysis {
     /// Everything but the drift (a quarter of the work on a log with rates): the app shows a log
     /// at once and integrates its rates a slice a frame ([`DriftRun`]), then [`Self::set_drift`].
     pub fn without_drift(log: &FlightLog, config: AnalysisConfig) -> Self {
+        let mut analysis = Self {
+            config,
+            charts: Vec::with_capacity(log.len()),
+            euler_digits_lost: Vec::with_capacity(log.len()),
+            switches: SwitchLog::default(),
+            lossy: Vec::new(),
+            drift: Vec::new(),
+            summary: Summary::empty(config),
+            follower: Follower::new(config),
+        };
+        analysis.extend(log);
+        analysis
+    }
+
+    /// Takes in the samples `log` has beyond those analysed (a live stream's log grows): the
+    /// same rule, sample by sample, so the result is the analysis of the whole log. The
+    /// timing's median and gaps, a pass over every sample, are brought up to date when a tenth
+    /// more samples have come since they were.
+    pub fn extend(&mut self, log: &FlightLog) {
         let t = log.times();
         let q = log.attitudes();
-        let n = log.len();
-        let mut switching = ChartSwitching::new(Scheme::ThreeRegime, config.switching);
-        let threshold = config.switching.threshold();
-        let mut charts = Vec::with_capacity(n);
-        let mut euler_digits_lost = Vec::with_capacity(n);
-        let mut held = Chart::Quaternion;
-        let mut lossy: Vec<LossyInterval> = Vec::new();
-        let mut in_lossy = false;
-        let mut worst = WorstConditioning {
-            digits_lost: -1.0,
-            t: 0.0,
-            theta_deg: 0.0,
-        };
-        let mut time_beyond = 0.0;
-        let mut excursion_heading: Option<f64> = None;
-        let (mut excursions, mut passages) = (0, 0);
-        for i in 0..n {
+        let from = self.follower.seen - self.follower.dropped;
+        let f = &mut self.follower;
+        let threshold = self.config.switching.threshold();
+        for i in from..log.len() {
             let euler = Attitude::Quaternion(q[i]).to_euler();
-            held = if i == 0 {
-                switching.regime_chart(euler.theta)
+            f.held = if f.seen == 0 {
+                f.switching.regime_chart(euler.theta)
             } else {
-                switching.follow(held, euler.theta, t[i])
+                f.switching.follow(f.held, euler.theta, t[i])
             };
-            charts.push(held);
+            f.seen += 1;
+            self.charts.push(f.held);
             let digits = EulerConditioning::at(euler.theta).digits_lost;
-            euler_digits_lost.push(digits);
-            if digits > worst.digits_lost {
-                worst = WorstConditioning {
+            self.euler_digits_lost.push(digits);
+            if digits > f.worst.digits_lost {
+                f.worst = WorstConditioning {
                     digits_lost: digits,
                     t: t[i],
                     theta_deg: euler.theta.to_degrees(),
                 };
             }
-            if digits > config.lossy_digits {
-                match lossy.last_mut() {
-                    Some(last) if in_lossy => {
+            if digits > self.config.lossy_digits {
+                match self.lossy.last_mut() {
+                    Some(last) if f.in_lossy => {
                         last.end = t[i];
                         if digits > last.max_digits_lost {
                             last.max_digits_lost = digits;
                             last.max_at = t[i];
                         }
                     }
-                    _ => lossy.push(LossyInterval {
+                    _ => self.lossy.push(LossyInterval {
                         start: t[i],
                         end: t[i],
                         max_digits_lost: digits,
                         max_at: t[i],
                     }),
                 }
-                in_lossy = true;
+                f.in_lossy = true;
             } else {
-                in_lossy = false;
+                f.in_lossy = false;
             }
             let beyond = euler.theta.abs() > threshold;
-            if let (true, Some(&next)) = (beyond, t.get(i + 1)) {
-                time_beyond += next - t[i];
+            // A sample beyond ±Θ counts until the next one: known once the next has come.
+            if let Some(since) = f.beyond_since.take() {
+                f.time_beyond += t[i] - since;
+            }
+            if beyond {
+                f.beyond_since = Some(t[i]);
             }
             // The nose's heading is ψ whenever θ is not ±90°, as it is not at ±Θ.
-            match (beyond, excursion_heading) {
+            match (beyond, f.excursion_heading) {
                 (true, None) => {
-                    excursions += 1;
-                    excursion_heading = Some(euler.psi);
+                    f.excursions += 1;
+                    f.excursion_heading = Some(euler.psi);
                 }
                 (false, Some(entry)) => {
                     if crate::attitude::angle::wrap_pi(euler.psi - entry).abs()
                         > std::f64::consts::FRAC_PI_2
                     {
-                        passages += 1;
+                        f.passages += 1;
                     }
-                    excursion_heading = None;
+                    f.excursion_heading = None;
                 }
                 _ => {}
             }
         }
-        let summary = Summary {
-            samples: n,
-            duration_s: log.duration(),
-            sample_rate_hz: median_interval(t).map(|dt| 1.0 / dt),
-            gaps: gaps(t),
-            skipped: log.source.skipped.iter().map(|s| s.count).sum(),
-            threshold_deg: as_given_degrees(threshold),
-            hysteresis_deg: as_given_degrees(config.switching.hysteresis()),
-            time_beyond_threshold_s: time_beyond,
-            vertical_excursions: excursions,
-            vertical_passages: passages,
-            worst_euler: worst,
-            switches: switching.switch_log().total(),
-            lossy_digits: config.lossy_digits,
-            lossy_intervals: lossy.len(),
-            lossy_time_s: lossy.iter().fold(0.0, |sum, l| sum + (l.end - l.start)),
-            drift: Vec::new(),
-        };
-        Self {
-            config,
-            charts,
-            euler_digits_lost,
-            switches: switching.switch_log().clone(),
-            lossy,
-            drift: Vec::new(),
-            summary,
+        let n = log.len();
+        let summary = &mut self.summary;
+        summary.samples = n;
+        summary.duration_s = log.duration() - t.first().copied().unwrap_or(0.0);
+        summary.skipped = log.source.skipped.iter().map(|s| s.count).sum();
+        summary.time_beyond_threshold_s = f.time_beyond;
+        summary.vertical_excursions = f.excursions;
+        summary.vertical_passages = f.passages;
+        summary.worst_euler = f.worst;
+        summary.switches = f.switching.switch_log().total();
+        summary.lossy_intervals = self.lossy.len();
+        summary.lossy_time_s = self
+            .lossy
+            .iter()
+            .fold(0.0, |sum, l| sum + (l.end - l.start));
+        if n > f.timed + f.timed / 10 || n < f.timed || f.timed == 0 {
+            summary.sample_rate_hz = median_interval(t).map(|dt| 1.0 / dt);
+            summary.gaps = gaps(t);
+            f.timed = n;
         }
+        self.switches = f.switching.switch_log().clone();
+    }
+
+    /// Lets the first `count` samples go, as their log did ([`FlightLog::drop_front`]): a live
+    /// window. What was counted of them stays counted; their lossy intervals go.
+    pub fn drop_front(&mut self, count: usize, log_start: f64) {
+        let count = count.min(self.charts.len());
+        self.charts.drain(..count);
+        self.euler_digits_lost.drain(..count);
+        self.follower.dropped += count;
+        self.lossy.retain(|l| l.end >= log_start);
     }
 
     /// Takes each scheme's drift, and sums it up.

@@ -149,6 +149,19 @@ pub struct SideChannels {
     pub channels: Vec<Channel>,
 }
 
+/// One sample's values beside its attitude, for [`FlightLog::push`].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SampleSide {
+    /// p q r, rad/s.
+    pub rates: Option<Vector3<f64>>,
+    /// North, east, down, m.
+    pub position: Option<Vector3<f64>>,
+    /// Altitude, m.
+    pub altitude: Option<f64>,
+    /// Airspeed, m/s.
+    pub airspeed: Option<f64>,
+}
+
 /// Why a log could not be read at all. Each message names the file's problem (and the row,
 /// column or topic); what could be read is never silently dropped: a log with some bad samples
 /// is read, and says what it skipped in [`LogSource::skipped`].
@@ -372,6 +385,53 @@ impl FlightLog {
         };
         self.source.notes.push(what);
         self
+    }
+
+    /// One more sample at the end, as a live stream's log grows: `t` after the last, a unit
+    /// quaternion, and a value for each channel the log has (NaN where not known yet; a value
+    /// for a channel it lacks is ignored).
+    pub fn push(&mut self, t: f64, q: Quaternion, side: SampleSide) {
+        self.t.push(t);
+        self.attitude.push(q);
+        let nan3 = Vector3::repeat(f64::NAN);
+        if let Some(r) = &mut self.rates {
+            r.push(side.rates.unwrap_or(nan3));
+        }
+        if let Some(p) = &mut self.position {
+            p.push(side.position.unwrap_or(nan3));
+        }
+        if let Some(a) = &mut self.altitude {
+            a.push(side.altitude.unwrap_or(f64::NAN));
+        }
+        if let Some(a) = &mut self.airspeed {
+            a.push(side.airspeed.unwrap_or(f64::NAN));
+        }
+        for c in &mut self.channels {
+            c.values.push(f64::NAN);
+        }
+    }
+
+    /// Lets the first `count` samples go (a live window), keeping at least one; times stay as
+    /// they were.
+    pub fn drop_front(&mut self, count: usize) {
+        let count = count.min(self.t.len().saturating_sub(1));
+        self.t.drain(..count);
+        self.attitude.drain(..count);
+        if let Some(r) = &mut self.rates {
+            r.drain(..count);
+        }
+        if let Some(p) = &mut self.position {
+            p.drain(..count);
+        }
+        if let Some(a) = &mut self.altitude {
+            a.drain(..count);
+        }
+        if let Some(a) = &mut self.airspeed {
+            a.drain(..count);
+        }
+        for c in &mut self.channels {
+            c.values.drain(..count);
+        }
     }
 
     /// The number of attitude samples (at least one).

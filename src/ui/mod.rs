@@ -20,6 +20,7 @@ pub mod input_panel;
 pub mod keys;
 mod layout;
 pub mod lessons_panel;
+pub mod live_panel;
 pub mod log_panel;
 pub mod outbox;
 mod overlays;
@@ -82,6 +83,8 @@ pub struct Workbench {
     pub rects: HashMap<String, egui::Rect>,
     /// Logs the file picker or the page delivered, opened at the next frame.
     pub log_inbox: log_panel::LogInbox,
+    /// The Live panel's address field.
+    pub connect: live_panel::ConnectForm,
     /// Gamepads and joysticks, and the user's axis settings for them.
     pub gamepads: gamepad::Gamepads,
     /// What the app hands out: saved files, copied links, pictures of the views.
@@ -110,6 +113,7 @@ impl Workbench {
             commands: Vec::new(),
             rects: HashMap::new(),
             log_inbox: log_panel::LogInbox::default(),
+            connect: live_panel::ConnectForm::default(),
             gamepads: gamepad::Gamepads::default(),
             outbox: outbox::Outbox::default(),
             touch: touch_controls::TouchControls::default(),
@@ -466,7 +470,12 @@ impl Workbench {
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui, model: &AppModel) {
-        if model.replay().is_some() {
+        if model.live().is_some() {
+            egui::CollapsingHeader::new("Live")
+                .id_salt("live")
+                .default_open(true)
+                .show(ui, |ui| live_panel::live_panel(ui, model, self));
+        } else if model.replay().is_some() {
             egui::CollapsingHeader::new("Log")
                 .default_open(true)
                 .show(ui, |ui| log_panel::log_panel(ui, model, self));
@@ -502,6 +511,13 @@ impl Workbench {
             .default_open(device)
             .show(ui, |ui| input_panel::input_panel(ui, self));
         self.record_rect("controls-header", controls.header_response.rect);
+        if model.live().is_none() {
+            let live = egui::CollapsingHeader::new("Live")
+                .id_salt("live")
+                .default_open(false)
+                .show(ui, |ui| live_panel::live_panel(ui, model, self));
+            self.record_rect("live-header", live.header_response.rect);
+        }
         if !self.teach {
             self.teach_section(ui, model);
         }

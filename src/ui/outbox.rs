@@ -139,4 +139,22 @@ impl Outbox {
             ctx.clone(),
         );
     }
+
+    /// Saves what the live source sent so far as this program's CSV (which `stereoflight log`
+    /// and the app read).
+    pub fn save_live_recording(&self, ctx: &egui::Context, model: &AppModel) {
+        let Some(text) = model.live_recording() else {
+            return;
+        };
+        save_file::save(
+            save_file::SaveRequest {
+                file_name: "stereoflight-live.csv".to_string(),
+                kind: ("CSV", "csv"),
+                mime: "text/csv",
+                bytes: Box::new(move || Ok(text.into_bytes())),
+            },
+            self.save_status.clone(),
+            ctx.clone(),
+        );
+    }
 }

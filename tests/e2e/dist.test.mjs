@@ -213,7 +213,7 @@ try {
       // (its own and the glue): as given it draws, and with the glue's or the loader's hash
       // changed the import is refused.
       for (const module of ['pkg/stereoflight.js', 'stereoflight/loader.js', 'stereoflight/instance.js',
-        'stereoflight/element.js', 'stereoflight/budget.js', 'stereoflight/options.js', 'stereoflight/log_source.js']) {
+        'stereoflight/element.js', 'stereoflight/budget.js', 'stereoflight/options.js', 'stereoflight/log_source.js', 'stereoflight/live_socket.js']) {
         assert(readme.includes(`"/stereoflight/${module}": "${files[module]}"`), `the README's import map lacks ${module}`);
       }
       const importMap = readme.match(/```html\n(<script type="importmap">[\s\S]*?)```/)[1].replaceAll('/stereoflight/', `/ok/${packageName}/`);

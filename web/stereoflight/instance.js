@@ -2,12 +2,13 @@
 // emits, its notices, and its part in the page's budget of GPU contexts.
 import { WebHandle } from '../pkg/stereoflight.js';
 import { holds, inTurn, release as releaseContext, take } from './budget.js';
+import { LiveSocket } from './live_socket.js';
 import { health, serverProblem } from './loader.js';
 import { logBytes } from './log_source.js';
 import { finiteNumber, queryOf, quoted } from './options.js';
 
 /// The events `on()` takes.
-export const EVENTS = ['state', 'switch', 'loaded', 'error', 'goal'];
+export const EVENTS = ['state', 'switch', 'loaded', 'error', 'goal', 'live'];
 export const STYLE = `
   :host { display: block; position: relative; width: 100%; height: 360px; overflow: hidden;
           background: #0b1018; border-radius: 6px; contain: layout paint; }
@@ -75,6 +76,8 @@ export class Instance {
   #wakeForced = false;
   #stopped = false;
   #noticeBox = null;
+  #live;
+  #liveSeen = '';
 
   /// The element it draws in.
   get host() {
@@ -132,6 +135,8 @@ export class Instance {
     this.#handle = new WebHandle(queryOf(this.#options));
     // A link from an instance opens the whole app, beside this script.
     this.#handle.setLinkBase(new URL('../index.html', import.meta.url).href);
+    // A live vehicle's WebSocket, opened when the app follows one (`live=`, connectLive()).
+    this.#live = new LiveSocket(this.#handle);
     // The notices are shown here, in the page's own small box, not by the app as well.
     const notices = JSON.parse(this.#handle.takeNotices());
     if (serverProblem()) notices.push({ key: 'server', message: serverProblem() });
@@ -220,6 +225,32 @@ export class Instance {
       this.#emit('error', error.message);
       throw error;
     }
+  }
+
+  /// Follows a live vehicle through the WebSocket at `url` (`ws://…`, e.g. `stereoflight
+  /// bridge`'s), in `frame` ('as-logged', 'tailsitter', 'rotate:PSI,THETA,PHI'; by the
+  /// vehicle's type unless given), in place of the flight; throws an Error naming a bad URL or
+  /// frame. 'live' reports the link's state as it changes.
+  connectLive(url, frame) {
+    this.#call('connectLive', () => {
+      this.#handle.connectLive(quoted(url), frame === undefined || frame === null ? undefined : quoted(frame));
+      this.#live.follow();
+      if (!this.#userPaused && this.isLive) this.#handle.play();
+    });
+  }
+
+  /// Stops following the live vehicle: back to the flight, as it was.
+  disconnectLive() {
+    this.#call('disconnectLive', () => {
+      this.#handle.disconnectLive();
+      this.#live.follow();
+    });
+  }
+
+  /// The live source now: `{url, status, followed, vehicles, frame, counts, dropouts,
+  /// last_message_age_s, quaternion, notes}`, or null.
+  liveStatus() {
+    return this.#call('liveStatus', () => JSON.parse(this.#handle.liveStatus()));
   }
 
   /// Back to the live flight, as it was.
@@ -327,6 +358,7 @@ export class Instance {
     this.#destroyed = true;
     cancelAnimationFrame(this.#frameRequest);
     this.#observer.disconnect();
+    this.#live.close();
     this.#noticeBox = null;
     this.#root.innerHTML = '';
     const release = () => {
@@ -358,6 +390,8 @@ export class Instance {
   #tick = () => {
     if (this.#destroyed || this.#stopped) return;
     this.#frameRequest = requestAnimationFrame(this.#tick);
+    // The socket stays open while the instance is parked: its bytes wait for the next frame.
+    this.#live.follow();
     if (!this.isLive) return;
     try {
       // A panic in the wasm aborts where it happens, without unwinding, and can leave the app's
@@ -390,6 +424,7 @@ export class Instance {
       this.#emit('goal', goal);
     }
     this.#describe();
+    this.#followLive();
     const running = !this.#handle.paused();
     if (running && this.#listeners.get('state').size) this.#emit('state', this.state());
     {
@@ -408,6 +443,17 @@ export class Instance {
         }
       }
     }
+  }
+
+  /// 'live' when the live link's state, URL or followed system changes.
+  #followLive() {
+    if (!this.#listeners.get('live').size && !this.#liveSeen) return;
+    const status = JSON.parse(this.#handle.liveStatus());
+    const seen = status ? `${status.url} ${status.status?.state} ${status.followed}` : '';
+    if (seen === this.#liveSeen) return;
+    this.#liveSeen = seen;
+    if (status?.status?.state === 'live') this.#announce(`Live: following ${status.url}`);
+    this.#emit('live', status);
   }
 
   /// Says `text` once through the live region (a screen reader speaks it when it can).

@@ -19,12 +19,13 @@ use crate::web::{Profile, build_web, web_dir};
 use crate::{root, run, succeeds};
 
 /// The web files the package carries, from `web/` (and all of `web/pkg/`).
-const WEB_FILES: [&str; 15] = [
+const WEB_FILES: [&str; 16] = [
     "stereoflight.js",
     "stereoflight/budget.js",
     "stereoflight/element.js",
     "stereoflight/instance.js",
     "stereoflight/loader.js",
+    "stereoflight/live_socket.js",
     "stereoflight/log_source.js",
     "stereoflight/options.js",
     "stereoflight.d.ts",
