@@ -73,10 +73,22 @@ pub struct Prepared {
 /// Runs a node script, passing its output through; returns the counts of its closing
 /// "…: N passed, M failed" line.
 fn run_node(script: &str, args: &[&str]) -> Result<(u64, u64, bool), String> {
+    run_node_with(script, args, &[])
+}
+
+/// [`run_node`] with environment variables set.
+fn run_node_with(
+    script: &str,
+    args: &[&str],
+    env: &[(&str, &Path)],
+) -> Result<(u64, u64, bool), String> {
     let mut node = Command::new("node");
     node.arg(e2e_dir().join(script))
         .args(args)
         .current_dir(e2e_dir());
+    for (key, value) in env {
+        node.env(key, value);
+    }
     run_counting(node, |line| line.starts_with("e2e "))
 }
 
@@ -97,6 +109,28 @@ pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
         ("embed.test.mjs", "webgl"),
     ] {
         let (p, f, success) = run_node(script, &[&base, variant, &shots])?;
+        passed += p;
+        failed += f;
+        ok &= success;
+    }
+    // A live vehicle through the bridge: the suite's native binary, and the pymavlink the
+    // native live tests installed (tests/live_peer.rs).
+    let binary = target_dir().join("ci/stereoflight");
+    let python = target_dir().join("tools/pymavlink/bin/python");
+    for needed in [&binary, &python] {
+        if !needed.exists() {
+            return Err(format!(
+                "the live browser test needs {} (made by the native build and tests/live_peer.rs)",
+                needed.display()
+            ));
+        }
+    }
+    for variant in ["webgpu", "webgl"] {
+        let (p, f, success) = run_node_with(
+            "live.test.mjs",
+            &[&base, variant, &shots],
+            &[("STEREOFLIGHT_BIN", &binary), ("PYMAVLINK_PYTHON", &python)],
+        )?;
         passed += p;
         failed += f;
         ok &= success;
