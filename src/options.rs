@@ -25,6 +25,8 @@ pub enum AppView {
     Compare,
     /// The error against Θ.
     Threshold,
+    /// The attitude indicator that stays right through the vertical.
+    Adi,
 }
 
 named_enum!(AppView, "view", {
@@ -36,6 +38,7 @@ named_enum!(AppView, "view", {
     Flight => "flight",
     Compare => "compare",
     Threshold => "threshold",
+    Adi => "adi",
 });
 
 /// How much user interface surrounds the view.

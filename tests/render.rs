@@ -559,3 +559,24 @@ fn one_sample_a_pixel_draws_the_same_picture_with_harder_edges() {
         "{differing} pixels differ between 4 samples and 1"
     );
 }
+
+/// The attitude indicator level, at 60°, just short of the vertical, at it, and nose-down at
+/// it: ψ = 30°, φ = 20° (at an exact vertical only ψ ∓ φ is defined: δ = 10°, σ = 50°).
+#[test]
+fn golden_attitude_indicator_through_the_vertical() {
+    for (theta, name) in [
+        (0.0, "adi-level"),
+        (60.0, "adi-60"),
+        (89.9, "adi-89.9"),
+        (90.0, "adi-90"),
+        (-90.0, "adi-minus-90"),
+    ] {
+        let (p, scene) = picture(
+            View::Adi,
+            Euler::from_degrees(30.0, theta, 20.0),
+            Parts::ALL,
+        );
+        assert!(!scene.lines.is_empty());
+        assert_matches_golden(name, &p);
+    }
+}

@@ -189,3 +189,112 @@ fn shift_and_arrows_move_a_plane_view_and_orbit_the_sphere() {
     );
     assert_eq!(orbit.pan, glam::Vec2::ZERO);
 }
+
+/// Pitching over the top through θ = 90° (and with the nose a little off the pitch plane),
+/// every element of the attitude indicator moves between two frames by no more than the
+/// attitude's change warrants: no ring, bar, mark, roll angle or inset point jumps.
+#[test]
+fn the_attitude_indicator_moves_continuously_through_the_vertical() {
+    use stereoflight::attitude::{Attitude, Chart, Euler, Quaternion};
+    use stereoflight::scene::adi::{AdiPicture, VISIBLE, picture};
+    let step = 0.05f64.to_radians();
+    // Body-frame pitch steps from θ = 80° at ψ = 30°: wings level the nose goes up through the
+    // vertical and over onto its back; banked 2° it passes just beside Z.
+    let threshold = 60f64.to_radians();
+    for bank in [0.0, 2.0] {
+        let start = Euler::from_degrees(30.0, 80.0, bank).earth_from_body();
+        let frames: Vec<(f64, AdiPicture)> = (0..=400)
+            .map(|k| {
+                let turn = Quaternion::from_euler(&Euler::new(0.0, step * f64::from(k), 0.0));
+                let r = start * turn.earth_from_body();
+                let theta = Attitude::Quaternion(Quaternion::from_matrix(&r))
+                    .to_euler()
+                    .theta;
+                (theta, picture(&r, Chart::Zenith, threshold))
+            })
+            .collect();
+        if bank == 0.0 {
+            let top = frames
+                .iter()
+                .map(|(t, _)| t.to_degrees())
+                .fold(0.0, f64::max);
+            assert!(top > 89.99, "the sweep goes through the vertical ({top}°)");
+        }
+        // A direction moves by at most the attitude's change on S; on the ball that is at most
+        // 1.2 × its angle over VISIBLE (the projection stretches 14% at its edge).
+        let most = 1.2 * step / VISIBLE + 1e-12;
+        let moved = |a: &nalgebra::Vector2<f64>, b: &nalgebra::Vector2<f64>| (a - b).norm();
+        for (k, pair) in frames.windows(2).enumerate() {
+            let ((_, a), (_, b)) = (&pair[0], &pair[1]);
+            let lines = a
+                .rings
+                .iter()
+                .zip(&b.rings)
+                .chain(a.meridians.iter().zip(&b.meridians));
+            for ((deg, pa), (_, pb)) in lines {
+                for (i, (p, q)) in pa.iter().zip(pb).enumerate() {
+                    if let (Some(p), Some(q)) = (p, q) {
+                        assert!(
+                            moved(p, q) <= most,
+                            "bank {bank}, frame {k}: line {deg} sample {i} moved {}",
+                            moved(p, q)
+                        );
+                    }
+                }
+            }
+            for bar in &a.bars {
+                let next = b
+                    .bars
+                    .iter()
+                    .find(|c| c.elevation_deg == bar.elevation_deg && c.side == bar.side);
+                if let Some(next) = next {
+                    let d = moved(&bar.centre, &next.centre);
+                    assert!(
+                        d <= most,
+                        "bank {bank}, frame {k}: bar {} {} moved {d}",
+                        bar.elevation_deg,
+                        bar.side
+                    );
+                }
+            }
+            for mark in &a.marks {
+                if let Some(next) = b.marks.iter().find(|m| m.name == mark.name) {
+                    assert!(
+                        moved(&mark.at, &next.at) <= most,
+                        "bank {bank}, frame {k}: {} moved",
+                        mark.name
+                    );
+                }
+            }
+            assert_eq!(a.roll.chart, b.roll.chart);
+            let turned = stereoflight::attitude::angle::wrap_pi(b.roll.angle - a.roll.angle).abs();
+            assert!(
+                turned <= 2.0 * step,
+                "bank {bank}, frame {k}: {} moved {turned} rad",
+                a.roll.symbol
+            );
+            let (ia, ib) = (a.inset.unwrap(), b.inset.unwrap());
+            // On p_z near its centre a step of the nose moves A_z by about half the step.
+            assert!(
+                moved(&ia.at, &ib.at) <= step,
+                "bank {bank}, frame {k}: A_z moved {}",
+                moved(&ia.at, &ib.at)
+            );
+        }
+    }
+    let start = Euler::from_degrees(30.0, 80.0, 0.0).earth_from_body();
+    // Euler angles, for contrast, jump there: φ turns by 180° between two of these frames.
+    let phis: Vec<f64> = (0..=400)
+        .map(|k| {
+            let turn = Quaternion::from_euler(&Euler::new(0.0, step * f64::from(k), 0.0));
+            Attitude::Quaternion(Quaternion::from_matrix(&(start * turn.earth_from_body())))
+                .to_euler()
+                .phi
+        })
+        .collect();
+    let jump = phis
+        .windows(2)
+        .map(|w| stereoflight::attitude::angle::wrap_pi(w[1] - w[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(jump > 3.0, "φ jumps by {jump} rad through the vertical");
+}

@@ -6,7 +6,7 @@
 /** A figure the autopilot flies. */
 export type ManeuverName = 'loop' | 'hammerhead' | 'vertical-roll' | 'immelmann' | 'split-s' | 'cuban-eight';
 /** The views an instance shows. */
-export type ViewName = 'full' | 'sphere' | 'nadir' | 'zenith' | 'overview' | 'flight' | 'compare' | 'threshold';
+export type ViewName = 'full' | 'sphere' | 'nadir' | 'zenith' | 'overview' | 'flight' | 'compare' | 'threshold' | 'adi';
 /** How much of the app's own interface is drawn around the views. */
 export type UiMode = 'full' | 'minimal' | 'none';
 /** The chart a state is held in. */

@@ -3,7 +3,8 @@
 //! each page connected to its WebSocket (`ws://HOST:PORT/mavlink`, binary messages). Nothing a
 //! page sends goes anywhere: the bridge reads a page's messages only to count and drop them,
 //! and holds no way to write to the link (its reader has none). It listens on 127.0.0.1
-//! unless told otherwise, lets through only the pages of the origins its [`OriginPolicy`]
+//! unless told otherwise, lets through only the pages of the origins its
+//! [`OriginPolicy`](crate::bridge::origin::OriginPolicy)
 //! allows, takes at most `max_clients` pages at once, and with `--serve` serves the app's
 //! files too, so one command takes a vehicle to a browser.
 

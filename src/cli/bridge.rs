@@ -26,7 +26,8 @@ pub struct BridgeArgs {
     /// Serve the app's files from this folder too [default folder: web]
     #[arg(long, num_args = 0..=1, default_missing_value = "web", value_name = "DIR")]
     pub serve: Option<PathBuf>,
-    /// Let pages of this origin in too (scheme://host[:port]); pages of this machine always may
+    /// Let pages of this origin in too (scheme://host or scheme://host:port); pages of this
+    /// machine always may
     #[arg(long, value_name = "ORIGIN")]
     pub allow_origin: Vec<String>,
     /// Pages connected at once

@@ -15,7 +15,7 @@ use super::{CliError, output_file, parse_finite};
 
 #[derive(Debug, Args)]
 pub struct RenderArgs {
-    /// sphere | nadir | zenith | aircraft | overview | flight
+    /// sphere | nadir | zenith | aircraft | overview | flight | adi
     #[arg(long, value_parser = parse_view, default_value = "sphere")]
     pub view: crate::scene::View,
     /// The attitude ψ θ φ in degrees [default: the paper's Fig. 1, 15 0 35]

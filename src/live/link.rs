@@ -312,7 +312,7 @@ fn ground_station_heartbeat() -> Vec<u8> {
     bytes
 }
 
-/// A link read on its own thread: its events arrive on [`LinkReader::events`]; it reopens a
+/// A link read on its own thread: its events arrive through [`LinkReader::next`]; it reopens a
 /// lost link until stopped (dropping the reader stops it).
 pub struct LinkReader {
     events: Receiver<LinkEvent>,

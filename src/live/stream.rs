@@ -1,7 +1,8 @@
 //! A vehicle's attitude as it arrives: the messages of the followed system made into the same
 //! time series a log is ([`FlightLog`]), with the chart the three-regime scheme holds each
 //! sample in followed as it comes, and bounded: the samples of the last
-//! [`LiveConfig::window_s`] seconds are kept, the switch log is bounded as [`SwitchLog`] is.
+//! [`LiveConfig::window_s`] seconds are kept, the switch log is bounded as
+//! [`SwitchLog`](crate::attitude::SwitchLog) is.
 //!
 //! - **Attitude**: `ATTITUDE_QUATERNION` (with its `repr_offset_q` applied in the as-logged
 //!   frame) is preferred; `ATTITUDE`, itself Euler angles and so singular at θ = ±90°, is used

@@ -9,6 +9,7 @@
 //! view from a [`SceneInput`], with the sphere and planes in space (`space.rs`), the plane views
 //! (`plane_view.rs`) and the flight view (`flight_view.rs`).
 
+pub mod adi;
 pub mod camera;
 mod flight_view;
 pub mod model;
@@ -129,6 +130,7 @@ pub fn build(input: &SceneInput, settings: &ViewSettings) -> Scene {
             scene
         }
         View::Flight => flight_view(input, parts, orbit),
+        View::Adi => adi::adi_view(input, parts),
         View::Nadir => plane_view(Plane::Nadir, &symbol, input, parts, orbit),
         View::Zenith => plane_view(Plane::Zenith, &symbol, input, parts, orbit),
         View::Aircraft => {

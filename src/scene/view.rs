@@ -24,6 +24,8 @@ pub enum View {
     /// The aircraft in the world: a chase camera, the ground grid, the horizon, the sky and
     /// the flight path.
     Flight,
+    /// The attitude indicator drawn from the rotation itself, right through the vertical.
+    Adi,
 }
 
 named_enum!(View, "view", {
@@ -33,6 +35,7 @@ named_enum!(View, "view", {
     Aircraft => "aircraft",
     Overview => "overview",
     Flight => "flight",
+    Adi => "adi",
 });
 
 /// What may be switched on and off.
@@ -124,7 +127,7 @@ impl ViewSettings {
                 zoom: 1.0,
                 pan: Vec2::ZERO,
             },
-            View::Nadir | View::Zenith => Orbit {
+            View::Nadir | View::Zenith | View::Adi => Orbit {
                 azimuth: 0.0,
                 elevation: 90f32.to_radians(),
                 zoom: 1.0,

@@ -256,6 +256,7 @@ impl Workbench {
             AppView::Zenith => Some(View::Zenith),
             AppView::Overview => Some(View::Overview),
             AppView::Flight => Some(View::Flight),
+            AppView::Adi => Some(View::Adi),
             AppView::Full | AppView::Compare | AppView::Threshold => None,
         };
         if let Some(view) = single {

@@ -35,6 +35,13 @@ pub fn explanation(view: View) -> &'static str {
              figure and watch the chart indicator as θ crosses ±Θ."
         }
         View::Aircraft => "The aircraft and its body axes x (nose), y (starboard), z (floor).",
+        View::Adi => {
+            "The attitude indicator, drawn from the rotation itself: the sky's and the ground's \
+             circles of elevation as seen from the cockpit around the nose, the headings on the \
+             horizon, Z and N. Through the vertical nothing flips: the circles become rings around \
+             Z, and the roll shown is the held chart's, δ or σ (the roll about the vertical) \
+             instead of φ, which is undefined there."
+        }
     }
 }
 
