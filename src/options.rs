@@ -95,6 +95,9 @@ pub struct AppOptions {
     /// The body frame a live vehicle is shown in (`frame=tailsitter`); chosen by its type
     /// unless set.
     pub frame: Option<crate::log::body_frame::BodyFrame>,
+    /// The MAVLink system to follow on the live link (`system=2`); the first flight
+    /// controller heard unless set.
+    pub system: Option<u32>,
 }
 
 /// The speeds a page may ask for, times real time (the time panel's slider's range).
@@ -123,6 +126,7 @@ impl Default for AppOptions {
             lesson: None,
             live: None,
             frame: None,
+            system: None,
         }
     }
 }
@@ -131,7 +135,7 @@ impl Default for AppOptions {
 pub const SIZE_KEYS: [&str; 2] = ["width", "height"];
 
 /// The keys, in the order the documentation lists them.
-pub const KEYS: [&str; 17] = [
+pub const KEYS: [&str; 18] = [
     "maneuver",
     "view",
     "threshold",
@@ -149,6 +153,7 @@ pub const KEYS: [&str; 17] = [
     "lesson",
     "live",
     "frame",
+    "system",
 ];
 
 /// The most notices one set of options gives; more are folded into the last.
@@ -402,6 +407,20 @@ impl AppOptions {
                         notice(format!("{e}; chosen by the vehicle's type"))
                     },
                 )?);
+            }
+            "system" => {
+                self.system = Some(
+                    value
+                        .parse::<u32>()
+                        .ok()
+                        .filter(|&s| (1..=255).contains(&s))
+                        .ok_or_else(|| {
+                            notice(format!(
+                                "'{}' is not a MAVLink system id (1 to 255); following the first flight controller heard",
+                                quoted(value)
+                            ))
+                        })?,
+                );
             }
             // Sizes belong to the page, not to the app.
             "width" | "height" => {}

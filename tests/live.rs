@@ -445,3 +445,58 @@ fn the_app_model_follows_a_live_stream_in_place_of_the_simulation_and_goes_back_
     assert!(model.live().is_none() && model.replay().is_none());
     assert_eq!(model.readout().t, before.t, "the simulation waited");
 }
+
+#[test]
+fn page_options_pick_the_system_and_the_frame_and_bad_ones_are_named() {
+    use stereoflight::app_model::AppModel;
+    use stereoflight::options::AppOptions;
+    let (options, notices) =
+        AppOptions::from_query("live=udpin:127.0.0.1:1&system=7&frame=tailsitter");
+    assert!(notices.is_empty(), "{notices:?}");
+    let (mut model, _) = AppModel::new(&options);
+    let mut a = Sender::new(3);
+    let mut b = Sender::new(7);
+    a.heartbeat(
+        MavType::MAV_TYPE_FIXED_WING,
+        MavAutopilot::MAV_AUTOPILOT_PX4,
+    );
+    b.heartbeat(MavType::MAV_TYPE_QUADROTOR, MavAutopilot::MAV_AUTOPILOT_PX4);
+    for i in 0..10u32 {
+        a.pitch(10 * i, 20.0);
+        b.pitch(10 * i, 0.0);
+    }
+    model.feed_live(&a.bytes, 0.0);
+    model.feed_live(&b.bytes, 0.0);
+    let live = model.live().unwrap();
+    assert_eq!(live.stream().followed(), Some(7));
+    assert_eq!(live.stream().frame(), BodyFrame::Tailsitter);
+    // Level in the multicopter frame: 90° nose-up in the fixed-wing one.
+    assert!((model.readout().euler_deg[1] - 90.0).abs() < 1e-4);
+    for (query, key, says) in [
+        ("live=udpin:127.0.0.1:1&system=0", "system", "1 to 255"),
+        ("live=udpin:127.0.0.1:1&system=two", "system", "'two'"),
+        (
+            "live=udpin:127.0.0.1:1&frame=upside",
+            "frame",
+            "unknown frame 'upside'",
+        ),
+        ("live=14550", "live", "no scheme"),
+    ] {
+        let (_, notices) = AppOptions::from_query(query);
+        assert!(
+            notices
+                .iter()
+                .any(|n| n.key == key && n.message.contains(says)),
+            "{query}: {notices:?}"
+        );
+    }
+    let (options, _) = AppOptions::from_query("system=3");
+    let (model, notices) = AppModel::new(&options);
+    assert!(model.live().is_none());
+    assert!(
+        notices
+            .iter()
+            .any(|n| n.key == "system" && n.message.contains("no live source")),
+        "{notices:?}"
+    );
+}

@@ -761,3 +761,49 @@ fn the_live_panel_shows_the_link_the_vehicle_and_the_way_back() {
     assert!(app.model.live().is_none());
     assert_ne!(app.model.readout().phase, "log");
 }
+
+#[test]
+fn a_websocket_that_sends_text_and_then_dies_is_noted_counted_and_not_fatal() {
+    // A server of our own: a text message, a second of a pull-up in binary, then it goes away.
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = listener.local_addr().unwrap().port();
+    let server = std::thread::spawn(move || {
+        let (stream, _) = listener.accept().unwrap();
+        let mut socket = tungstenite::accept(stream).unwrap();
+        socket
+            .send(tungstenite::Message::Text("hello, not MAVLink".into()))
+            .unwrap();
+        let bytes = support::mavlink_stream::pull_over(
+            1,
+            mavlink::dialects::common::MavType::MAV_TYPE_FIXED_WING,
+        );
+        for piece in bytes.chunks(2000) {
+            socket
+                .send(tungstenite::Message::Binary(piece.to_vec().into()))
+                .unwrap();
+        }
+        std::thread::sleep(Duration::from_millis(300));
+        // The bridge dies: the connection drops without a closing handshake.
+        drop(socket);
+        drop(listener);
+    });
+    let mut live = Live::start(&[
+        &format!("ws://127.0.0.1:{port}/mavlink"),
+        "--until-silent",
+        "2",
+    ]);
+    live.wait_for("live at");
+    server.join().unwrap();
+    let (stdout, stderr) = live.finish();
+    let (summary, switches) = summary_and_switch_lines(&stdout);
+    assert!(
+        stderr.iter().any(|l| l.contains("ignored a text message")),
+        "{stderr:?}"
+    );
+    assert!(
+        stderr.iter().any(|l| l.contains("closed:")),
+        "the loss was shown: {stderr:?}"
+    );
+    assert_eq!(summary["counts"]["samples"], 400);
+    assert_eq!(switches.len(), 2);
+}

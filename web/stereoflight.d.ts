@@ -92,6 +92,8 @@ export interface Options {
   live?: string;
   /** The body frame a live vehicle is shown in: by its type unless given. */
   frame?: BodyFrameName;
+  /** The MAVLink system id to follow on the live link, 1–255: the first flight controller heard unless given. */
+  system?: number | string;
   /** A CSS length (a number is pixels); otherwise the element's own CSS size. */
   width?: number | string;
   height?: number | string;
@@ -116,6 +118,7 @@ export interface StereoFlightAttributes {
   lesson?: LessonId;
   live?: string;
   frame?: BodyFrameName;
+  system?: string;
   width?: string;
   height?: string;
 }

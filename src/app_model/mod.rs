@@ -226,15 +226,23 @@ impl AppModel {
                 &address.to_string(),
                 crate::live::LiveConfig {
                     frame: options.frame,
+                    system: options.system,
                     ..Default::default()
                 },
             );
-        } else if options.frame.is_some() {
-            notices.push(notice(
-                "frame",
-                "says the frame a live vehicle is shown in, but no live source is given; ignored"
-                    .to_string(),
-            ));
+        } else {
+            for (key, given) in [
+                ("frame", options.frame.is_some()),
+                ("system", options.system.is_some()),
+            ] {
+                if given {
+                    notices.push(notice(
+                        key,
+                        "says how to follow a live vehicle, but no live source is given; ignored"
+                            .to_string(),
+                    ));
+                }
+            }
         }
         (model, notices)
     }

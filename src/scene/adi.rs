@@ -297,19 +297,63 @@ pub(super) fn adi_view(input: &SceneInput, parts: Parts) -> Scene {
             Some(Point::new(a.cos(), a.sin()))
         })
         .collect();
-    polyline(&mut scene, &rim, with_alpha(palette::GRID, 1.4), 1.5, false);
+    // The parts a user can switch off: the grid is the ball (its rim, meridians and circles of
+    // elevation with the ladder), the poles its marks, the aircraft the fixed symbol, the axes
+    // the roll arc, the planes the chart's name and its inset.
     if parts.grid {
+        polyline(&mut scene, &rim, with_alpha(palette::GRID, 1.4), 1.5, false);
         for (_, points) in &picture.meridians {
             polyline(&mut scene, points, palette::GRID, 1.0, false);
         }
+        add_ball(&mut scene, &picture, &to_world, &polyline);
     }
+    if parts.poles {
+        for mark in &picture.marks {
+            let color = match mark.name {
+                "Z" => palette::ZENITH,
+                "N" => palette::NADIR,
+                _ => palette::HORIZON,
+            };
+            scene.dot(to_world(mark.at), color, 7.0, true);
+            scene.label(to_world(mark.at), mark.name, color);
+        }
+    }
+    if parts.aircraft {
+        add_symbol(&mut scene, &to_world);
+    }
+    if parts.axes {
+        add_roll_arc(&mut scene, &picture.roll, &to_world);
+    }
+    if parts.planes {
+        scene.label(
+            to_world(Point::new(0.0, -1.2)),
+            &picture.roll.chart.name().to_uppercase(),
+            chart_color(picture.roll.chart),
+        );
+        if let Some(inset) = picture.inset {
+            add_inset(&mut scene, &inset, &to_world);
+        }
+    }
+    scene
+}
+
+/// A polyline of the ball's points, drawn where both ends of a piece are on the ball.
+type BallLine<'a> = dyn Fn(&mut Scene, &[Option<Point>], Color, f32, bool) + 'a;
+
+/// The circles of elevation, the horizon and the ladder's bars and numbers.
+fn add_ball(
+    scene: &mut Scene,
+    picture: &AdiPicture,
+    to_world: &dyn Fn(Point) -> Vec3,
+    polyline: &BallLine<'_>,
+) {
     for (deg, points) in &picture.rings {
         let (color, width) = match deg.signum() {
             0 => (palette::HORIZON, 3.5),
             1 => (SKY, 1.2),
             _ => (GROUND, 1.2),
         };
-        polyline(&mut scene, points, color, width, true);
+        polyline(scene, points, color, width, true);
     }
     for bar in &picture.bars {
         let color = if bar.elevation_deg > 0 {
@@ -333,16 +377,10 @@ pub(super) fn adi_view(input: &SceneInput, parts: Parts) -> Scene {
             );
         }
     }
-    for mark in &picture.marks {
-        let color = match mark.name {
-            "Z" => palette::ZENITH,
-            "N" => palette::NADIR,
-            _ => palette::HORIZON,
-        };
-        scene.dot(to_world(mark.at), color, 7.0, true);
-        scene.label(to_world(mark.at), mark.name, color);
-    }
-    // The fixed aircraft: wings either side of the centre, a dot at the nose.
+}
+
+/// The fixed aircraft: wings either side of the centre, a dot at the nose.
+fn add_symbol(scene: &mut Scene, to_world: &dyn Fn(Point) -> Vec3) {
     for (a, b) in [
         ((-0.42, 0.0), (-0.14, 0.0)),
         ((-0.14, 0.0), (-0.07, -0.07)),
@@ -357,16 +395,6 @@ pub(super) fn adi_view(input: &SceneInput, parts: Parts) -> Scene {
         });
     }
     scene.dot(to_world(Point::zeros()), SYMBOL, 8.0, true);
-    add_roll_arc(&mut scene, &picture.roll, &to_world);
-    scene.label(
-        to_world(Point::new(0.0, -1.2)),
-        &picture.roll.chart.name().to_uppercase(),
-        chart_color(picture.roll.chart),
-    );
-    if let Some(inset) = picture.inset {
-        add_inset(&mut scene, &inset, &to_world);
-    }
-    scene
 }
 
 /// The arc above the ball, ticks every 10° to ±30° and at ±45°, ±60°, and the pointer at the

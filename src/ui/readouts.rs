@@ -243,13 +243,19 @@ pub fn attitude_panel(ui: &mut egui::Ui, model: &AppModel) {
     });
     ui.horizontal(|ui| {
         ui.label(match model.replay() {
+            Some(replay) if replay.is_live() => {
+                "live: the received rates are not integrated here (Record…, then stereoflight log, gives each scheme's drift)"
+            }
             Some(replay) if replay.log().rates().is_some() => {
                 "the logged rates integrated (three-regime), off the log by:"
             }
             Some(_) => "no body rates logged: nothing to integrate",
             None => "distance from the quaternion reference:",
         });
-        if model.replay().is_none_or(|r| r.log().rates().is_some()) {
+        if model
+            .replay()
+            .is_none_or(|r| !r.is_live() && r.log().rates().is_some())
+        {
             ui.label(RichText::new(format!("{:.2e} rad", r.shadow_error)).monospace());
         }
     });

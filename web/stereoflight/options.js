@@ -3,7 +3,7 @@
 
 /// The options (and the element's attributes), in the order the documentation lists them.
 export const OPTION_KEYS = ['maneuver', 'view', 'ui', 'threshold', 'attitude', 'aircraft', 'autoplay',
-  'speed', 'log', 'scheme', 'hysteresis', 't', 'entry', 'goals', 'lesson', 'live', 'frame', 'width', 'height'];
+  'speed', 'log', 'scheme', 'hysteresis', 't', 'entry', 'goals', 'lesson', 'live', 'frame', 'system', 'width', 'height'];
 export function queryOf(options) {
   const params = new URLSearchParams();
   for (const [key, value] of Object.entries(options)) {
