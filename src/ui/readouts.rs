@@ -242,16 +242,20 @@ pub fn attitude_panel(ui: &mut egui::Ui, model: &AppModel) {
         ui.label("(Eqs. (3), (5))");
     });
     ui.horizontal(|ui| {
-        ui.label(match model.replay() {
-            Some(replay) if replay.is_live() => {
-                "live: the received rates are not integrated here (Record…, then stereoflight log, gives each scheme's drift)"
-            }
+        let live = model.replay().is_some_and(|r| r.is_live());
+        let words = ui.label(match model.replay() {
+            Some(_) if live => "live: the received rates are not integrated",
             Some(replay) if replay.log().rates().is_some() => {
                 "the logged rates integrated (three-regime), off the log by:"
             }
             Some(_) => "no body rates logged: nothing to integrate",
             None => "distance from the quaternion reference:",
         });
+        if live {
+            words.on_hover_text(
+                "Record… saves the stream; stereoflight log on the recording gives each scheme's drift",
+            );
+        }
         if model
             .replay()
             .is_none_or(|r| !r.is_live() && r.log().rates().is_some())
