@@ -2,7 +2,8 @@
 //! source (UDP, TCP, serial: the transports of [`crate::live::link`]) and sends every byte to
 //! each page connected to its WebSocket (`ws://HOST:PORT/mavlink`, binary messages). Nothing a
 //! page sends goes anywhere: the bridge reads a page's messages only to count and drop them,
-//! and holds no way to write to the link (its reader has none). It listens on 127.0.0.1
+//! and holds no way to write to the link (its reader writes nothing but, on `udpout:`, its own
+//! ground-station heartbeat). It listens on 127.0.0.1
 //! unless told otherwise, lets through only the pages of the origins its
 //! [`OriginPolicy`](crate::bridge::origin::OriginPolicy)
 //! allows, takes at most `max_clients` pages at once, and with `--serve` serves the app's
