@@ -228,7 +228,7 @@ impl Replay {
     /// Puts the playhead at `t` (clamped to the log), paused.
     pub fn seek(&mut self, t: f64) {
         if t.is_finite() {
-            self.t = t.clamp(self.log.times()[0].min(0.0), self.log.duration());
+            self.t = t.clamp(0.0, self.log.duration());
         }
         self.playing = false;
     }

@@ -127,7 +127,7 @@ pub(super) fn run(args: &LiveArgs) -> Result<String, CliError> {
     let reader = LinkReader::spawn(address.clone());
     let start = Instant::now();
     let now = || start.elapsed().as_secs_f64();
-    let mut shown = String::new();
+    let mut shown: Option<LiveStatus> = None;
     let mut stdout = std::io::stdout();
     loop {
         if stop.load(Ordering::Relaxed) || duration.is_some_and(|d| now() >= d) {
@@ -160,15 +160,16 @@ pub(super) fn run(args: &LiveArgs) -> Result<String, CliError> {
                 return Ok(String::new());
             }
         }
+        // Said when the state changes (a rate or a silence growing is the same state).
         let status = health.status(now());
-        let kind = match &status {
-            LiveStatus::Live { .. } => "live".to_string(),
-            other => other.to_string(),
+        let same = match (&shown, &status) {
+            (Some(LiveStatus::Closed { reason: a }), LiveStatus::Closed { reason: b }) => a == b,
+            (Some(before), now) => std::mem::discriminant(before) == std::mem::discriminant(now),
+            (None, _) => false,
         };
-        let kind_of = |s: &str| s.split(" for ").next().unwrap_or(s).to_string();
-        if kind_of(&kind) != kind_of(&shown) {
+        if !same {
             eprintln!("{address}: {status}");
-            shown = kind;
+            shown = Some(status);
         }
         if let (Some(quiet), Some(age)) = (until_silent, health.last_message_age(now()))
             && age >= quiet

@@ -668,37 +668,11 @@ impl LiveStream {
         let t0 = first.t;
         let t = self.samples.iter().map(|s| s.t - t0).collect();
         let attitude = self.samples.iter().map(|s| s.q).collect();
-        let held = |get: &dyn Fn(&Sample) -> Option<f64>| {
-            let first = self.samples.iter().find_map(get)?;
-            let mut last = first;
-            Some(
-                self.samples
-                    .iter()
-                    .map(|s| {
-                        last = get(s).unwrap_or(last);
-                        last
-                    })
-                    .collect::<Vec<_>>(),
-            )
-        };
-        let position = {
-            let first = self.samples.iter().find_map(|s| s.position);
-            first.map(|first| {
-                let mut last = first;
-                self.samples
-                    .iter()
-                    .map(|s| {
-                        last = s.position.unwrap_or(last);
-                        last
-                    })
-                    .collect()
-            })
-        };
         let side = SideChannels {
             rates: Some(self.samples.iter().map(|s| s.rates).collect()),
-            position,
-            altitude: held(&|s| s.altitude),
-            airspeed: held(&|s| s.airspeed),
+            position: held(&self.samples, |s| s.position),
+            altitude: held(&self.samples, |s| s.altitude),
+            airspeed: held(&self.samples, |s| s.airspeed),
             channels: Vec::new(),
         };
         let source = self.vehicle().map(Vehicle::describe);
@@ -730,6 +704,21 @@ impl LiveStream {
         };
         Some(FlightLog::new(source, t, attitude, side))
     }
+}
+
+/// A channel known from some sample on, as one value a sample: each sample's own, else the last
+/// one known before it (the first known one before that); `None` if no sample has it.
+fn held<T: Copy>(samples: &VecDeque<Sample>, get: impl Fn(&Sample) -> Option<T>) -> Option<Vec<T>> {
+    let mut last = samples.iter().find_map(&get)?;
+    Some(
+        samples
+            .iter()
+            .map(|s| {
+                last = get(s).unwrap_or(last);
+                last
+            })
+            .collect(),
+    )
 }
 
 fn quaternion_of(q: [f32; 4]) -> Quaternion {

@@ -23,23 +23,24 @@ impl Sender {
         }
     }
 
-    pub fn send(&mut self, message: &MavMessage) {
+    /// The next frame's header; the sequence counts on.
+    fn header(&mut self) -> MavHeader {
         let header = MavHeader {
             system_id: u32::from(self.system),
             component_id: 1,
             sequence: self.sequence,
         };
         self.sequence = self.sequence.wrapping_add(1);
+        header
+    }
+
+    pub fn send(&mut self, message: &MavMessage) {
+        let header = self.header();
         mavlink::write_v2_msg(&mut self.bytes, header, message).unwrap();
     }
 
     pub fn send_v1(&mut self, message: &MavMessage) {
-        let header = MavHeader {
-            system_id: u32::from(self.system),
-            component_id: 1,
-            sequence: self.sequence,
-        };
-        self.sequence = self.sequence.wrapping_add(1);
+        let header = self.header();
         mavlink::write_v1_msg(&mut self.bytes, header, message).unwrap();
     }
 
