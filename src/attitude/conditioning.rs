@@ -3,6 +3,8 @@
 //! ≈ 84°"), and the same measure for the nadir and zenith charts near their own poles.
 
 use super::chart::Representations;
+use super::nadir::Nadir;
+use super::zenith::Zenith;
 
 /// Error amplification of Eqs. (3) and (5) at pitch θ.
 ///
@@ -34,20 +36,20 @@ impl EulerConditioning {
     /// At canonical pitch θ (radians). At θ = ±90° the factors are infinite and every digit is
     /// lost.
     pub fn at(theta: f64) -> Self {
-        let cos = theta.cos();
-        let sec = 1.0 / cos;
+        let sec = 1.0 / theta.cos();
         let sec_squared = sec * sec;
-        let tan_sec = theta.sin() * sec * sec;
-        let digits_lost = if sec_squared.is_finite() {
-            sec_squared.log10().clamp(0.0, F64_DIGITS)
-        } else {
-            F64_DIGITS
-        };
         Self {
             sec_squared,
-            tan_sec,
-            digits_lost,
+            tan_sec: theta.sin() * sec * sec,
+            digits_lost: digits_of_sec_squared(sec_squared),
         }
+    }
+
+    /// [`EulerConditioning::at`]'s `digits_lost` alone (no sine): what a caller converting
+    /// millions of attitudes asks for.
+    pub fn digits_lost_at(theta: f64) -> f64 {
+        let sec = 1.0 / theta.cos();
+        digits_of_sec_squared(sec * sec)
     }
 
     /// The larger amplification factor.
@@ -80,19 +82,37 @@ pub struct ChartDigitsLost {
 impl ChartDigitsLost {
     /// For one attitude in every chart.
     pub fn of(r: &Representations) -> Self {
+        Self::of_charts(r.euler.theta, r.nadir.as_ref(), r.zenith.as_ref())
+    }
+
+    /// From the pitch θ and the attitude's nadir and zenith coordinates (`None` where singular),
+    /// for a caller that has these without the rest of the [`Representations`].
+    pub fn of_charts(theta: f64, nadir: Option<&Nadir>, zenith: Option<&Zenith>) -> Self {
         Self {
-            euler: EulerConditioning::at(r.euler.theta).digits_lost,
-            nadir: r.nadir.map(|n| digits_lost(0.5 * n.d())),
-            zenith: r.zenith.map(|z| digits_lost(0.5 * z.d())),
+            euler: EulerConditioning::digits_lost_at(theta),
+            nadir: nadir.map(|n| digits_lost(0.5 * n.d())),
+            zenith: zenith.map(|z| digits_lost(0.5 * z.d())),
         }
+    }
+}
+
+/// The Euler chart's digits lost from sec²θ: every digit at the vertical.
+fn digits_of_sec_squared(sec_squared: f64) -> f64 {
+    if sec_squared.is_finite() {
+        sec_squared.log10().clamp(0.0, F64_DIGITS)
+    } else {
+        F64_DIGITS
     }
 }
 
 /// log₁₀ of an amplification factor, as digits lost: 0 for a factor of 1 or less, every digit
 /// for an infinite one.
 fn digits_lost(amplification: f64) -> f64 {
-    if amplification.is_finite() {
-        amplification.max(1.0).log10().min(F64_DIGITS)
+    if amplification <= 1.0 {
+        // No logarithm to take: log₁₀ 1 = 0 (and half of every attitude's charts are here).
+        0.0
+    } else if amplification.is_finite() {
+        amplification.log10().min(F64_DIGITS)
     } else {
         F64_DIGITS
     }

@@ -210,35 +210,22 @@ impl Quaternion {
     /// σ = 2 arg A, λ_n + iμ_n = B / conj(A) (docs/spec/formulas.md §4). Fails only at nose-up (A = 0).
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
         let (a, b) = self.stereographic_pair();
-        let a_sq = a.0 * a.0 + a.1 * a.1;
-        // |A|² = 1 − sin θ ≈ (distance from the pole)²/2.
-        if a_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
-            return Err(ChartSingular {
-                chart: Chart::Nadir,
-            });
-        }
-        // B / conj(A) = B·A / |A|².
-        Ok(Nadir::new(
-            (b.0 * a.0 - b.1 * a.1) / a_sq,
-            (b.0 * a.1 + b.1 * a.0) / a_sq,
-            wrap_pi(2.0 * a.1.atan2(a.0)),
-        ))
+        nadir_of_pair(a, b)
     }
 
     /// δ = 2 arg B, λ_z + iμ_z = A / conj(B). Fails only at nose-down (B = 0).
     pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
         let (a, b) = self.stereographic_pair();
-        let b_sq = b.0 * b.0 + b.1 * b.1;
-        if b_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
-            return Err(ChartSingular {
-                chart: Chart::Zenith,
-            });
-        }
-        Ok(Zenith::new(
-            (a.0 * b.0 - a.1 * b.1) / b_sq,
-            (a.0 * b.1 + a.1 * b.0) / b_sq,
-            wrap_pi(2.0 * b.1.atan2(b.0)),
-        ))
+        zenith_of_pair(a, b)
+    }
+
+    /// [`Quaternion::to_nadir`] and [`Quaternion::to_zenith`] together, from one stereographic
+    /// pair: the same values, for a caller that wants both (every chart of many attitudes).
+    pub fn to_nadir_and_zenith(
+        &self,
+    ) -> (Result<Nadir, ChartSingular>, Result<Zenith, ChartSingular>) {
+        let (a, b) = self.stereographic_pair();
+        (nadir_of_pair(a, b), zenith_of_pair(a, b))
     }
 
     /// The inverse of [`Quaternion::to_nadir`]: A = √(2/D_n)·e^{iσ/2}, B = (λ_n + iμ_n)·conj(A).
@@ -259,6 +246,37 @@ impl Quaternion {
         let a = (z.lambda * b.0 + z.mu * b.1, z.mu * b.0 - z.lambda * b.1);
         Self::from_stereographic_pair(a, b)
     }
+}
+
+/// The nadir coordinates of the stereographic pair (A, B): σ = 2 arg A, λ_n + iμ_n = B·A / |A|².
+fn nadir_of_pair(a: (f64, f64), b: (f64, f64)) -> Result<Nadir, ChartSingular> {
+    let a_sq = a.0 * a.0 + a.1 * a.1;
+    // |A|² = 1 − sin θ ≈ (distance from the pole)²/2.
+    if a_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
+        return Err(ChartSingular {
+            chart: Chart::Nadir,
+        });
+    }
+    Ok(Nadir::new(
+        (b.0 * a.0 - b.1 * a.1) / a_sq,
+        (b.0 * a.1 + b.1 * a.0) / a_sq,
+        wrap_pi(2.0 * a.1.atan2(a.0)),
+    ))
+}
+
+/// The zenith coordinates of the pair: δ = 2 arg B, λ_z + iμ_z = A·B / |B|².
+fn zenith_of_pair(a: (f64, f64), b: (f64, f64)) -> Result<Zenith, ChartSingular> {
+    let b_sq = b.0 * b.0 + b.1 * b.1;
+    if b_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
+        return Err(ChartSingular {
+            chart: Chart::Zenith,
+        });
+    }
+    Ok(Zenith::new(
+        (a.0 * b.0 - a.1 * b.1) / b_sq,
+        (a.0 * b.1 + a.1 * b.0) / b_sq,
+        wrap_pi(2.0 * b.1.atan2(b.0)),
+    ))
 }
 
 impl OdeState for Quaternion {

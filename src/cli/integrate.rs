@@ -9,8 +9,9 @@ use serde::Serialize;
 use crate::attitude::{Scheme, SwitchingConfig};
 use crate::scenario::{KinematicScenario, MAX_STEPS};
 
-use super::json::{SwitchOutput, rows, to_json};
+use super::json::{rows, to_json};
 use super::{CliError, parse_finite, parse_scheme};
+use crate::log::report::SwitchRecord;
 
 #[derive(Debug, Args)]
 pub struct IntegrateArgs {
@@ -39,7 +40,7 @@ struct IntegrateOutput {
     switch_count: u64,
     /// Switches left out of `switches` (between its first 10 000 and its latest ones).
     switches_omitted: u64,
-    switches: Vec<SwitchOutput>,
+    switches: Vec<SwitchRecord>,
 }
 
 #[derive(Debug, Serialize)]
@@ -107,7 +108,7 @@ pub(super) fn run(args: &IntegrateArgs) -> Result<String, CliError> {
         switches: integrator
             .switches()
             .iter()
-            .map(SwitchOutput::from)
+            .map(SwitchRecord::from)
             .collect(),
     };
     if output.switches_omitted > 0 {

@@ -4,7 +4,6 @@
 
 use nalgebra::Matrix3;
 
-use crate::attitude::ChartSwitch;
 use serde::Serialize;
 
 use super::CliError;
@@ -12,26 +11,6 @@ use super::CliError;
 /// A matrix as its three rows.
 pub(super) fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
     [0, 1, 2].map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
-}
-
-/// One switch of a log, as the contract writes it.
-#[derive(Debug, Serialize)]
-pub(super) struct SwitchOutput {
-    pub t: f64,
-    pub from: &'static str,
-    pub to: &'static str,
-    pub theta_deg: f64,
-}
-
-impl From<&ChartSwitch> for SwitchOutput {
-    fn from(s: &ChartSwitch) -> Self {
-        Self {
-            t: s.t,
-            from: s.from.name(),
-            to: s.to.name(),
-            theta_deg: s.theta.to_degrees(),
-        }
-    }
 }
 
 /// `value` as the contract's JSON.

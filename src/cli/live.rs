@@ -18,9 +18,10 @@ use crate::live::{LiveAddress, LiveConfig, LiveStatus, LiveStream, StreamCounts,
 use crate::log::body_frame::BodyFrame;
 use crate::log::{LogAnalysis, LogSource, Summary};
 
-use super::json::{SwitchOutput, to_json};
+use super::json::to_json;
 use super::log::AnalysisFlags;
 use super::{CliError, output_file, parse_finite};
+use crate::log::report::SwitchRecord;
 
 #[derive(Debug, Args)]
 pub struct LiveArgs {
@@ -62,7 +63,7 @@ struct End<'a> {
     summary: Option<&'a Summary>,
     switch_count: u64,
     switches_omitted: u64,
-    switches: Vec<SwitchOutput>,
+    switches: Vec<SwitchRecord>,
 }
 
 /// One switch as it happens.
@@ -70,7 +71,7 @@ struct End<'a> {
 struct SwitchLine {
     event: &'static str,
     #[serde(flatten)]
-    switch: SwitchOutput,
+    switch: SwitchRecord,
 }
 
 fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>, CliError> {
@@ -148,7 +149,7 @@ pub(super) fn run(args: &LiveArgs) -> Result<String, CliError> {
         for s in stream.take_switches() {
             let line = SwitchLine {
                 event: "switch",
-                switch: SwitchOutput::from(&s),
+                switch: SwitchRecord::from(&s),
             };
             let text = serde_json::to_string(&line)
                 .map_err(|e| CliError::Failure(format!("cannot write JSON: {e}")))?;
@@ -210,7 +211,7 @@ pub(super) fn run(args: &LiveArgs) -> Result<String, CliError> {
         switch_count: switches.map_or(0, |s| s.total()),
         switches_omitted: switches.map_or(0, |s| s.omitted()),
         switches: switches
-            .map(|s| s.kept().iter().map(SwitchOutput::from).collect())
+            .map(|s| s.kept().iter().map(SwitchRecord::from).collect())
             .unwrap_or_default(),
     };
     if log.is_none() {

@@ -5,16 +5,15 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use serde::Serialize;
 
 use crate::attitude::SwitchingConfig;
-use crate::log::analysis::LossyInterval;
 use crate::log::body_frame::BodyFrame;
 use crate::log::column_mapping::MappingFlags;
 use crate::log::export::{SampleRecord, write_csv};
-use crate::log::{AnalysisConfig, FlightLog, LogAnalysis, LogSource, ReadOptions, Summary};
+use crate::log::report::AnalysisReport;
+use crate::log::{AnalysisConfig, FlightLog, LogAnalysis, ReadOptions};
 
-use super::json::{SwitchOutput, to_json};
+use super::json::to_json;
 use super::{CliError, output_file, parse_finite};
 
 /// The analysis's flags, shared by `log` and `live`.
@@ -108,17 +107,6 @@ impl LogArgs {
     }
 }
 
-/// Everything but the samples.
-#[derive(Debug, Serialize)]
-struct Head<'a> {
-    source: &'a LogSource,
-    summary: &'a Summary,
-    switch_count: u64,
-    switches_omitted: u64,
-    switches: Vec<SwitchOutput>,
-    lossy_intervals: &'a [LossyInterval],
-}
-
 /// The analysis parameters, checked.
 pub(super) fn analysis_config(
     threshold_deg: f64,
@@ -166,38 +154,16 @@ pub(super) fn read_log(path: &Path, flags: &MappingFlags) -> Result<FlightLog, C
         .mapping()
         .map_err(|e| CliError::Usage(e.to_string()))?;
     let options = ReadOptions { mapping };
-    if let Some(text) = recording_text(path)? {
-        return FlightLog::read_bytes(&path.display().to_string(), text.as_bytes(), &options)
-            .map_err(|e| CliError::Usage(e.to_string()));
-    }
     let bar = progress_bar(
         "reading {msg} {bar:30} {bytes}/{total_bytes} ({eta})",
         path.display().to_string(),
     );
-    let log = FlightLog::read_file(path, &options, &mut |done, total| {
+    let log = FlightLog::read_path(path, &options, &mut |done, total| {
         // A small file reads before a bar would be seen.
         advance(&bar, done, total, 16 << 20);
     });
     bar.finish_and_clear();
     log.map_err(|e| CliError::Usage(e.to_string()))
-}
-
-/// The text of `path` when it is a flight recording (a regular file that starts as one), read
-/// once and checked as the app reads it, so a damaged one (another format, step counts that do
-/// not match its rows, a cut file) is refused here as it is there, not read as a plain CSV;
-/// `None` for any other file.
-fn recording_text(path: &Path) -> Result<Option<String>, CliError> {
-    use std::io::Read;
-    if !crate::recorder::file_is_recording(path) {
-        return Ok(None);
-    }
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(crate::log::MAX_LOG_BYTES).read_to_string(&mut text))
-        .map_err(|e| CliError::Usage(format!("cannot read '{}': {e}", path.display())))?;
-    crate::recorder::FlightRecording::read(&path.display().to_string(), &text)
-        .map_err(|e| CliError::Usage(e.to_string()))?;
-    Ok(Some(text))
 }
 
 pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {
@@ -221,16 +187,7 @@ pub(super) fn run(args: &LogArgs) -> Result<String, CliError> {
         eprintln!("note: {note}");
     }
     let analysis = LogAnalysis::of(&log, config);
-    let switches = analysis.switch_log();
-    let head = Head {
-        source: &log.source,
-        summary: &analysis.summary,
-        switch_count: switches.total(),
-        switches_omitted: switches.omitted(),
-        switches: switches.kept().iter().map(SwitchOutput::from).collect(),
-        lossy_intervals: &analysis.lossy,
-    };
-    let head_json = to_json(&head)?;
+    let head_json = to_json(&AnalysisReport::of(&log, &analysis))?;
     if let (Some(out), Some(json)) = (&args.out, out_json) {
         let bar = progress_bar(
             "writing {msg} {bar:30} {pos}/{len} samples ({eta})",

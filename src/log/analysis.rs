@@ -19,7 +19,7 @@ use crate::attitude::{
 
 use super::FlightLog;
 use super::drift::drift_of_every_scheme;
-pub use super::drift::{DriftRun, DriftScheme, SchemeDrift};
+pub use super::drift::{DriftRun, DriftScheme, SchemeDrift, Threads};
 
 /// The analysis's parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -237,6 +237,12 @@ pub struct SampleView {
 impl LogAnalysis {
     /// Analyses `log` (all of it: about 0.7 µs a sample with rates, `cargo bench --bench log`).
     pub fn of(log: &FlightLog, config: AnalysisConfig) -> Self {
+        Self::of_on(log, config, Threads::PerScheme)
+    }
+
+    /// [`Self::of`], its drift schemes on `threads`: [`Threads::One`] where many logs are
+    /// analysed side by side, each on a core of its own. The same result either way.
+    pub fn of_on(log: &FlightLog, config: AnalysisConfig, threads: Threads) -> Self {
         let mut analysis = Self::without_drift(log, config);
         if let Some(rates) = log.rates() {
             analysis.set_drift(drift_of_every_scheme(
@@ -244,6 +250,7 @@ impl LogAnalysis {
                 log.attitudes(),
                 rates,
                 config.switching,
+                threads,
             ));
         }
         analysis
@@ -285,7 +292,7 @@ impl LogAnalysis {
             };
             f.seen += 1;
             self.charts.push(f.held);
-            let digits = EulerConditioning::at(euler.theta).digits_lost;
+            let digits = EulerConditioning::digits_lost_at(euler.theta);
             self.euler_digits_lost.push(digits);
             if digits > f.worst.digits_lost {
                 f.worst = WorstConditioning {

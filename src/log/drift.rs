@@ -72,14 +72,28 @@ impl SchemeDrift {
     }
 }
 
-/// Each scheme's drift, the schemes on their own threads where there are several cores.
+/// How the schemes of a log's drift share the machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Threads {
+    /// Each scheme on a thread of its own: one log as fast as the cores allow.
+    PerScheme,
+    /// All on the caller's thread: many logs each on a thread of its own (a fleet).
+    One,
+}
+
+/// Each scheme's drift, the schemes on their own threads where there are several cores (and
+/// `threads` asks for them).
 pub(super) fn drift_of_every_scheme(
     t: &[f64],
     q: &[Quaternion],
     rates: &[nalgebra::Vector3<f64>],
     config: SwitchingConfig,
+    threads: Threads,
 ) -> Vec<SchemeDrift> {
     let run = |scheme: DriftScheme| drift_of(scheme, t, q, rates, config);
+    if threads == Threads::One {
+        return DriftScheme::ALL.into_iter().map(run).collect();
+    }
     #[cfg(not(target_arch = "wasm32"))]
     {
         std::thread::scope(|s| {

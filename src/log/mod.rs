@@ -22,6 +22,7 @@ pub mod column_mapping;
 pub mod csv_file;
 pub mod drift;
 pub mod export;
+pub mod report;
 pub mod series;
 pub mod ulog;
 
@@ -231,6 +232,10 @@ pub enum LogError {
         /// What is wrong, with the row or column.
         message: String,
     },
+    /// A flight recording that is damaged, cut or of another format: refused as the app
+    /// refuses it, not read as a plain CSV.
+    #[error(transparent)]
+    Recording(#[from] crate::recorder::RecordingError),
     /// Every sample was bad.
     #[error("'{name}' has no usable attitude samples ({skipped})")]
     NoSamples {
@@ -302,6 +307,29 @@ impl FlightLog {
             progress,
         };
         Self::read(&name, size, reader, options)
+    }
+
+    /// Reads any file `stereoflight log` reads: a ULog, a CSV, or a flight recording, which is
+    /// read whole and checked as the app checks it (so a damaged one is refused, not read as a
+    /// plain CSV); `progress` as for [`Self::read_file`].
+    pub fn read_path(
+        path: &std::path::Path,
+        options: &ReadOptions,
+        progress: &mut dyn FnMut(u64, u64),
+    ) -> Result<Self, LogError> {
+        if !crate::recorder::file_is_recording(path) {
+            return Self::read_file(path, options, progress);
+        }
+        let name = path.display().to_string();
+        let mut text = String::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_LOG_BYTES).read_to_string(&mut text))
+            .map_err(|e| LogError::Io {
+                name: name.clone(),
+                message: e.to_string(),
+            })?;
+        crate::recorder::FlightRecording::read(&name, &text)?;
+        Self::read_bytes(&name, text.as_bytes(), options)
     }
 
     /// Reads a log held in memory (a file dropped on the page).

@@ -223,35 +223,12 @@ fn mdbook(log: Option<&Path>) -> Result<PathBuf, String> {
 }
 
 /// The Sphinx the package's example is built with, pip-installed once into a virtual
-/// environment in target/tools/sphinx (Debian's python3 needs python3-venv for it; installed
-/// when run as root).
+/// environment in target/tools/sphinx.
 const SPHINX_VERSION: &str = "9.0.4";
 
 fn sphinx_build() -> Result<PathBuf, String> {
-    let venv = target_dir().join("tools/sphinx");
-    let bin = venv.join("bin/sphinx-build");
-    if reports_version(&bin, SPHINX_VERSION) {
-        return Ok(bin);
-    }
-    let make_venv = || {
-        let mut venv_command = Command::new("python3");
-        venv_command.args(["-m", "venv", "--clear"]).arg(&venv);
-        run(venv_command)
-    };
-    if make_venv().is_err() {
-        match apt_install(&["python3-venv"]) {
-            Some(result) => result?,
-            None => {
-                return Err("the package's Sphinx example needs python3 with venv: sudo apt-get install python3-venv".into());
-            }
-        }
-        make_venv()?;
-    }
-    let mut pip = Command::new(venv.join("bin/pip"));
-    pip.args(["install", "--quiet", "--disable-pip-version-check"])
-        .arg(format!("sphinx=={SPHINX_VERSION}"));
-    run(pip)?;
-    Ok(bin)
+    let venv = crate::venv::venv("sphinx", &[&format!("sphinx=={SPHINX_VERSION}")])?;
+    Ok(venv.join("bin/sphinx-build"))
 }
 
 /// The package's own tests (dist.test.mjs on both paths), on the package made from the app

@@ -8,7 +8,9 @@ mod dist;
 mod e2e;
 mod files;
 mod node;
+mod python;
 mod vendor;
+mod venv;
 mod web;
 
 use std::path::{Path, PathBuf};
@@ -20,7 +22,8 @@ tasks:
   test    the whole test suite: cargo fmt --check, the vendored crate against its patch,
           every build linted by clippy -D warnings (natively and for wasm), every test, each
           benchmark run once, the doctests, cargo doc -D warnings, the core alone without the
-          renderer, and the browser tests on WebGPU and WebGL2 (installs what it needs first)
+          renderer, the Python package's wheel and its tests, and the browser tests on WebGPU
+          and WebGL2 (installs what it needs first)
   bench   run the benchmarks (criterion) and print their figures
   build-web [--release]
           build the browser app into web/pkg (wasm-bindgen as a library; release adds LTO
@@ -35,6 +38,10 @@ tasks:
   test-dist
           the package's tests alone (part of test): the dev build packaged in target/dist-test,
           its mdBook example built and drawn in Chromium, tsc on its typed example
+  wheel   the Python package's wheel (release build, abi3: one for every CPython from 3.9)
+          in target/wheels/release, with maturin from target/tools/python
+  bench-python
+          the Python package's speed beside SciPy's and the command line's (release builds)
   serve [--dev] [--port N]
           build the browser app (release unless --dev) and serve web/ on 127.0.0.1:8080
   fuzz [--seconds N]
@@ -61,6 +68,8 @@ fn main() -> ExitCode {
         Some("dist") => dist::dist(&args[1..]),
         Some("test-dist") => e2e::test_dist(),
         Some("bench-web") => e2e::bench(),
+        Some("wheel") => python::wheel(),
+        Some("bench-python") => python::bench(),
         Some("vendor") => vendor::vendor(&args[1..]),
         Some("fuzz") => fuzz(&args[1..]),
         Some("-h" | "--help" | "help") => {
@@ -68,7 +77,7 @@ fn main() -> ExitCode {
             Ok(())
         }
         Some(other) => Err(format!(
-            "unknown task '{other}' (valid: test, bench, build-web, bench-web, dist, test-dist, serve, fuzz, vendor)\n\n{USAGE}"
+            "unknown task '{other}' (valid: test, bench, build-web, bench-web, dist, test-dist, serve, wheel, bench-python, fuzz, vendor)\n\n{USAGE}"
         )),
         None => Err(USAGE.to_string()),
     };
@@ -300,13 +309,21 @@ fn clippy_driver() -> Result<PathBuf, String> {
 /// `cargo build`.
 pub(crate) fn linted_cargo() -> Result<Command, String> {
     let mut command = cargo();
-    command
-        .env("RUSTC_WORKSPACE_WRAPPER", clippy_driver()?)
-        .env(
-            "CLIPPY_ARGS",
-            "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
-        );
+    for (key, value) in lint_env()? {
+        command.env(key, value);
+    }
     Ok(command)
+}
+
+/// The environment of [`linted_cargo`], for a tool that runs cargo itself (maturin).
+pub(crate) fn lint_env() -> Result<[(&'static str, std::ffi::OsString); 2], String> {
+    Ok([
+        ("RUSTC_WORKSPACE_WRAPPER", clippy_driver()?.into_os_string()),
+        (
+            "CLIPPY_ARGS",
+            "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__".into(),
+        ),
+    ])
 }
 
 /// The whole suite. Every build lints (see [`linted_cargo`]), and the native builds share one
@@ -333,11 +350,15 @@ fn test() -> Result<(), String> {
     // (docs/performance.md: what else was tried there made the native build slower).
     let browser = std::thread::spawn(e2e::prepare_in_background);
     // The workspace's tests in the suite's one native configuration (xtask has none).
-    const WORKSPACE_TESTS: [&str; 6] = [
+    // The Python package's native module links against the interpreter that loads it, so it
+    // has no Rust tests of its own: its wheel is built and tested below.
+    const WORKSPACE_TESTS: [&str; 8] = [
         "test",
         "--workspace",
         "--exclude",
         "xtask",
+        "--exclude",
+        "stereoflight-python",
         "--profile",
         "ci",
     ];
@@ -374,6 +395,10 @@ fn test() -> Result<(), String> {
     let (core_passed, core_failed) = run_counting_tests(core)?;
     passed += core_passed;
     failed += core_failed;
+    // The Python package: its wheel (built on the core just built), installed, and its tests.
+    let (python_passed, python_failed) = python::test()?;
+    passed += python_passed;
+    failed += python_failed;
     // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
     // entry point, src/web.rs and src/web/, which only build for wasm).
     let prepared = browser

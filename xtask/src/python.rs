@@ -1,0 +1,136 @@
+//! The Python package (python/): its wheel built by maturin from the workspace's core,
+//! installed into a virtual environment of its own (target/tools/python) from the wheel file,
+//! and its pytest suite run against what was installed, beside SciPy, pandas and Dask.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::{root, run, run_counting, target_dir};
+
+/// The pinned packages the tests run with, from python/requirements-test.txt.
+fn requirements() -> Result<Vec<String>, String> {
+    let path = root().join("python/requirements-test.txt");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    Ok(text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .map(str::to_string)
+        .collect())
+}
+
+/// The test venv, made (or made again, when the requirements changed) with them.
+pub fn test_venv() -> Result<PathBuf, String> {
+    let packages = requirements()?;
+    let packages: Vec<&str> = packages.iter().map(String::as_str).collect();
+    crate::venv::venv("python", &packages)
+}
+
+/// Builds the wheel with cargo's `profile` (linted like every build of the suite) into
+/// target/wheels/PROFILE, and returns its file.
+pub fn build_wheel(venv: &Path, profile: &str) -> Result<PathBuf, String> {
+    let out = target_dir().join("wheels").join(profile);
+    if out.exists() {
+        std::fs::remove_dir_all(&out)
+            .map_err(|e| format!("cannot empty {}: {e}", out.display()))?;
+    }
+    let mut maturin = Command::new(venv.join("bin/maturin"));
+    maturin
+        .current_dir(root())
+        .args(["build", "--quiet", "--manifest-path", "python/Cargo.toml"])
+        .args(["--profile", profile, "--interpreter"])
+        .arg(venv.join("bin/python"))
+        .arg("--out")
+        .arg(&out);
+    for (key, value) in crate::lint_env()? {
+        maturin.env(key, value);
+    }
+    run(maturin)?;
+    let wheels: Vec<PathBuf> = std::fs::read_dir(&out)
+        .map_err(|e| format!("cannot list {}: {e}", out.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "whl"))
+        .collect();
+    match &wheels[..] {
+        [wheel] => Ok(wheel.clone()),
+        other => Err(format!(
+            "maturin left {} wheels in {}, not one",
+            other.len(),
+            out.display()
+        )),
+    }
+}
+
+/// Installs `wheel` into `venv` in place of any earlier build.
+pub fn install(venv: &Path, wheel: &Path) -> Result<(), String> {
+    let mut pip = Command::new(venv.join("bin/pip"));
+    pip.args([
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+        "--force-reinstall",
+        "--no-deps",
+    ])
+    .arg(wheel);
+    run(pip)
+}
+
+/// The package's tests, on the wheel of the suite's `ci` profile: the counts of pytest's
+/// summary line.
+pub fn test() -> Result<(u64, u64), String> {
+    let venv = test_venv()?;
+    let wheel = build_wheel(&venv, "ci")?;
+    install(&venv, &wheel)?;
+    let mut pytest = Command::new(venv.join("bin/pytest"));
+    pytest
+        .current_dir(root())
+        .args(["-q", "python/tests"])
+        .env("STEREOFLIGHT_BIN", target_dir().join("ci/stereoflight"));
+    let (passed, failed, ok) = run_counting(pytest, |line| {
+        (line.contains(" passed") || line.contains(" failed")) && line.contains(" in ")
+    })?;
+    // The benchmark script, once on small inputs, so that it keeps working.
+    let mut bench = Command::new(venv.join("bin/python"));
+    bench
+        .current_dir(root())
+        .args(["python/bench/bench.py", "--quick"])
+        .env("STEREOFLIGHT_BIN", target_dir().join("ci/stereoflight"));
+    run(bench)?;
+    if ok {
+        Ok((passed, failed))
+    } else {
+        Err(format!(
+            "the Python package's tests failed ({passed} passed, {failed} failed)"
+        ))
+    }
+}
+
+/// `cargo xtask wheel`: the release wheel users install, in target/wheels/release.
+pub fn wheel() -> Result<(), String> {
+    let venv = test_venv()?;
+    let wheel = build_wheel(&venv, "release")?;
+    println!(
+        "xtask: built {}\ninstall it with: pip install {}",
+        wheel.display(),
+        wheel.display()
+    );
+    Ok(())
+}
+
+/// `cargo xtask bench-python`: the release wheel and the release command line, and the
+/// package's figures beside SciPy's and the command line's (python/bench/bench.py).
+pub fn bench() -> Result<(), String> {
+    let venv = test_venv()?;
+    let wheel = build_wheel(&venv, "release")?;
+    install(&venv, &wheel)?;
+    let mut cli = crate::cargo();
+    cli.args(["build", "--release", "--bin", "stereoflight"]);
+    run(cli)?;
+    let mut bench = Command::new(venv.join("bin/python"));
+    bench.current_dir(root()).arg("python/bench/bench.py").env(
+        "STEREOFLIGHT_BIN",
+        target_dir().join("release/stereoflight"),
+    );
+    run(bench)
+}
