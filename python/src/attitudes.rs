@@ -52,7 +52,11 @@ fn euler_of(a: &Attitude) -> ([f64; 3], bool) {
     {
         return ([wrap_pi(given.psi), given.theta, wrap_pi(given.phi)], false);
     }
-    let e = a.to_euler();
+    chosen(a.to_euler())
+}
+
+/// Canonical Euler angles as a row, and whether they are the core's choice at an exact vertical.
+fn chosen(e: Euler) -> ([f64; 3], bool) {
     let chose = e.theta.abs() == FRAC_PI_2 && e.phi == 0.0;
     ([e.psi, e.theta, e.phi], chose)
 }
@@ -75,12 +79,14 @@ struct EveryChart {
 }
 
 fn every_chart(a: &Attitude) -> EveryChart {
-    let (euler, euler_chose) = euler_of(a);
-    let (nadir, zenith) = match a {
-        Attitude::Quaternion(q) => q.to_nadir_and_zenith(),
-        _ => (a.to_nadir(), a.to_zenith()),
+    // A quaternion's three charts share one stereographic pair and its two arguments.
+    let ((euler, euler_chose), nadir, zenith) = match a {
+        Attitude::Quaternion(q) => {
+            let (e, n, z) = q.to_every_chart();
+            (chosen(e), n.ok(), z.ok())
+        }
+        _ => (euler_of(a), a.to_nadir().ok(), a.to_zenith().ok()),
     };
-    let (nadir, zenith) = (nadir.ok(), zenith.ok());
     let digits = ChartDigitsLost::of_charts(euler[1], nadir.as_ref(), zenith.as_ref());
     EveryChart {
         euler,
@@ -102,13 +108,13 @@ pub struct AttitudeArray {
 }
 
 impl AttitudeArray {
-    /// From an (N, K) array: each row checked by `check` (which says what is wrong with it),
-    /// then made an attitude by `make`, on every core.
+    /// From an (N, K) array: each row made an attitude by `make`, or refused with what is
+    /// wrong with it (a NaN or an infinity before `make` sees it), on every core; the error
+    /// names the first bad row.
     fn from_rows<const K: usize>(
         what: &str,
         a: PyReadonlyArray2<'_, f64>,
-        check: impl Fn(&[f64; K]) -> Option<String> + Sync,
-        make: impl Fn(&[f64; K]) -> Attitude + Sync,
+        make: impl Fn(&[f64; K]) -> Result<Attitude, String> + Sync,
     ) -> PyResult<Self> {
         let view = a.as_array();
         if view.ncols() != K {
@@ -126,32 +132,38 @@ impl AttitudeArray {
             }
         };
         let (rows, _) = flat.as_chunks::<K>();
-        // Each chunk made on its own thread, which reports its first bad row.
-        let mut items = vec![Attitude::Quaternion(Quaternion::new(1.0, 0.0, 0.0, 0.0)); rows.len()];
+        let mut items: Vec<Attitude> = Vec::with_capacity(rows.len());
         let chunk = parallel::chunk_len(rows.len());
-        let bad_rows = parallel::fill(rows, items.chunks_mut(chunk).collect(), |part, out| {
+        let slots = items.spare_capacity_mut()[..rows.len()]
+            .chunks_mut(chunk)
+            .collect();
+        // Each chunk on its own thread, which stops at its first bad row.
+        let problems = parallel::fill(rows, slots, |part, out| {
             for (k, (r, slot)) in part.iter().zip(out).enumerate() {
-                if r.iter().any(|v| !v.is_finite()) || check(r).is_some() {
-                    return Some(k);
+                let made = if r.iter().all(|v| v.is_finite()) {
+                    make(r)
+                } else {
+                    Err("is not finite".to_string())
+                };
+                match made {
+                    Ok(attitude) => {
+                        slot.write(attitude);
+                    }
+                    Err(problem) => return Some((k, problem)),
                 }
-                *slot = make(r);
             }
             None
         });
-        if let Some((c, k)) = bad_rows
-            .iter()
+        if let Some((c, (k, problem))) = problems
+            .into_iter()
             .enumerate()
-            .find_map(|(c, k)| k.map(|k| (c, k)))
+            .find_map(|(c, p)| p.map(|p| (c, p)))
         {
             let i = c * chunk + k;
-            let r = &rows[i];
-            let problem = if r.iter().all(|v| v.is_finite()) {
-                check(r).unwrap_or_default()
-            } else {
-                "is not finite".to_string()
-            };
-            return Err(bad(format!("{what}[{i}] = {r:?} {problem}")));
+            return Err(bad(format!("{what}[{i}] = {:?} {problem}", rows[i])));
         }
+        // SAFETY: no chunk stopped, so every slot of the first `rows.len()` was written.
+        unsafe { items.set_len(rows.len()) };
         Ok(Self { items })
     }
 }
@@ -169,16 +181,15 @@ impl AttitudeArray {
                 Quaternion::new(r[3], r[0], r[1], r[2])
             }
         };
-        Self::from_rows::<4>(
-            "quat",
-            quat,
-            |r| {
-                let norm = order(r).norm();
-                (!(norm > 0.0 && norm.is_finite()))
-                    .then(|| format!("has norm {norm}: a zero quaternion is no rotation"))
-            },
-            |r| Attitude::Quaternion(order(r).normalized()),
-        )
+        Self::from_rows::<4>("quat", quat, |r| {
+            let q = order(r);
+            let norm = q.norm();
+            if norm > 0.0 && norm.is_finite() {
+                Ok(Attitude::Quaternion(q.normalized()))
+            } else {
+                Err(format!("has norm {norm}: a zero quaternion is no rotation"))
+            }
+        })
     }
 
     /// From (N, 3, 3) rotation matrices, earth_from_body, each checked to be a rotation.
@@ -206,34 +217,25 @@ impl AttitudeArray {
     /// From (N, 3) Euler angles ψ, θ, φ in radians.
     #[staticmethod]
     fn from_euler(angles: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
-        Self::from_rows::<3>(
-            "angles",
-            angles,
-            |_| None,
-            |&[psi, theta, phi]| Attitude::Euler(Euler::new(psi, theta, phi)),
-        )
+        Self::from_rows::<3>("angles", angles, |&[psi, theta, phi]| {
+            Ok(Attitude::Euler(Euler::new(psi, theta, phi)))
+        })
     }
 
     /// From (N, 3) nadir coordinates λ_n, μ_n, σ (σ in radians).
     #[staticmethod]
     fn from_nadir(coordinates: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
-        Self::from_rows::<3>(
-            "coordinates",
-            coordinates,
-            |_| None,
-            |&[l, m, s]| Attitude::Nadir(Nadir::new(l, m, s)),
-        )
+        Self::from_rows::<3>("coordinates", coordinates, |&[l, m, s]| {
+            Ok(Attitude::Nadir(Nadir::new(l, m, s)))
+        })
     }
 
     /// From (N, 3) zenith coordinates λ_z, μ_z, δ (δ in radians).
     #[staticmethod]
     fn from_zenith(coordinates: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
-        Self::from_rows::<3>(
-            "coordinates",
-            coordinates,
-            |_| None,
-            |&[l, m, d]| Attitude::Zenith(Zenith::new(l, m, d)),
-        )
+        Self::from_rows::<3>("coordinates", coordinates, |&[l, m, d]| {
+            Ok(Attitude::Zenith(Zenith::new(l, m, d)))
+        })
     }
 
     fn __len__(&self) -> usize {

@@ -192,7 +192,7 @@ impl Attitude {
             Attitude::Euler(e) => e.canonical(),
             Attitude::Nadir(n) => n.to_euler(),
             Attitude::Zenith(z) => z.to_euler(),
-            Attitude::Quaternion(q) => Euler::from_matrix(&q.earth_from_body()),
+            Attitude::Quaternion(q) => q.to_euler(),
         }
     }
 

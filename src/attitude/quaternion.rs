@@ -4,6 +4,8 @@
 //! Hamilton convention, scalar first (w, x, y, z), `q = qz(ψ) ⊗ qy(θ) ⊗ qx(φ)`, and
 //! `q̇ = ½ q ⊗ (0, p, q, r)` (docs/spec/formulas.md §2). `q` and `−q` are the same attitude.
 
+use std::f64::consts::FRAC_PI_2;
+
 use nalgebra::{Matrix3, Vector3};
 
 use super::angle::{POLE_TOLERANCE, wrap_pi};
@@ -210,22 +212,44 @@ impl Quaternion {
     /// σ = 2 arg A, λ_n + iμ_n = B / conj(A) (docs/spec/formulas.md §4). Fails only at nose-up (A = 0).
     pub fn to_nadir(&self) -> Result<Nadir, ChartSingular> {
         let (a, b) = self.stereographic_pair();
-        nadir_of_pair(a, b)
+        nadir_of_pair(a, b, a.1.atan2(a.0))
     }
 
     /// δ = 2 arg B, λ_z + iμ_z = A / conj(B). Fails only at nose-down (B = 0).
     pub fn to_zenith(&self) -> Result<Zenith, ChartSingular> {
         let (a, b) = self.stereographic_pair();
-        zenith_of_pair(a, b)
+        zenith_of_pair(a, b, b.1.atan2(b.0))
     }
 
-    /// [`Quaternion::to_nadir`] and [`Quaternion::to_zenith`] together, from one stereographic
-    /// pair: the same values, for a caller that wants both (every chart of many attitudes).
-    pub fn to_nadir_and_zenith(
-        &self,
-    ) -> (Result<Nadir, ChartSingular>, Result<Zenith, ChartSingular>) {
+    /// Canonical Euler angles by the half-angle forms of docs/spec/formulas.md §4: with the
+    /// stereographic pair A, B, σ = ψ + φ = 2 arg A and δ = ψ − φ = 2 arg B, so ψ = arg A + arg B
+    /// and φ = arg A − arg B; |A|² = 1 − sin θ and |B|² = 1 + sin θ, so θ = atan2(|B|² − |A|²,
+    /// 2|A||B|). No matrix, and ψ ∓ φ keep every digit beside the verticals. At an exact vertical
+    /// (cos θ = |A||B| within [`POLE_TOLERANCE`], as [`Euler::from_matrix`] decides it) φ = 0 and
+    /// ψ = δ nose-up, ψ = σ nose-down.
+    pub fn to_euler(&self) -> Euler {
         let (a, b) = self.stereographic_pair();
-        (nadir_of_pair(a, b), zenith_of_pair(a, b))
+        euler_of_pair(a, b, a.1.atan2(a.0), b.1.atan2(b.0))
+    }
+
+    /// Euler angles, nadir and zenith coordinates together, from one stereographic pair and its
+    /// two arguments: the values [`Quaternion::to_euler`], [`Quaternion::to_nadir`] and
+    /// [`Quaternion::to_zenith`] give, for a caller that wants every chart of many attitudes.
+    #[allow(clippy::type_complexity)]
+    pub fn to_every_chart(
+        &self,
+    ) -> (
+        Euler,
+        Result<Nadir, ChartSingular>,
+        Result<Zenith, ChartSingular>,
+    ) {
+        let (a, b) = self.stereographic_pair();
+        let (half_sigma, half_delta) = (a.1.atan2(a.0), b.1.atan2(b.0));
+        (
+            euler_of_pair(a, b, half_sigma, half_delta),
+            nadir_of_pair(a, b, half_sigma),
+            zenith_of_pair(a, b, half_delta),
+        )
     }
 
     /// The inverse of [`Quaternion::to_nadir`]: A = √(2/D_n)·e^{iσ/2}, B = (λ_n + iμ_n)·conj(A).
@@ -248,8 +272,9 @@ impl Quaternion {
     }
 }
 
-/// The nadir coordinates of the stereographic pair (A, B): σ = 2 arg A, λ_n + iμ_n = B·A / |A|².
-fn nadir_of_pair(a: (f64, f64), b: (f64, f64)) -> Result<Nadir, ChartSingular> {
+/// The nadir coordinates of the stereographic pair (A, B), arg A given: σ = 2 arg A,
+/// λ_n + iμ_n = B·A / |A|².
+fn nadir_of_pair(a: (f64, f64), b: (f64, f64), half_sigma: f64) -> Result<Nadir, ChartSingular> {
     let a_sq = a.0 * a.0 + a.1 * a.1;
     // |A|² = 1 − sin θ ≈ (distance from the pole)²/2.
     if a_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
@@ -260,12 +285,12 @@ fn nadir_of_pair(a: (f64, f64), b: (f64, f64)) -> Result<Nadir, ChartSingular> {
     Ok(Nadir::new(
         (b.0 * a.0 - b.1 * a.1) / a_sq,
         (b.0 * a.1 + b.1 * a.0) / a_sq,
-        wrap_pi(2.0 * a.1.atan2(a.0)),
+        wrap_pi(2.0 * half_sigma),
     ))
 }
 
-/// The zenith coordinates of the pair: δ = 2 arg B, λ_z + iμ_z = A·B / |B|².
-fn zenith_of_pair(a: (f64, f64), b: (f64, f64)) -> Result<Zenith, ChartSingular> {
+/// The zenith coordinates of the pair, arg B given: δ = 2 arg B, λ_z + iμ_z = A·B / |B|².
+fn zenith_of_pair(a: (f64, f64), b: (f64, f64), half_delta: f64) -> Result<Zenith, ChartSingular> {
     let b_sq = b.0 * b.0 + b.1 * b.1;
     if b_sq <= 0.5 * POLE_TOLERANCE * POLE_TOLERANCE {
         return Err(ChartSingular {
@@ -275,8 +300,31 @@ fn zenith_of_pair(a: (f64, f64), b: (f64, f64)) -> Result<Zenith, ChartSingular>
     Ok(Zenith::new(
         (a.0 * b.0 - a.1 * b.1) / b_sq,
         (a.0 * b.1 + a.1 * b.0) / b_sq,
-        wrap_pi(2.0 * b.1.atan2(b.0)),
+        wrap_pi(2.0 * half_delta),
     ))
+}
+
+/// Canonical Euler angles of the pair, arg A and arg B given ([`Quaternion::to_euler`]).
+fn euler_of_pair(a: (f64, f64), b: (f64, f64), half_sigma: f64, half_delta: f64) -> Euler {
+    let a_sq = a.0 * a.0 + a.1 * a.1;
+    let b_sq = b.0 * b.0 + b.1 * b.1;
+    // |A|² + |B|² = 2|q|²: the scale of a quaternion not quite of unit length cancels.
+    let scale = 0.5 * (a_sq + b_sq);
+    let cos_theta = (a_sq * b_sq).sqrt();
+    let theta = (0.5 * (b_sq - a_sq)).atan2(cos_theta);
+    if cos_theta <= POLE_TOLERANCE * scale {
+        let about_vertical = if theta >= 0.0 {
+            2.0 * half_delta
+        } else {
+            2.0 * half_sigma
+        };
+        return Euler::new(wrap_pi(about_vertical), FRAC_PI_2.copysign(theta), 0.0);
+    }
+    Euler::new(
+        wrap_pi(half_sigma + half_delta),
+        theta,
+        wrap_pi(half_sigma - half_delta),
+    )
 }
 
 impl OdeState for Quaternion {
