@@ -289,6 +289,9 @@ export declare const EVENTS: readonly EventName[];
 /** Loads the WebAssembly module once per page (`mount` and the element call it). Rejects with an
  * Error saying what to change when the page is a file://, or the module is missing or not WebAssembly. */
 export declare function load(): Promise<void>;
+/** Loads the WebAssembly module once per page from its bytes, for a host that hands them over
+ * itself instead of serving pkg/ (a notebook widget); later `load()` calls use it. */
+export declare function loadFrom(bytes: BufferSource): Promise<void>;
 /** `value` as messages quote it: whole when short, else its start and its length. */
 export declare function quoted(value: unknown): string;
 /** Stops the pointer events of touches at `canvas`, so the app reads each touch once (as touch events). */

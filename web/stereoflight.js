@@ -27,7 +27,7 @@
 export { MAX_LIVE } from './stereoflight/budget.js';
 export { mount, StereoFlightElement } from './stereoflight/element.js';
 export { EVENTS, Instance, touchesOnce } from './stereoflight/instance.js';
-export { health, load } from './stereoflight/loader.js';
+export { health, load, loadFrom } from './stereoflight/loader.js';
 export { LiveSocket } from './stereoflight/live_socket.js';
 export { logBytes, MAX_LOG_BYTES } from './stereoflight/log_source.js';
 export { OPTION_KEYS, quoted } from './stereoflight/options.js';

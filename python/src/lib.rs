@@ -13,10 +13,40 @@ mod logs;
 mod parallel;
 
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use stereoflight::app_model::lessons::Lessons;
+use stereoflight::attitude::Scheme;
+use stereoflight::autopilot::Figure;
+use stereoflight::options::{AppView, UiMode};
+
+/// The names the program takes for each of its choices (the same lists as the page's options
+/// and the command line), for the widget's checks and messages.
+#[pyfunction]
+fn names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let out = PyDict::new(py);
+    out.set_item("maneuver", Figure::ALL.map(Figure::name).to_vec())?;
+    out.set_item("view", AppView::ALL.map(AppView::name).to_vec())?;
+    out.set_item("ui", UiMode::ALL.map(UiMode::name).to_vec())?;
+    out.set_item("scheme", Scheme::ALL.map(Scheme::name).to_vec())?;
+    Ok(out)
+}
+
+/// What is wrong with each goal of `text` (a goal list's JSON), as the app says it: empty when
+/// every goal can be used.
+#[pyfunction]
+fn check_goals(text: &str) -> Vec<String> {
+    Lessons::default()
+        .set_goals(text)
+        .into_iter()
+        .map(|n| n.message)
+        .collect()
+}
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(names, m)?)?;
+    m.add_function(wrap_pyfunction!(check_goals, m)?)?;
     m.add_class::<attitudes::AttitudeArray>()?;
     m.add_class::<logs::Log>()?;
     m.add_class::<logs::Analysis>()?;

@@ -16,6 +16,7 @@ for SciPy's order), radians unless ``degrees=True``.
   flown through the 6-DOF model.
 - :func:`read_log`, :func:`analyse`, :func:`analyse_logs`: flight logs, their analysis (the
   command line's numbers to the bit), fleets of them in parallel or on Dask.
+- :class:`Widget`: the app in a notebook cell (needs anywidget).
 """
 
 from ._core import __version__
@@ -31,7 +32,20 @@ from .logs import (
     read_log,
 )
 
+
+
+
+def __getattr__(name):
+    # The widget needs anywidget, which a plain install of the package does not.
+    if name == "Widget":
+        from .widget import Widget
+
+        return Widget
+    raise AttributeError(f"module 'stereoflight' has no attribute {name!r}")
+
+
 __all__ = [
+    "Widget",
     "__version__",
     "Attitude",
     "EveryChart",

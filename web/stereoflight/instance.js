@@ -51,6 +51,16 @@ export function touchesOnce(canvas) {
 }
 
 /// One embedded instance. Create with `mount`.
+/// The whole app's page beside the script at `scriptUrl`, or 'index.html' where the script has
+/// no hierarchical location (a blob: or data: module).
+function appBeside(scriptUrl) {
+  try {
+    return new URL('../index.html', scriptUrl).href;
+  } catch {
+    return 'index.html';
+  }
+}
+
 export class Instance {
   #host;
   #options;
@@ -133,8 +143,9 @@ export class Instance {
     if (options.width) host.style.width = cssLength(options.width);
     if (options.height) host.style.height = cssLength(options.height);
     this.#handle = new WebHandle(queryOf(this.#options));
-    // A link from an instance opens the whole app, beside this script.
-    this.#handle.setLinkBase(new URL('../index.html', import.meta.url).href);
+    // A link from an instance opens the whole app, beside this script (where the script has
+    // a location of its own: a notebook's widget is a blob without one, and links relative).
+    this.#handle.setLinkBase(appBeside(import.meta.url));
     // A live vehicle's WebSocket, opened when the app follows one (`live=`, connectLive()).
     this.#live = new LiveSocket(this.#handle);
     // The notices are shown here, in the page's own small box, not by the app as well.

@@ -25,6 +25,14 @@ export function load() {
   return wasm;
 }
 
+/// Loads the WebAssembly module once per page from its bytes (an ArrayBuffer, a typed array or
+/// a DataView), for a host that hands them over itself instead of serving pkg/ (a notebook's
+/// widget, whose script has no URL of its own to fetch beside).
+export function loadFrom(bytes) {
+  wasm ??= init({ module_or_path: bytes });
+  return wasm;
+}
+
 async function start() {
   const url = new URL('../pkg/stereoflight_bg.wasm', import.meta.url);
   if (url.protocol === 'file:') {

@@ -395,16 +395,20 @@ fn test() -> Result<(), String> {
     let (core_passed, core_failed) = run_counting_tests(core)?;
     passed += core_passed;
     failed += core_failed;
-    // The Python package: its wheel (built on the core just built), installed, and its tests.
-    let (python_passed, python_failed) = python::test()?;
-    passed += python_passed;
-    failed += python_failed;
     // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
     // entry point, src/web.rs and src/web/, which only build for wasm).
     let prepared = browser
         .join()
         .map_err(|_| "the browser tests' preparation panicked".to_string())
         .and_then(|prepared| prepared);
+    // The Python package: its wheel (on the core just built, with the widget of the browser
+    // tests' build), installed, and its tests.
+    let prepared = prepared.and_then(|prepared| {
+        let (p, f) = python::test()?;
+        passed += p;
+        failed += f;
+        Ok(prepared)
+    });
     match prepared.and_then(e2e::test) {
         Ok((p, f)) => {
             passed += p;

@@ -27,6 +27,40 @@ pub fn test_venv() -> Result<PathBuf, String> {
     crate::venv::venv("python", &packages)
 }
 
+/// The widget's assets, which the wheel carries: its front end (python/widget/widget.js with
+/// the page's modules it imports, bundled by esbuild from tests/e2e's npm packages into one ES
+/// module, as anywidget loads it) and the WebAssembly module of web/pkg (the build there now:
+/// the browser tests' dev build in the suite, the release build for `cargo xtask wheel`), into
+/// python/stereoflight/static.
+pub fn widget_assets() -> Result<(), String> {
+    let pkg = crate::web::web_dir().join("pkg/stereoflight_bg.wasm");
+    if !pkg.exists() {
+        return Err(format!(
+            "{} is missing: the widget needs the web build (cargo xtask build-web)",
+            pkg.display()
+        ));
+    }
+    crate::node::ensure_node_modules()?;
+    let static_dir = root().join("python/stereoflight/static");
+    std::fs::create_dir_all(&static_dir)
+        .map_err(|e| format!("cannot create {}: {e}", static_dir.display()))?;
+    crate::files::copy(&pkg, &static_dir.join("stereoflight_bg.wasm"))?;
+    let mut esbuild = Command::new(crate::node::e2e_dir().join("node_modules/.bin/esbuild"));
+    esbuild
+        .current_dir(root())
+        .args([
+            "python/widget/widget.js",
+            "--bundle",
+            "--format=esm",
+            "--log-level=warning",
+        ])
+        .arg(format!(
+            "--outfile={}",
+            static_dir.join("widget.js").display()
+        ));
+    run(esbuild)
+}
+
 /// Builds the wheel with cargo's `profile` (linted like every build of the suite) into
 /// target/wheels/PROFILE, and returns its file.
 pub fn build_wheel(venv: &Path, profile: &str) -> Result<PathBuf, String> {
@@ -80,6 +114,7 @@ pub fn install(venv: &Path, wheel: &Path) -> Result<(), String> {
 /// summary line.
 pub fn test() -> Result<(u64, u64), String> {
     let venv = test_venv()?;
+    widget_assets()?;
     let wheel = build_wheel(&venv, "ci")?;
     install(&venv, &wheel)?;
     let mut pytest = Command::new(venv.join("bin/pytest"));
@@ -109,6 +144,8 @@ pub fn test() -> Result<(u64, u64), String> {
 /// `cargo xtask wheel`: the release wheel users install, in target/wheels/release.
 pub fn wheel() -> Result<(), String> {
     let venv = test_venv()?;
+    crate::web::build_web(crate::web::Profile::Release)?;
+    widget_assets()?;
     let wheel = build_wheel(&venv, "release")?;
     println!(
         "xtask: built {}\ninstall it with: pip install {}",
@@ -122,6 +159,10 @@ pub fn wheel() -> Result<(), String> {
 /// package's figures beside SciPy's and the command line's (python/bench/bench.py).
 pub fn bench() -> Result<(), String> {
     let venv = test_venv()?;
+    if !root().join("python/stereoflight/static/widget.js").exists() {
+        crate::web::build_web(crate::web::Profile::Dev)?;
+        widget_assets()?;
+    }
     let wheel = build_wheel(&venv, "release")?;
     install(&venv, &wheel)?;
     let mut cli = crate::cargo();
