@@ -86,6 +86,12 @@ class Widget(anywidget.AnyWidget):
     goals = traitlets.Unicode("").tag(sync=True)
     height = traitlets.Int(420).tag(sync=True)
     autoplay = traitlets.Bool(True).tag(sync=True)
+    # What a call asks of the page, kept as traits so that a call made before the cell is shown
+    # (or while it is redrawn) is not lost: the log to show (its name and bytes) and a count of
+    # `run_maneuver` calls, each of which flies `maneuver` again.
+    _log = traitlets.Bytes(b"").tag(sync=True)
+    _log_name = traitlets.Unicode("").tag(sync=True)
+    _runs = traitlets.Int(0).tag(sync=True)
     state = traitlets.Dict(read_only=True).tag(sync=True)
     backend = traitlets.Unicode("", read_only=True).tag(sync=True)
 
@@ -96,7 +102,6 @@ class Widget(anywidget.AnyWidget):
             traits["goals"] = self._goals_text(goals)
         super().__init__(_module=_module_bytes(), **traits)
         self._callbacks: Dict[str, List[Callable[[Any], Any]]] = {"switch": [], "goal": [], "loaded": [], "error": []}
-        self._pending_log: Optional[tuple] = None
         self.on_msg(self._on_message)
         if log is not None:
             self.load_log(log)
@@ -124,7 +129,9 @@ class Widget(anywidget.AnyWidget):
     def run_maneuver(self, name: str) -> None:
         """Flies a figure now, from where the aircraft is."""
         _arguments.choice("maneuver", name, tuple(_NAMES["maneuver"]))
-        self.send({"call": "run_maneuver", "name": name})
+        with self.hold_sync():
+            self.maneuver = name
+            self._runs += 1
 
     def play(self) -> None:
         """Runs the simulation."""
@@ -148,11 +155,15 @@ class Widget(anywidget.AnyWidget):
             from .logs import read_log
 
             read_log(path)
-        self.send({"call": "load_log", "url": name}, buffers=[data])
+        with self.hold_sync():
+            self._log_name = name
+            self._log = data
 
     def close_log(self) -> None:
         """Back to the flight."""
-        self.send({"call": "close_log"})
+        with self.hold_sync():
+            self._log_name = ""
+            self._log = b""
 
     def set_goals(self, goals: Any) -> None:
         """Replaces the exercises with ``goals`` (a list of goal dicts, ``{title, goals,

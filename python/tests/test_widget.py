@@ -1,7 +1,7 @@
 """The notebook widget in a real JupyterLab, started here with a notebook of its own and opened
 in headless Chromium (tests/e2e/notebook.mjs drives it): a cell makes a widget that draws,
-setting its attitude from Python changes what it draws and what its state says, and a
-hammerhead's chart switches reach a Python callback."""
+setting its attitude from Python changes what it draws and what its state says, a
+hammerhead's chart switches reach a Python callback, and a log loaded from Python is shown."""
 
 import json
 import os
@@ -34,6 +34,11 @@ CELLS = [
     "w.run_maneuver('hammerhead')",
     # 4: the switches the callback heard.
     "print(json.dumps({'count': len(switches), 'first': switches[:1]}))",
+    # 5: a flight log, read in the kernel and shown by the page.
+    "loaded = []\nw.on_loaded(loaded.append)\n"
+    f"w.load_log({str(REPO / 'tests' / 'logs' / 'jsbsim' / 'f16-loop.csv')!r})",
+    # 6: what the page said it showed.
+    "print(json.dumps({'count': len(loaded), 'samples': loaded[0]['summary']['samples'] if loaded else None}))",
 ]
 
 
@@ -105,6 +110,7 @@ def test_the_widget_draws_follows_python_and_calls_it_back(lab, variant):
     assert checks["switches"]["count"] > 0, checks
     first = checks["switches"]["first"][0]
     assert (first["from"], first["to"]) == ("euler", "zenith"), checks
+    assert checks["log"] == {"count": 1, "samples": 1921}, checks
 
 
 def test_the_example_notebook_runs_top_to_bottom():

@@ -63,6 +63,14 @@ async function render({ model, el }) {
       }),
     ];
     publish(instance.state());
+    // A log asked for before this view was drawn (or before a redraw) is shown now.
+    if (model.get('_log')?.byteLength) showLog();
+  };
+  const showLog = () => {
+    const bytes = model.get('_log');
+    if (!bytes?.byteLength) return instance.closeLog();
+    const view = bytes.buffer ? new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength) : new Uint8Array(bytes);
+    return instance.loadLog(new File([view], model.get('_log_name') || 'log')).catch(() => {});
   };
   // The state, the attitude it holds and the GPU path, written to the traits (and to Python).
   const publish = (state) => {
@@ -89,22 +97,19 @@ async function render({ model, el }) {
   fromPython('attitude', (a) => instance.setAttitude({ psi_deg: a[0], theta_deg: a[1], phi_deg: a[2] }));
   fromPython('threshold_deg', (deg) => instance.setThreshold(deg));
   fromPython('goals', (goals) => instance.setGoals(goals || '[]'));
+  fromPython('_runs', () => instance.runManeuver(model.get('maneuver')));
+  fromPython('_log', () => showLog());
   for (const name of ['view', 'ui', 'height']) {
     fromPython(name, () => {
       host.style.height = `${model.get('height')}px`;
       attach();
     });
   }
-  // Calls from Python: {call, args}.
-  model.on('msg:custom', async (message, buffers) => {
+  // Calls from Python that need no memory: {call}.
+  model.on('msg:custom', (message) => {
     if (!instance || !message || typeof message.call !== 'string') return;
     try {
-      if (message.call === 'run_maneuver') instance.runManeuver(message.name);
-      else if (message.call === 'load_log') {
-        const bytes = buffers?.[0];
-        await instance.loadLog(bytes ? new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength) : message.url);
-      } else if (message.call === 'close_log') instance.closeLog();
-      else if (message.call === 'play') instance.play();
+      if (message.call === 'play') instance.play();
       else if (message.call === 'pause') instance.pause();
       else say('error', { message: `unknown call '${message.call}'` });
     } catch (e) {

@@ -6,7 +6,8 @@
 // Runs the notebook's cells one at a time (a kernel busy in a cell could not hear the widget's
 // messages): the first makes and shows a widget, which must draw; the second sets its attitude
 // from Python, which must change what it draws and what its `state` says; the third flies a
-// hammerhead, whose chart switches must reach the Python callback.
+// hammerhead, whose chart switches must reach the Python callback; the fourth loads a log from
+// Python, which the page must show and report.
 import fs from 'node:fs';
 import path from 'node:path';
 import { launch, newContext, pixelStats } from './lib.mjs';
@@ -117,6 +118,13 @@ try {
   result.checks.switches = switches;
   step(`switches: ${JSON.stringify(switches)}`);
   await picture('hammerhead');
+
+  // 4. A log from Python: the page shows it and says so.
+  await run(5);
+  await idle();
+  result.checks.log = await pollCell(6, 60, 500, (s) => s.count > 0);
+  step(`log: ${JSON.stringify(result.checks.log)}`);
+  await picture('log');
 } catch (e) {
   result.errors.push(e && e.stack ? e.stack : String(e));
 } finally {
