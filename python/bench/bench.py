@@ -31,13 +31,17 @@ import stereoflight as sf
 RATE_HZ = 250
 
 
-def median_seconds(runs, body):
-    times = []
+def median_seconds(runs, *bodies):
+    """The median time of each body, over ``runs`` rounds that run each once in turn, so that a
+    change in the machine's speed (a VM's host taking a share) falls on all of them alike."""
+    times = [[] for _ in bodies]
     for _ in range(runs):
-        start = time.perf_counter()
-        body()
-        times.append(time.perf_counter() - start)
-    return sorted(times)[len(times) // 2]
+        for body, kept in zip(bodies, times):
+            start = time.perf_counter()
+            body()
+            kept.append(time.perf_counter() - start)
+    medians = [sorted(t)[len(t) // 2] for t in times]
+    return medians[0] if len(bodies) == 1 else medians
 
 
 def message(kind, payload):
@@ -90,8 +94,11 @@ def main():
 
     n = 10_000 if quick else 1_000_000
     q = Rotation.random(n, random_state=1).as_quat()
-    ours = median_seconds(runs, lambda: sf.Attitude.from_quat(q, scalar_first=False).every_chart())
-    theirs = median_seconds(runs, lambda: Rotation.from_quat(q).as_euler("ZYX"))
+    ours, theirs = median_seconds(
+        runs,
+        lambda: sf.Attitude.from_quat(q, scalar_first=False).every_chart(),
+        lambda: Rotation.from_quat(q).as_euler("ZYX"),
+    )
     ratio = ours / theirs
     print(f"charts: {n} quaternions → Euler, nadir, zenith and digits lost: {ours * 1e3:.1f} ms; "
           f"SciPy from_quat + as_euler('ZYX'): {theirs * 1e3:.1f} ms; ratio {ratio:.2f} (target ≤ 1.0)")
@@ -103,8 +110,11 @@ def main():
     if not os.path.exists(path):
         write_ulog(path, seconds)
     size = os.path.getsize(path) / 1e6
-    cli = median_seconds(runs, lambda: subprocess.run([args.cli, "log", path], check=True, capture_output=True))
-    py = median_seconds(runs, lambda: sf.analyse(sf.read_log(path)))
+    cli, py = median_seconds(
+        runs,
+        lambda: subprocess.run([args.cli, "log", path], check=True, capture_output=True),
+        lambda: sf.analyse(sf.read_log(path)),
+    )
     ratio = py / cli
     print(f"analyse: {seconds} s at {RATE_HZ} Hz ({size:.0f} MB): Python {py:.2f} s; "
           f"`stereoflight log` {cli:.2f} s; ratio {ratio:.2f} (target ≤ 1.2)")
@@ -116,8 +126,11 @@ def main():
     if not os.path.exists(fleet_path):
         write_ulog(fleet_path, fleet_seconds)
     fleet = [fleet_path] * (4 if quick else 16)
-    one = median_seconds(runs, lambda: sf.analyse_logs(fleet, workers=1))
-    two = median_seconds(runs, lambda: sf.analyse_logs(fleet, workers=2))
+    one, two = median_seconds(
+        runs,
+        lambda: sf.analyse_logs(fleet, workers=1),
+        lambda: sf.analyse_logs(fleet, workers=2),
+    )
     speedup = one / two
     print(f"analyse_logs: {len(fleet)} logs of {fleet_seconds} s: 1 worker {one:.2f} s; "
           f"2 workers {two:.2f} s; speed-up {speedup:.2f} (target ≥ 1.7 on 2 cores; this machine has {os.cpu_count()})")
