@@ -36,8 +36,15 @@ pub fn venv(name: &str, packages: &[&str]) -> Result<PathBuf, String> {
         make()?;
     }
     let mut pip = Command::new(dir.join("bin/pip"));
-    pip.args(["install", "--quiet", "--disable-pip-version-check"])
-        .args(packages);
+    // Without compiling every module of every package to bytecode up front (half of the
+    // install's time for JupyterLab's): what runs is compiled when it is first imported.
+    pip.args([
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+        "--no-compile",
+    ])
+    .args(packages);
     run(pip)?;
     std::fs::write(&stamp, wanted).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
     Ok(dir)
