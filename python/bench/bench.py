@@ -83,6 +83,14 @@ def write_ulog(path, seconds):
         f.write(records.tobytes())
 
 
+def bench_log(seconds):
+    """The path of the bench's log of ``seconds``, written to the temporary folder once."""
+    path = os.path.join(tempfile.gettempdir(), f"stereoflight-bench-python-{seconds}s-250hz.ulg")
+    if not os.path.exists(path):
+        write_ulog(path, seconds)
+    return path
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="once each, on small inputs")
@@ -106,9 +114,7 @@ def main():
         missed.append("charts")
 
     seconds = 60 if quick else 3600
-    path = os.path.join(tempfile.gettempdir(), f"stereoflight-bench-python-{seconds}s-250hz.ulg")
-    if not os.path.exists(path):
-        write_ulog(path, seconds)
+    path = bench_log(seconds)
     size = os.path.getsize(path) / 1e6
     cli, py = median_seconds(
         runs,
@@ -122,10 +128,7 @@ def main():
         missed.append("analyse")
 
     fleet_seconds = 30 if quick else 300
-    fleet_path = os.path.join(tempfile.gettempdir(), f"stereoflight-bench-python-{fleet_seconds}s-250hz.ulg")
-    if not os.path.exists(fleet_path):
-        write_ulog(fleet_path, fleet_seconds)
-    fleet = [fleet_path] * (4 if quick else 16)
+    fleet = [bench_log(fleet_seconds)] * (4 if quick else 16)
     one, two = median_seconds(
         runs,
         lambda: sf.analyse_logs(fleet, workers=1),

@@ -106,3 +106,12 @@ def existing_file(name: str, value: Any) -> str:
     if os.path.isdir(path):
         raise IsADirectoryError(21, f"{name} is a folder, not a log", path)
     return path
+
+
+def pandas(what: str) -> Any:
+    """The pandas module, or ``ImportError`` saying that ``what`` needs it."""
+    try:
+        import pandas
+    except ImportError:
+        raise ImportError(f"{what} needs pandas: pip install pandas") from None
+    return pandas

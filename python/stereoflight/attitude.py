@@ -20,7 +20,7 @@ unless ``scalar_first=False``; radians unless ``degrees=True``.
 from __future__ import annotations
 
 import json
-from typing import Any, Dict, Iterator, List, NamedTuple, Optional, Union
+from typing import Any, Dict, Iterator, List, NamedTuple, Optional
 
 import numpy as np
 
@@ -223,9 +223,8 @@ class Attitude:
         ``from_euler`` come back as given (wrapped to the canonical ranges)."""
         _arguments.choice("vertical", vertical, ("nan", "canonical"))
         angles, chose = self._core.as_euler()
-        if vertical == "nan" and chose.any():
-            angles[chose, 0] = np.nan
-            angles[chose, 2] = np.nan
+        if vertical == "nan":
+            _no_split(angles, chose)
         if degrees:
             angles = np.rad2deg(angles)
         return self._out(angles)
@@ -278,9 +277,7 @@ class Attitude:
         coordinates and every chart's digits lost, in one pass over the attitudes (on every
         core for large N): the fastest way to all of them."""
         euler, chose, nadir, zenith, digits = self._core.every_chart()
-        if chose.any():
-            euler[chose, 0] = np.nan
-            euler[chose, 2] = np.nan
+        _no_split(euler, chose)
         if degrees:
             euler = np.rad2deg(euler)
             nadir[:, 2] = np.rad2deg(nadir[:, 2])
@@ -313,4 +310,8 @@ class Attitude:
         return Rotation.from_quat(self.as_quat(scalar_first=False))
 
 
-AttitudeLike = Union[Attitude, Any]
+def _no_split(angles: np.ndarray, chose: np.ndarray) -> None:
+    """NaN for ψ and φ where the core chose their split at an exact vertical (in place)."""
+    if chose.any():
+        angles[chose, 0] = np.nan
+        angles[chose, 2] = np.nan

@@ -95,7 +95,7 @@ class Trajectory:
     def to_pandas(self) -> Any:
         """The columns as a ``pandas.DataFrame`` (``chart_coordinates`` as four columns
         ``chart_1`` … ``chart_4``). Needs pandas."""
-        pd = _pandas("Trajectory.to_pandas")
+        pd = _arguments.pandas("Trajectory.to_pandas")
         data: Dict[str, Any] = {}
         for name, values in self.columns.items():
             if name == "chart_coordinates":
@@ -125,11 +125,3 @@ def simulate(scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]]) -> Tra
             text = f.read()
         is_json = extension == ".json"
     return Trajectory(_core.simulate(text, is_json))
-
-
-def _pandas(what: str) -> Any:
-    try:
-        import pandas
-    except ImportError:
-        raise ImportError(f"{what} needs pandas: pip install pandas") from None
-    return pandas

@@ -209,10 +209,7 @@ class Analysis:
     def to_pandas(self) -> Any:
         """The per-sample records as a ``pandas.DataFrame``, with the command line's CSV
         columns (``qw`` … ``drift_quaternion``). Needs pandas."""
-        try:
-            import pandas as pd
-        except ImportError:
-            raise ImportError("Analysis.to_pandas needs pandas: pip install pandas") from None
+        pd = _arguments.pandas("Analysis.to_pandas")
         s = self.samples
         data: Dict[str, Any] = {"t": s["t"]}
         for k, name in enumerate(("qw", "qx", "qy", "qz")):
