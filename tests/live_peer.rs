@@ -414,14 +414,31 @@ fn damaged_streams_are_counted_not_fatal_and_nothing_is_sent_back() {
         "backwards",
         "flood",
     ] {
-        let port = free_port(true);
-        let mut live = Live::start(&[&format!("udpin:127.0.0.1:{port}"), "--until-silent", "1.5"]);
-        live.wait_for("waiting for data");
+        // A flood of 11 000 datagrams can overrun a busy machine's UDP receive buffer (the
+        // kernel drops them, and the link counts them as lost frames), so the flood, whose
+        // counts are checked exactly, goes over TCP; the other kinds over UDP.
+        let (live_source, vehicle_to) = if kind == "flood" {
+            let port = free_port(false);
+            (
+                format!("tcp:127.0.0.1:{port}"),
+                format!("tcpin:127.0.0.1:{port}"),
+            )
+        } else {
+            let port = free_port(true);
+            (
+                format!("udpin:127.0.0.1:{port}"),
+                format!("udpout:127.0.0.1:{port}"),
+            )
+        };
+        let mut live = Live::start(&[&live_source, "--until-silent", "1.5"]);
+        if kind != "flood" {
+            live.wait_for("waiting for data");
+        }
         let out = vehicle(&[
             "--samples",
             samples.to_str().unwrap(),
             "--to",
-            &format!("udpout:127.0.0.1:{port}"),
+            &vehicle_to,
             "--speed",
             "8",
             "--hostile",
@@ -471,6 +488,7 @@ fn damaged_streams_are_counted_not_fatal_and_nothing_is_sent_back() {
                 assert_eq!(counts["skipped"], 10, "{kind}: {counts}");
             }
             "flood" => {
+                assert_eq!(link["lost_frames"], 0, "{kind}: {counts}");
                 assert_eq!(samples, 1000, "{kind}: {counts}");
                 assert_eq!(counts["attitude_quaternion"], 10_000, "{kind}: {counts}");
                 assert_eq!(counts["skipped"], 9000, "{kind}: {counts}");
