@@ -79,6 +79,23 @@ fn free_port(udp: bool) -> u16 {
     }
 }
 
+/// The `stereoflight live` source and the vehicle's `--to` of one link on a free port: UDP
+/// (the receiver listens) or TCP (the vehicle listens, as a SITL does).
+fn link_pair(udp: bool) -> (String, String) {
+    let port = free_port(udp);
+    if udp {
+        (
+            format!("udpin:127.0.0.1:{port}"),
+            format!("udpout:127.0.0.1:{port}"),
+        )
+    } else {
+        (
+            format!("tcp:127.0.0.1:{port}"),
+            format!("tcpin:127.0.0.1:{port}"),
+        )
+    }
+}
+
 /// A running `stereoflight live`, its stderr read on a thread (so it can be waited on).
 struct Live {
     child: Child,
@@ -208,19 +225,7 @@ fn stream_and_compare(fixture: &str, transport: &str, speed: &str) {
     let (reference, samples) = log_of(&fixture, &dir, "fixture.json");
     let recorded = dir.join("live.csv");
     let sent = dir.join("sent.csv");
-    let (live_source, vehicle_to) = if transport == "udp" {
-        let port = free_port(true);
-        (
-            format!("udpin:127.0.0.1:{port}"),
-            format!("udpout:127.0.0.1:{port}"),
-        )
-    } else {
-        let port = free_port(false);
-        (
-            format!("tcp:127.0.0.1:{port}"),
-            format!("tcpin:127.0.0.1:{port}"),
-        )
-    };
+    let (live_source, vehicle_to) = link_pair(transport == "udp");
     python();
     let mut live = Live::start(&[
         &live_source,
@@ -417,19 +422,7 @@ fn damaged_streams_are_counted_not_fatal_and_nothing_is_sent_back() {
         // A flood of 11 000 datagrams can overrun a busy machine's UDP receive buffer (the
         // kernel drops them, and the link counts them as lost frames), so the flood, whose
         // counts are checked exactly, goes over TCP; the other kinds over UDP.
-        let (live_source, vehicle_to) = if kind == "flood" {
-            let port = free_port(false);
-            (
-                format!("tcp:127.0.0.1:{port}"),
-                format!("tcpin:127.0.0.1:{port}"),
-            )
-        } else {
-            let port = free_port(true);
-            (
-                format!("udpin:127.0.0.1:{port}"),
-                format!("udpout:127.0.0.1:{port}"),
-            )
-        };
+        let (live_source, vehicle_to) = link_pair(kind != "flood");
         let mut live = Live::start(&[&live_source, "--until-silent", "1.5"]);
         if kind != "flood" {
             live.wait_for("waiting for data");
