@@ -1,5 +1,6 @@
-"""The notebook widget in a real JupyterLab, started here with a notebook of its own and opened
-in headless Chromium (tests/e2e/notebook.mjs drives it): a cell makes a widget that draws,
+"""The notebook widget in a real JupyterLab and a real Jupyter Notebook 7, each started here with a
+notebook of its own and opened in headless Chromium (tests/e2e/notebook.mjs drives it): a cell
+makes a widget that draws,
 setting its attitude from Python changes what it draws and what its state says, a
 hammerhead's chart switches reach a Python callback, and a log loaded from Python is shown."""
 
@@ -48,58 +49,87 @@ def free_port():
         return s.getsockname()[1]
 
 
+# How each front end is started: JupyterLab, and Notebook 7 (built of JupyterLab's parts, with
+# a page per notebook). Both expose the application to the page for the driver.
+FRONTS = {
+    "lab": ["jupyterlab", "--LabApp.expose_app_in_browser=True",
+            "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
+    "notebook": ["notebook", "--expose-app-in-browser"],
+}
+
+
 @pytest.fixture(scope="module")
-def lab(tmp_path_factory):
+def notebooks(tmp_path_factory):
+    """The folder the servers serve: the widget's notebook, and a plain one (the baseline of the
+    front end's own errors)."""
     if shutil.which("node") is None or not os.path.exists("/usr/bin/chromium") and not os.environ.get("CHROMIUM"):
         pytest.fail("the widget's test needs node and chromium (cargo xtask test installs them)")
-    root = tmp_path_factory.mktemp("lab")
-    # Its kernel named, so that JupyterLab starts it without asking.
+    root = tmp_path_factory.mktemp("notebooks")
+    # Its kernel named, so that the front end starts it without asking.
     kernel = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    notebook = nbformat.v4.new_notebook(metadata={"kernelspec": kernel})
-    notebook.cells = [nbformat.v4.new_code_cell(source) for source in CELLS]
-    nbformat.write(notebook, root / "widget.ipynb")
-    port, token = free_port(), secrets.token_hex(16)
-    env = dict(os.environ, JUPYTER_RUNTIME_DIR=str(root / "runtime"), JUPYTER_CONFIG_DIR=str(root / "config"))
-    log = open(root / "lab.log", "w")
-    server = subprocess.Popen(
-        [sys.executable, "-m", "jupyterlab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
-         f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root}",
-         "--LabApp.expose_app_in_browser=True", "--allow-root",
-         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
-        stdout=log, stderr=subprocess.STDOUT, env=env,
-    )
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 120
-    while True:
+    for name, cells in (("widget.ipynb", CELLS), ("plain.ipynb", ["1 + 1"])):
+        notebook = nbformat.v4.new_notebook(metadata={"kernelspec": kernel})
+        notebook.cells = [nbformat.v4.new_code_cell(source) for source in cells]
+        nbformat.write(notebook, root / name)
+    return root
+
+
+@pytest.fixture(scope="module")
+def servers(notebooks):
+    """Starts a front end's server the first time a test asks for it; all stop at the end."""
+    started = {}
+
+    def start(front):
+        if front in started:
+            return started[front]
+        root = notebooks / front
+        port, token = free_port(), secrets.token_hex(16)
+        env = dict(os.environ, JUPYTER_RUNTIME_DIR=str(root / "runtime"), JUPYTER_CONFIG_DIR=str(root / "config"))
+        root.mkdir()
+        log = open(root / "server.log", "w")
+        server = subprocess.Popen(
+            [sys.executable, "-m", *FRONTS[front], "--no-browser", "--ip=127.0.0.1", f"--port={port}",
+             f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={notebooks}", "--allow-root"],
+            stdout=log, stderr=subprocess.STDOUT, env=env,
+        )
+        started[front] = (server, log, f"http://127.0.0.1:{port}", token, root)
+        deadline = time.time() + 120
+        while True:
+            try:
+                urllib.request.urlopen(f"{started[front][2]}/api/status?token={token}", timeout=2)
+                return started[front]
+            except OSError:
+                if server.poll() is not None or time.time() > deadline:
+                    log.flush()
+                    pytest.fail(f"{front} did not start:\n" + (root / "server.log").read_text()[-3000:])
+                time.sleep(0.5)
+
+    yield start
+    for server, log, *_ in started.values():
+        server.terminate()
         try:
-            urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=2)
-            break
-        except OSError:
-            if server.poll() is not None or time.time() > deadline:
-                log.close()
-                pytest.fail("JupyterLab did not start:\n" + (root / "lab.log").read_text()[-3000:])
-            time.sleep(0.5)
-    yield url, token, root
-    server.terminate()
-    try:
-        server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
-    log.close()
+            server.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            server.kill()
+        log.close()
 
 
-@pytest.mark.parametrize("variant", ["webgl", "webgpu"])
-def test_the_widget_draws_follows_python_and_calls_it_back(lab, variant):
-    url, token, root = lab
+# JupyterLab on both GPU paths; Notebook 7, the same parts in another shell, on WebGL2.
+@pytest.mark.parametrize("front, variant", [("lab", "webgl"), ("lab", "webgpu"), ("notebook", "webgl")])
+def test_the_widget_draws_follows_python_and_calls_it_back(servers, front, variant):
+    _, _, url, token, root = servers(front)
     shots = os.environ.get("STEREOFLIGHT_SHOTS", str(root / "shots"))
     done = subprocess.run(
-        ["node", str(REPO / "tests" / "e2e" / "notebook.mjs"), url, token, "widget.ipynb", variant, shots],
+        ["node", str(REPO / "tests" / "e2e" / "notebook.mjs"), url, token, "widget.ipynb", variant, shots,
+         front, "plain.ipynb"],
         capture_output=True, text=True, timeout=600,
     )
     lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
     assert lines, f"the driver printed no result:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
     result = json.loads(lines[-1])
     checks = result["checks"]
+    # Every error fails but those the front end also reports without the widget (the driver sets
+    # those apart as front_errors).
     assert not result["errors"], result
     draws = checks["draws"]
     assert draws["variance"] > 50 and draws["colours"] > 20, checks

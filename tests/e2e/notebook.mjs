@@ -1,7 +1,17 @@
-// The notebook widget in a real JupyterLab: driven by python/tests/test_widget.py, which starts
-// the server with a notebook of its own and reads this script's last line (JSON).
+// The notebook widget in a real JupyterLab or Jupyter Notebook 7: driven by
+// python/tests/test_widget.py, which starts the server with a notebook of its own and reads this
+// script's last line (JSON).
 //
-//   node notebook.mjs LAB_URL TOKEN NOTEBOOK webgpu|webgl SHOTS_DIR
+//   node notebook.mjs SERVER_URL TOKEN NOTEBOOK webgpu|webgl SHOTS_DIR [lab|notebook] [BASELINE]
+//
+// BASELINE names a notebook without the widget, opened first: the errors the front end reports
+// there are its own (Notebook 7.7 throws one from its shortcuts' settings on every page), and are
+// set apart as `front_errors` when they come again; any other error fails the run.
+//
+// Both front ends are built of JupyterLab's parts and expose the application as
+// `window.jupyterapp` when started so (JupyterLab's `--LabApp.expose_app_in_browser`, Notebook's
+// `--expose-app-in-browser`); their shells' current widget is the open notebook. They differ in
+// the notebook's address: `/lab/tree/NAME` and `/notebooks/NAME`.
 //
 // Runs the notebook's cells one at a time (a kernel busy in a cell could not hear the widget's
 // messages): the first makes and shows a widget, which must draw; the second sets its attitude
@@ -14,12 +24,14 @@ import { launch, newContext, pixelStats } from './lib.mjs';
 
 const LIMIT_S = 420;
 
-const [base, token, notebook, variant, shots = 'shots'] = process.argv.slice(2);
+const [base, token, notebook, variant, shots = 'shots', front = 'lab', baseline] = process.argv.slice(2);
+const address = { lab: 'lab/tree', notebook: 'notebooks' }[front];
+if (!address) throw new Error(`unknown front end ${JSON.stringify(front)} (valid: lab, notebook)`);
 fs.mkdirSync(shots, { recursive: true });
-const result = { variant, checks: {}, errors: [] };
+const result = { front, variant, checks: {}, errors: [], front_errors: [] };
 const t0 = Date.now();
 /// Progress on stderr: where a slow or stuck run is.
-const step = (what) => console.error(`notebook ${variant}: ${((Date.now() - t0) / 1000).toFixed(1)} s: ${what}`);
+const step = (what) => console.error(`${front} ${variant}: ${((Date.now() - t0) / 1000).toFixed(1)} s: ${what}`);
 // The whole run is bounded: a stuck step still ends with what was found.
 const watchdog = setTimeout(() => {
   result.errors.push(`the run took longer than ${LIMIT_S} s`);
@@ -30,19 +42,36 @@ const browser = await launch(variant);
 try {
   const context = await newContext(browser, { viewport: { width: 1280, height: 1000 } });
   const page = await context.newPage();
+  /// An error's first line, which names it (the rest is a stack of minified addresses).
+  const headline = (text) => text.split('\n')[0];
+  const own = new Set();
+  let collect = (text) => own.add(headline(text));
   page.on('console', (m) => {
-    if (m.type() === 'error') result.errors.push(m.text());
+    if (m.type() === 'error') collect(m.text());
   });
-  page.on('pageerror', (e) => result.errors.push(String(e)));
+  page.on('pageerror', (e) => collect(e.stack || String(e)));
+  /// Opens a notebook and waits until it, its session and its kernel are ready and idle.
+  /// Promises of the page are not awaited from here (Playwright's evaluate closed the page on
+  /// JupyterLab's): they are polled.
+  const open = async (name) => {
+    await page.goto(`${base}/${address}/${name}?token=${token}`);
+    // JupyterLab reopens the notebooks its workspace had open: the one asked for must be current.
+    await page.waitForFunction((name) => {
+      const nb = window.jupyterapp?.shell?.currentWidget;
+      const kernel = nb?.sessionContext?.session?.kernel;
+      return Boolean(nb?.context?.path === name && nb.context.isReady && nb.sessionContext.isReady
+        && kernel?.status === 'idle');
+    }, name, { timeout: 120_000, polling: 250 });
+  };
+  if (baseline) {
+    step('opening the baseline notebook');
+    await open(baseline);
+    await page.waitForTimeout(2000);
+    result.front_baseline = [...own];
+  }
+  collect = (text) => (own.has(headline(text)) ? result.front_errors : result.errors).push(text);
   step('opening the notebook');
-  await page.goto(`${base}/lab/tree/${notebook}?token=${token}`);
-  // Promises of the page are not awaited from here (Playwright's evaluate closed the page on
-  // JupyterLab's): the notebook, its session and its kernel are polled until ready and idle.
-  await page.waitForFunction(() => {
-    const nb = window.jupyterapp?.shell?.currentWidget;
-    const kernel = nb?.sessionContext?.session?.kernel;
-    return Boolean(nb?.context?.isReady && nb.sessionContext.isReady && kernel?.status === 'idle');
-  }, null, { timeout: 120_000, polling: 250 });
+  await open(notebook);
 
   const run = async (i) => {
     await page.evaluate((i) => {
@@ -82,7 +111,7 @@ try {
   const host = page.locator('.stereoflight-widget');
   const picture = async (name) => {
     const png = await host.screenshot();
-    fs.writeFileSync(path.join(shots, `notebook-${variant}-${name}.png`), png);
+    fs.writeFileSync(path.join(shots, `${front}-${variant}-${name}.png`), png);
     return png;
   };
 
