@@ -347,6 +347,96 @@ fn a_tailsitter_hovering_is_shown_in_its_fixed_wing_frame_at_ninety_degrees_with
 }
 
 #[test]
+fn a_change_of_frame_turns_every_kept_sample_as_if_shown_so_from_the_start() {
+    // A tailsitter that sets a display offset and pulls from a hover through its fixed-wing
+    // frame's vertical, its heartbeat heard only after some samples.
+    let mut s = Sender::new(1);
+    let half = std::f32::consts::FRAC_1_SQRT_2;
+    for i in 0..600u32 {
+        if i == 40 {
+            s.heartbeat(
+                MavType::MAV_TYPE_VTOL_TAILSITTER_QUADROTOR,
+                MavAutopilot::MAV_AUTOPILOT_PX4,
+            );
+        }
+        let a = (f64::from(i) * 0.3).to_radians() / 2.0;
+        let q = [a.cos() as f32, 0.0, a.sin() as f32, 0.0];
+        s.quaternion(4 * i, q, [half, 0.0, half, 0.0]);
+    }
+    let (before, after) = s.bytes.split_at(s.bytes.len() / 2);
+    let fed = |config: LiveConfig, turn: Option<Option<BodyFrame>>| {
+        let mut stream = LiveStream::new(config);
+        stream.feed(before);
+        if let Some(frame) = turn {
+            stream.set_frame(frame);
+        }
+        stream.feed(after);
+        stream
+    };
+    let pinned = |frame| LiveConfig {
+        frame: Some(frame),
+        ..LiveConfig::default()
+    };
+    for (from, to) in [
+        (LiveConfig::default(), Some(BodyFrame::AsLogged)),
+        (pinned(BodyFrame::AsLogged), Some(BodyFrame::Tailsitter)),
+        (pinned(BodyFrame::AsLogged), None),
+        (pinned(BodyFrame::Tailsitter), Some(BodyFrame::AsLogged)),
+    ] {
+        let turned = fed(from, Some(to));
+        let straight = fed(
+            LiveConfig {
+                frame: to,
+                ..LiveConfig::default()
+            },
+            None,
+        );
+        assert_eq!(turned.frame(), straight.frame(), "{from:?} → {to:?}");
+        let (a, b) = (turned.to_log("a").unwrap(), straight.to_log("b").unwrap());
+        assert_eq!(a.times(), b.times());
+        // The same numbers to the bit: both are made from the reports the same way.
+        assert_eq!(a.attitudes(), b.attitudes(), "{from:?} → {to:?}");
+        assert_eq!(a.rates(), b.rates());
+        assert_eq!(
+            turned.switch_log().kept(),
+            straight.switch_log().kept(),
+            "{from:?} → {to:?}"
+        );
+        assert_eq!(turned.chart(), straight.chart());
+    }
+    // This vehicle's display offset is the tailsitter turn itself: as logged (the offset
+    // applied) and in the tailsitter frame (the turn applied to the estimate) agree, and the
+    // pull goes through that frame's vertical, so the charts switch.
+    let tailsitter = fed(
+        pinned(BodyFrame::AsLogged),
+        Some(Some(BodyFrame::Tailsitter)),
+    );
+    let as_logged = fed(
+        pinned(BodyFrame::Tailsitter),
+        Some(Some(BodyFrame::AsLogged)),
+    );
+    let (a, b) = (
+        tailsitter.to_log("t").unwrap(),
+        as_logged.to_log("a").unwrap(),
+    );
+    for (p, q) in a.attitudes().iter().zip(b.attitudes()) {
+        assert!(
+            (p.w - q.w).abs() + (p.x - q.x).abs() + (p.y - q.y).abs() + (p.z - q.z).abs() < 1e-12,
+            "{p:?} {q:?}"
+        );
+    }
+    assert!(tailsitter.switch_log().total() > 0);
+    let when = |s: &LiveStream| -> Vec<_> {
+        s.switch_log()
+            .kept()
+            .iter()
+            .map(|c| (c.t, c.from, c.to))
+            .collect()
+    };
+    assert_eq!(when(&tailsitter), when(&as_logged));
+}
+
+#[test]
 fn the_window_keeps_the_last_minutes_and_memory_stays_bounded() {
     let mut stream = LiveStream::new(LiveConfig {
         window_s: 10.0,
@@ -427,6 +517,27 @@ fn the_app_model_follows_a_live_stream_in_place_of_the_simulation_and_goes_back_
     )
     .unwrap();
     assert_eq!(log.len(), 400);
+    // The received rates integrated as they came: each scheme's drift now and at its largest
+    // is what the log reader finds on the recording of the same samples.
+    let offline = LogAnalysis::of(&log, AnalysisConfig::default());
+    let live = model.replay().unwrap().live_drift();
+    assert_eq!(live.len(), 5);
+    for (d, o) in live.iter().zip(&offline.summary.drift) {
+        assert_eq!(d.scheme, o.scheme);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-9);
+        match o.final_rad {
+            Some(end) => {
+                assert!(close(d.latest, end), "{d:?} {o:?}");
+                assert!(
+                    d.latest > 1e-3,
+                    "the constant rates are not the pull's: {d:?}"
+                );
+            }
+            None => assert!(d.latest.is_nan(), "{d:?} {o:?}"),
+        }
+        assert!(close(d.largest, o.max_rad), "{d:?} {o:?}");
+    }
+    assert!(model.replay().unwrap().drift_progress().is_none());
     // Pausing holds the view while the stream goes on; playing goes to the latest.
     model.pause();
     let held = model.readout().t;
@@ -441,6 +552,21 @@ fn the_app_model_follows_a_live_stream_in_place_of_the_simulation_and_goes_back_
     model.play();
     model.advance(1.0 / 60.0);
     assert_eq!(model.readout().t, 4.49);
+    // Another frame: the samples so far are turned into it and the session goes on, its link
+    // and counts kept (the pull-over's vertical is now the tailsitter frame's level flight).
+    let frames = model.live().unwrap().stream().counts().link.frames;
+    model
+        .execute(stereoflight::app_model::Command::SetLiveFrame(Some(
+            BodyFrame::Tailsitter,
+        )))
+        .unwrap();
+    let live = model.live().unwrap();
+    assert_eq!(live.stream().frame(), BodyFrame::Tailsitter);
+    assert_eq!(live.stream().counts().link.frames, frames);
+    assert_eq!(live.stream().len(), 450);
+    model.advance(1.0 / 60.0);
+    assert_eq!(model.readout().t, 4.49);
+    assert_eq!(model.replay().unwrap().log().len(), 450);
     model.disconnect_live();
     assert!(model.live().is_none() && model.replay().is_none());
     assert_eq!(model.readout().t, before.t, "the simulation waited");

@@ -53,6 +53,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(flight::integrate, m)?)?;
     m.add_function(wrap_pyfunction!(flight::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_log, m)?)?;
+    m.add_function(wrap_pyfunction!(logs::check_log_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(logs::analyse, m)?)?;
     m.add_function(wrap_pyfunction!(logs::analyse_logs, m)?)?;
     Ok(())

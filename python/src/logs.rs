@@ -187,6 +187,16 @@ pub fn read_log(
     Ok(Log { log: Arc::new(log) })
 }
 
+/// Reads a log held in memory as the app's page reads the bytes a widget sends it (a ULog or a
+/// CSV, no column mapping), so that bytes the page could not show are refused in the kernel with
+/// the reader's reason.
+#[pyfunction]
+pub fn check_log_bytes(py: Python<'_>, name: &str, data: &[u8]) -> PyResult<()> {
+    py.detach(|| FlightLog::read_bytes(name, data, &ReadOptions::default()))
+        .map(|_| ())
+        .map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
 /// A log's analysis (`stereoflight.Analysis` wraps it).
 #[pyclass(module = "stereoflight._core", frozen)]
 pub struct Analysis {

@@ -143,8 +143,8 @@ class Widget(anywidget.AnyWidget):
 
     def load_log(self, log: Union[str, "os.PathLike[str]", bytes]) -> None:
         """Replays a flight log in place of the flight: a path (read here, in the kernel) or its
-        bytes. What the log reader makes of it is checked first, so a log it cannot read raises
-        ``ValueError`` here, not in the page."""
+        bytes (a ULog or a CSV). The bytes are read first as the page will read them, so a log
+        it cannot show raises ``ValueError`` here, with the reader's reason, not in the page."""
         if isinstance(log, (bytes, bytearray, memoryview)):
             data, name = bytes(log), "log"
         else:
@@ -152,9 +152,7 @@ class Widget(anywidget.AnyWidget):
             with open(path, "rb") as f:
                 data = f.read()
             name = os.path.basename(path)
-            from .logs import read_log
-
-            read_log(path)
+        _core.check_log_bytes(name, data)
         with self.hold_sync():
             self._log_name = name
             self._log = data

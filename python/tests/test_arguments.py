@@ -142,3 +142,23 @@ def test_a_fleet_keeps_going_past_a_bad_log(tmp_path):
         sf.analyse_logs([bad], workers=0)
     with pytest.raises(TypeError, match=r"paths\[0\]"):
         sf.analyse_logs([3])
+
+
+def test_the_widget_refuses_a_log_the_page_could_not_show(tmp_path):
+    # No page is needed: the bytes are read in the kernel, as the page would read them, before
+    # they are sent.
+    w = sf.Widget(autoplay=False)
+    damaged = tmp_path / "damaged.ulg"
+    damaged.write_bytes((LOGS / "ulog" / "loop-250hz.ulg").read_bytes()[:300])
+    with pytest.raises(ValueError, match="damaged.ulg"):
+        w.load_log(damaged)
+    with pytest.raises(ValueError, match="neither a PX4 ULog"):
+        w.load_log(bytes(range(256)) * 8)
+    with pytest.raises(FileNotFoundError):
+        w.load_log(tmp_path / "nowhere.ulg")
+    assert w._log == b"" and w._log_name == ""
+    good = LOGS / "jsbsim" / "f16-loop.csv"
+    w.load_log(good)
+    assert w._log == good.read_bytes() and w._log_name == "f16-loop.csv"
+    w.load_log(memoryview((LOGS / "ulog" / "loop-250hz.ulg").read_bytes()))
+    assert w._log_name == "log" and w._log[:4] == b"ULog"

@@ -50,6 +50,9 @@ pub enum Command {
     DisconnectLive,
     /// Follow this system of those heard on the live link.
     FollowLiveSystem(u32),
+    /// Show the live stream in this body frame (`None`: chosen by the vehicle's type), the
+    /// samples so far turned into it, the link kept.
+    SetLiveFrame(Option<crate::log::body_frame::BodyFrame>),
 }
 
 impl AppModel {
@@ -88,6 +91,7 @@ impl AppModel {
             ),
             Command::DisconnectLive => self.disconnect_live(),
             Command::FollowLiveSystem(system) => self.follow_live_system(system),
+            Command::SetLiveFrame(frame) => self.set_live_frame(frame),
         }
         Ok(())
     }

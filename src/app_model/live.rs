@@ -4,7 +4,7 @@
 //! sample, so every view, readout, plot and the switch log follow the vehicle.
 
 use crate::live::{LinkHealth, LinkState, LiveConfig, LiveStatus, LiveStream};
-use crate::log::{FlightLog, LogFormat, LogSource, SideChannels};
+use crate::log::body_frame::BodyFrame;
 
 use super::replay::Replay;
 
@@ -51,40 +51,6 @@ impl std::fmt::Debug for LiveSession {
             .field("counts", &self.stream.counts())
             .finish()
     }
-}
-
-/// The session's samples as a live replay's log, from the first.
-fn live_log(stream: &LiveStream, address: &str) -> Option<FlightLog> {
-    let mut samples = stream.samples_after(0);
-    let first = samples.next()?;
-    let nan = f64::NAN;
-    let source = LogSource {
-        name: address.to_string(),
-        format: LogFormat::Mavlink,
-        attitude_from: "a live MAVLink stream".to_string(),
-        rates_from: Some("the attitude message's rollspeed, pitchspeed, yawspeed".to_string()),
-        start_time_s: 0.0,
-        skipped: Vec::new(),
-        notes: Vec::new(),
-    };
-    let mut log = FlightLog::new(
-        source,
-        vec![first.t],
-        vec![first.q],
-        SideChannels {
-            rates: Some(vec![first.rates]),
-            position: Some(vec![
-                first.position.unwrap_or(nalgebra::Vector3::repeat(nan)),
-            ]),
-            altitude: Some(vec![first.altitude.unwrap_or(nan)]),
-            airspeed: Some(vec![first.airspeed.unwrap_or(nan)]),
-            channels: Vec::new(),
-        },
-    );
-    for s in samples {
-        log.push(s.t, s.q, s.side());
-    }
-    Some(log)
 }
 
 impl super::AppModel {
@@ -140,6 +106,16 @@ impl super::AppModel {
         self.sync_live();
     }
 
+    /// Shows the live stream in `frame` from now on (`None`: the frame the vehicle's type
+    /// chooses): the samples kept so far are turned into it, and the views, the charts and
+    /// the switch log go on from them; the link stays as it is.
+    pub fn set_live_frame(&mut self, frame: Option<BodyFrame>) {
+        if let Some(live) = &mut self.live {
+            live.stream.set_frame(frame);
+            self.sync_live();
+        }
+    }
+
     /// Follows another of the systems heard on the link.
     pub fn follow_live_system(&mut self, system: u32) {
         if let Some(live) = &mut self.live {
@@ -179,7 +155,9 @@ impl super::AppModel {
         let rebuild =
             live.synced.0 != generation || self.replay.as_ref().is_none_or(|r| !r.is_live());
         if rebuild {
-            self.replay = live_log(&live.stream, &live.address)
+            self.replay = live
+                .stream
+                .growing_log(&live.address)
                 .map(|log| Replay::live(log, self.sim.config().switching));
         } else if let Some(replay) = &mut self.replay {
             replay.append(live.stream.samples_after(live.synced.1), VIEW_WINDOW_S);

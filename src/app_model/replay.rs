@@ -28,7 +28,8 @@ pub const MIN_REPLAY_SCALE: f64 = 0.1;
 pub struct Replay {
     log: FlightLog,
     analysis: LogAnalysis,
-    /// The drift integrations still running (none once done, or without logged rates).
+    /// The drift integrations still running (none once done, or without logged rates); a live
+    /// stream's never end: they go on as samples arrive.
     pending: Vec<DriftRun>,
     /// The playhead, s from the first sample.
     t: f64,
@@ -36,6 +37,18 @@ pub struct Replay {
     time_scale: f64,
     /// A live stream's log: it grows, and the playhead stays at its end while playing.
     live: bool,
+}
+
+/// One scheme's drift from a live stream's attitude, its received rates integrated from the
+/// first sample the views hold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LiveDrift {
+    /// The scheme.
+    pub scheme: DriftScheme,
+    /// At the latest sample, rad (NaN once it diverged).
+    pub latest: f64,
+    /// The largest over the samples in view, rad.
+    pub largest: f64,
 }
 
 /// Where the aircraft is at the playhead, for the views.
@@ -65,20 +78,59 @@ impl Replay {
         }
     }
 
-    /// A live stream's growing log, its playhead at the end (no drift integration: the rates
-    /// keep coming; `stereoflight log` on the recording gives it).
+    /// A live stream's growing log, its playhead at the end. The received rates are
+    /// integrated in every scheme from its first sample as samples arrive, so each scheme's
+    /// drift from the received attitude is known up to the latest sample
+    /// ([`Self::live_drift`]).
     pub fn live(log: FlightLog, switching: SwitchingConfig) -> Self {
         let analysis = LogAnalysis::without_drift(&log, config(switching));
+        let pending = drift_runs(&log, switching);
         let t = log.duration();
-        Self {
+        let mut replay = Self {
             log,
             analysis,
-            pending: Vec::new(),
+            pending,
             t,
             playing: true,
             time_scale: 1.0,
             live: true,
+        };
+        replay.follow_live_drift();
+        replay
+    }
+
+    /// Each drift integration of a live log taken to its latest sample: a frame's few new
+    /// intervals.
+    fn follow_live_drift(&mut self) {
+        if let Some(rates) = self.log.rates() {
+            let (t, q) = (self.log.times(), self.log.attitudes());
+            for run in &mut self.pending {
+                run.advance(t, q, rates, usize::MAX);
+            }
         }
+    }
+
+    /// A live log's drift so far, each scheme's: at the latest sample and the largest over the
+    /// samples in view (rad; NaN once a scheme diverged); empty for a log or without rates.
+    pub fn live_drift(&self) -> Vec<LiveDrift> {
+        if !self.live {
+            return Vec::new();
+        }
+        self.pending
+            .iter()
+            .map(|run| {
+                let values = run.values();
+                LiveDrift {
+                    scheme: run.scheme(),
+                    latest: values.last().copied().unwrap_or(0.0),
+                    largest: values
+                        .iter()
+                        .copied()
+                        .filter(|v| v.is_finite())
+                        .fold(0.0, f64::max),
+                }
+            })
+            .collect()
     }
 
     /// Whether this is a live stream's log.
@@ -100,12 +152,16 @@ impl Replay {
             self.log.push(s.t, s.q, s.side());
         }
         self.analysis.extend(&self.log);
+        self.follow_live_drift();
         let end = self.log.duration();
         let old = self.log.times().partition_point(|&t| end - t > window_s);
         // Let go in slices of a tenth of the window, not a sample a frame.
         if old > self.log.len() / 10 {
             self.log.drop_front(old);
             self.analysis.drop_front(old, self.log.times()[0]);
+            for run in &mut self.pending {
+                run.drop_front(old);
+            }
         }
         if self.playing {
             self.t = end;
@@ -115,7 +171,7 @@ impl Replay {
     /// Integrates the next slice of the logged rates (`steps` intervals over all schemes); the
     /// drift joins the analysis when every scheme reached the end.
     pub fn work(&mut self, steps: usize) {
-        if self.pending.is_empty() {
+        if self.pending.is_empty() || self.live {
             return;
         }
         let Some(rates) = self.log.rates() else {
@@ -142,8 +198,12 @@ impl Replay {
         self.work(usize::MAX);
     }
 
-    /// How far the drift integration has come, 0…1; `None` once done or without logged rates.
+    /// How far the drift integration has come, 0…1; `None` once done, without logged rates,
+    /// or live (where it keeps up with the samples).
     pub fn drift_progress(&self) -> Option<f64> {
+        if self.live {
+            return None;
+        }
         let least = self.pending.iter().map(DriftRun::done).min()?;
         Some(least as f64 / self.log.len() as f64)
     }
@@ -163,6 +223,9 @@ impl Replay {
         if self.analysis.config.switching != switching {
             self.analysis = LogAnalysis::without_drift(&self.log, config(switching));
             self.pending = drift_runs(&self.log, switching);
+            if self.live {
+                self.follow_live_drift();
+            }
         }
     }
 

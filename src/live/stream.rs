@@ -18,7 +18,10 @@
 //!   (a `HEARTBEAT` with an autopilot other than `MAV_AUTOPILOT_INVALID`), else, before any
 //!   heartbeat, the first system that sends an attitude. Every system heard is listed.
 //! - **Frame**: the user's, else the tailsitter frame for a vehicle whose heartbeat says it is
-//!   a tailsitter, else as the vehicle reports (module [`crate::log::body_frame`]).
+//!   a tailsitter, else as the vehicle reports (module [`crate::log::body_frame`]). Each sample
+//!   keeps what the vehicle reported, so a change of frame (the vehicle's type heard late, the
+//!   user's choice) turns every kept sample into the new frame from the report itself, exactly
+//!   as if it had been shown so from the start.
 
 use std::collections::VecDeque;
 
@@ -143,6 +146,50 @@ pub struct StreamCounts {
     pub let_go: u64,
 }
 
+/// One attitude as the vehicle reported it: what a sample in any frame is made from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reported {
+    /// The estimate, earth_from_body in the reported frame (not yet normalised).
+    pub q: Quaternion,
+    /// p q r in the reported frame, rad/s (zeros where they were not finite).
+    pub rates: Vector3<f64>,
+    /// `ATTITUDE_QUATERNION.repr_offset_q`, normalised, where the vehicle set one.
+    pub offset: Option<Quaternion>,
+}
+
+impl Reported {
+    /// The attitude and rates shown in `frame`: the display offset applied in the as-logged
+    /// frame only (the tailsitter frame and a stated rotation are taken from the estimate
+    /// itself), then the frame's rotation.
+    fn in_frame(&self, frame: BodyFrame) -> (Quaternion, Vector3<f64>) {
+        let (q, rates) = match self.offset {
+            Some(offset) if frame == BodyFrame::AsLogged => (
+                self.q.mul(&offset),
+                offset.earth_from_body().transpose() * self.rates,
+            ),
+            _ => (self.q, self.rates),
+        };
+        let q = frame.attitude(&q.normalized());
+        let q = if frame == BodyFrame::AsLogged {
+            q
+        } else {
+            q.normalized()
+        };
+        (q, frame.rates(&rates))
+    }
+}
+
+/// How a log is made of the kept samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum LogFill {
+    /// For the analysis and a recording: times from the first kept sample, each side channel
+    /// held from its first value (a channel is a column of the whole log).
+    Held,
+    /// For a log that grows as samples arrive (the views' replay): the stream's own times, and
+    /// NaN where a channel had no value yet, so later samples append as they are.
+    AsArrived,
+}
+
 /// One attitude sample in the shown frame, with what was known beside it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
@@ -158,6 +205,8 @@ pub struct Sample {
     pub altitude: Option<f64>,
     /// The latest airspeed, m/s.
     pub airspeed: Option<f64>,
+    /// What the vehicle sent, which `q` and `rates` were made from.
+    pub reported: Reported,
 }
 
 impl Sample {
@@ -314,18 +363,9 @@ impl LiveStream {
                         ));
                     }
                 }
-                let q = quaternion_of(q);
                 let offset = quaternion_of(repr_offset_q);
-                // The vehicle's display offset, in the as-logged frame only: the tailsitter
-                // frame and a stated rotation are taken from the estimate itself.
-                let (q, rates) = if self.frame == BodyFrame::AsLogged && offset.norm() > 0.0 {
-                    let offset = offset.normalized();
-                    let omega = vector_of(rates);
-                    (q.mul(&offset), offset.earth_from_body().transpose() * omega)
-                } else {
-                    (q, vector_of(rates))
-                };
-                self.sample(time_boot_ms, q, rates);
+                let offset = (offset.norm() > 0.0).then(|| offset.normalized());
+                self.sample(time_boot_ms, quaternion_of(q), vector_of(rates), offset);
             }
             Telemetry::Attitude {
                 time_boot_ms,
@@ -344,6 +384,7 @@ impl LiveStream {
                     time_boot_ms,
                     Quaternion::from_euler(&euler),
                     vector_of(rates),
+                    None,
                 );
             }
             Telemetry::LocalPosition { ned, .. } => {
@@ -387,35 +428,38 @@ impl LiveStream {
         }
     }
 
-    /// The frame by the vehicle's type, when the user chose none; samples already kept are
-    /// turned into the new frame and their charts followed again.
+    /// The user's frame, else the one by the vehicle's type; samples already kept are turned
+    /// into it and their charts followed again.
     fn choose_frame(&mut self) {
-        if self.config.frame.is_some() {
-            return;
-        }
         let tailsitter = self.vehicle().is_some_and(|v| v.is_tailsitter());
-        let frame = if tailsitter {
+        let frame = self.config.frame.unwrap_or(if tailsitter {
             BodyFrame::Tailsitter
         } else {
             BodyFrame::AsLogged
-        };
+        });
         if frame == self.frame {
             return;
         }
-        let (from, to) = (self.frame.rotation(), frame.rotation());
-        let change = Quaternion::new(from.w, -from.x, -from.y, -from.z).mul(&to);
         for s in &mut self.samples {
-            s.q = s.q.mul(&change).normalized();
-            s.rates = change.earth_from_body().transpose() * s.rates;
+            (s.q, s.rates) = s.reported.in_frame(frame);
         }
         self.frame = frame;
         self.generation += 1;
-        if tailsitter {
+        if tailsitter && self.config.frame.is_none() {
             self.note(
                 "the vehicle is a tailsitter (its heartbeat's MAV_TYPE): shown in its fixed-wing frame, the reported frame turned +90° about the pitch axis".to_string(),
             );
         }
         self.follow_again();
+    }
+
+    /// Shows the stream in `frame` from now on, or (`None`) in the frame the vehicle's type
+    /// chooses: every kept sample is turned into it from what the vehicle reported, and the
+    /// charts and the switch log are followed again, so the stream goes on as if it had been
+    /// shown in that frame from its start.
+    pub fn set_frame(&mut self, frame: Option<BodyFrame>) {
+        self.config.frame = frame;
+        self.choose_frame();
     }
 
     /// The charts of every kept sample followed from the start, and the switch log made again.
@@ -444,8 +488,8 @@ impl LiveStream {
         }
     }
 
-    /// One attitude sample at the sender's `ms`, in the reported frame.
-    fn sample(&mut self, ms: u32, q: Quaternion, rates: Vector3<f64>) {
+    /// One attitude sample at the sender's `ms`, as reported: estimate, rates, display offset.
+    fn sample(&mut self, ms: u32, q: Quaternion, rates: Vector3<f64>, offset: Option<Quaternion>) {
         let at = |t: f64| format!("t = {t:.3} s");
         let Some(t) = self.time_of(ms) else {
             let t = self.last_t().unwrap_or(0.0);
@@ -477,19 +521,16 @@ impl LiveStream {
         } else {
             Vector3::zeros()
         };
-        let q = self.frame.attitude(&q.normalized());
-        let q = if self.frame == BodyFrame::AsLogged {
-            q
-        } else {
-            q.normalized()
-        };
+        let reported = Reported { q, rates, offset };
+        let (q, rates) = reported.in_frame(self.frame);
         let sample = Sample {
             t,
             q,
-            rates: self.frame.rates(&rates),
+            rates,
             position: self.position,
             altitude: self.altitude_gps.or(self.altitude_hud),
             airspeed: self.airspeed,
+            reported,
         };
         if let Some(c) = &mut self.clock {
             c.last_ms = ms;
@@ -661,46 +702,98 @@ impl LiveStream {
         &self.notes
     }
 
-    /// The window as a log named `name` (times from its first kept sample), for the analysis,
-    /// the views and a recording; `None` before the first sample.
+    /// The window as a log named `name` (times from its first kept sample, each side channel
+    /// held from its first value), for the analysis and a recording; `None` before the first
+    /// sample.
     pub fn to_log(&self, name: &str) -> Option<FlightLog> {
+        self.log_of(name, LogFill::Held)
+    }
+
+    /// The window as a log that later samples are appended to as they arrive (the views'
+    /// replay): the stream's own times, NaN in a side channel before its first value, and a
+    /// source that says only where it comes from (the vehicle, its frame and the notes are the
+    /// stream's, read from it as they change); `None` before the first sample.
+    pub fn growing_log(&self, name: &str) -> Option<FlightLog> {
+        self.log_of(name, LogFill::AsArrived)
+    }
+
+    fn log_of(&self, name: &str, fill: LogFill) -> Option<FlightLog> {
         let first = self.samples.front()?;
-        let t0 = first.t;
+        let t0 = if fill == LogFill::Held { first.t } else { 0.0 };
         let t = self.samples.iter().map(|s| s.t - t0).collect();
         let attitude = self.samples.iter().map(|s| s.q).collect();
-        let side = SideChannels {
-            rates: Some(self.samples.iter().map(|s| s.rates).collect()),
-            position: held(&self.samples, |s| s.position),
-            altitude: held(&self.samples, |s| s.altitude),
-            airspeed: held(&self.samples, |s| s.airspeed),
-            channels: Vec::new(),
+        let nan = f64::NAN;
+        let side = match fill {
+            LogFill::Held => SideChannels {
+                rates: Some(self.samples.iter().map(|s| s.rates).collect()),
+                position: held(&self.samples, |s| s.position),
+                altitude: held(&self.samples, |s| s.altitude),
+                airspeed: held(&self.samples, |s| s.airspeed),
+                channels: Vec::new(),
+            },
+            LogFill::AsArrived => SideChannels {
+                rates: Some(self.samples.iter().map(|s| s.rates).collect()),
+                position: Some(
+                    self.samples
+                        .iter()
+                        .map(|s| s.position.unwrap_or(Vector3::repeat(nan)))
+                        .collect(),
+                ),
+                altitude: Some(
+                    self.samples
+                        .iter()
+                        .map(|s| s.altitude.unwrap_or(nan))
+                        .collect(),
+                ),
+                airspeed: Some(
+                    self.samples
+                        .iter()
+                        .map(|s| s.airspeed.unwrap_or(nan))
+                        .collect(),
+                ),
+                channels: Vec::new(),
+            },
         };
-        let source = self.vehicle().map(Vehicle::describe);
-        let mut notes = self.notes.clone();
-        if self.counts.let_go > 0 {
-            notes.push(format!(
-                "the window keeps the last {} s: {} earlier samples were let go",
-                crate::number_text::Shown(self.config.window_s),
-                self.counts.let_go
-            ));
-        }
-        let source = LogSource {
-            name: name.to_string(),
-            format: LogFormat::Mavlink,
-            attitude_from: format!(
-                "{} from {}, {} frame",
-                if self.has_quaternion {
-                    "ATTITUDE_QUATERNION"
-                } else {
-                    "ATTITUDE"
-                },
-                source.unwrap_or_else(|| "an unknown system".to_string()),
-                self.frame
-            ),
-            rates_from: Some("the attitude message's rollspeed, pitchspeed, yawspeed".to_string()),
-            start_time_s: t0,
-            skipped: self.skipped.clone().into_vec(),
-            notes,
+        let rates_from = Some("the attitude message's rollspeed, pitchspeed, yawspeed".to_string());
+        let source = match fill {
+            LogFill::Held => {
+                let vehicle = self.vehicle().map(Vehicle::describe);
+                let mut notes = self.notes.clone();
+                if self.counts.let_go > 0 {
+                    notes.push(format!(
+                        "the window keeps the last {} s: {} earlier samples were let go",
+                        crate::number_text::Shown(self.config.window_s),
+                        self.counts.let_go
+                    ));
+                }
+                LogSource {
+                    name: name.to_string(),
+                    format: LogFormat::Mavlink,
+                    attitude_from: format!(
+                        "{} from {}, {} frame",
+                        if self.has_quaternion {
+                            "ATTITUDE_QUATERNION"
+                        } else {
+                            "ATTITUDE"
+                        },
+                        vehicle.unwrap_or_else(|| "an unknown system".to_string()),
+                        self.frame
+                    ),
+                    rates_from,
+                    start_time_s: t0,
+                    skipped: self.skipped.clone().into_vec(),
+                    notes,
+                }
+            }
+            LogFill::AsArrived => LogSource {
+                name: name.to_string(),
+                format: LogFormat::Mavlink,
+                attitude_from: "a live MAVLink stream".to_string(),
+                rates_from,
+                start_time_s: 0.0,
+                skipped: Vec::new(),
+                notes: Vec::new(),
+            },
         };
         Some(FlightLog::new(source, t, attitude, side))
     }

@@ -205,6 +205,12 @@ impl DriftRun {
         self.values.len() >= t.len()
     }
 
+    /// Lets the drift of the first `count` samples go (a live window lets them go from its
+    /// log): the integration goes on from where it is, its values indexed as the log's again.
+    pub fn drop_front(&mut self, count: usize) {
+        self.values.drain(..count.min(self.values.len()));
+    }
+
     /// Its scheme.
     pub fn scheme(&self) -> DriftScheme {
         self.scheme

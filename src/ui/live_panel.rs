@@ -1,7 +1,7 @@
 //! The Live panel: connecting to a vehicle (an address natively, a `ws://` URL in the page),
 //! and while one is followed its link's state, the systems heard (one to pick), the counts of
-//! what came and what was passed over, the body frame, the stream's notes, saving what came, and
-//! the way back to the simulation.
+//! what came and what was passed over, each scheme's drift on the received rates, the body
+//! frame, the stream's notes, saving what came, and the way back to the simulation.
 
 use eframe::egui::{self, Color32, RichText};
 
@@ -98,7 +98,8 @@ pub fn live_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
                         .color(Color32::from_rgb(255, 180, 120)),
                 );
             }
-            frame_choice(ui, live.address(), stream.frame(), bench);
+            live_drift(ui, model);
+            frame_choice(ui, stream.frame(), bench);
             for note in stream.notes() {
                 ui.label(
                     RichText::new(note)
@@ -127,9 +128,38 @@ pub fn live_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
     }
 }
 
-/// The frame: chosen by the vehicle's type, or one of the two named ones; a change starts
-/// following again in that frame.
-fn frame_choice(ui: &mut egui::Ui, address: &str, frame: BodyFrame, bench: &mut Workbench) {
+/// Each scheme's drift from the received attitude, its received rates integrated from the first
+/// sample in view: the paper's question asked of the vehicle as it flies.
+fn live_drift(ui: &mut egui::Ui, model: &AppModel) {
+    let drift = model.replay().map(|r| r.live_drift()).unwrap_or_default();
+    if drift.is_empty() {
+        return;
+    }
+    ui.label(RichText::new("the received rates integrated: drift from the stream").small());
+    let shown = |v: f64| {
+        if v.is_finite() {
+            format!("{v:.2e} rad")
+        } else {
+            "diverged".to_string()
+        }
+    };
+    egui::Grid::new("live-drift").striped(true).show(ui, |ui| {
+        ui.label("scheme");
+        ui.label("now");
+        ui.label("largest in view");
+        ui.end_row();
+        for d in drift {
+            ui.label(d.scheme.name());
+            ui.monospace(shown(d.latest));
+            ui.monospace(shown(d.largest));
+            ui.end_row();
+        }
+    });
+}
+
+/// The frame: chosen by the vehicle's type, or one of the two named ones; a change turns the
+/// samples so far into that frame and goes on, on the same link.
+fn frame_choice(ui: &mut egui::Ui, frame: BodyFrame, bench: &mut Workbench) {
     let mut chosen = frame;
     egui::ComboBox::from_label("body frame")
         .selected_text(frame.name())
@@ -139,10 +169,8 @@ fn frame_choice(ui: &mut egui::Ui, address: &str, frame: BodyFrame, bench: &mut 
         })
         .response
         .on_hover_text("A tailsitter reports its multicopter frame; its fixed-wing frame is that turned +90° about the pitch axis");
-    if chosen != frame
-        && let Ok(parsed) = address.parse::<LiveAddress>()
-    {
-        bench.send(Command::ConnectLive(parsed, Some(chosen)));
+    if chosen != frame {
+        bench.send(Command::SetLiveFrame(Some(chosen)));
     }
 }
 

@@ -3,7 +3,7 @@
 
 use eframe::egui::{self, Color32, RichText};
 
-use crate::app_model::{AppModel, Readout};
+use crate::app_model::{AppModel, Readout, Replay};
 use crate::attitude::Chart;
 use crate::number_text::zero_signless as z;
 use crate::scene::chart_color;
@@ -242,24 +242,22 @@ pub fn attitude_panel(ui: &mut egui::Ui, model: &AppModel) {
         ui.label("(Eqs. (3), (5))");
     });
     ui.horizontal(|ui| {
-        let live = model.replay().is_some_and(|r| r.is_live());
         let words = ui.label(match model.replay() {
-            Some(_) if live => "live: the received rates are not integrated",
+            Some(replay) if replay.is_live() => {
+                "the received rates integrated (three-regime), off the stream by:"
+            }
             Some(replay) if replay.log().rates().is_some() => {
                 "the logged rates integrated (three-regime), off the log by:"
             }
             Some(_) => "no body rates logged: nothing to integrate",
             None => "distance from the quaternion reference:",
         });
-        if live {
+        if model.replay().is_some_and(Replay::is_live) {
             words.on_hover_text(
-                "Record… saves the stream; stereoflight log on the recording gives each scheme's drift",
+                "From the first sample in view; the Live panel has every scheme's drift",
             );
         }
-        if model
-            .replay()
-            .is_none_or(|r| !r.is_live() && r.log().rates().is_some())
-        {
+        if model.replay().is_none_or(|r| r.log().rates().is_some()) {
             ui.label(RichText::new(format!("{:.2e} rad", r.shadow_error)).monospace());
         }
     });
