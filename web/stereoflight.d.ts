@@ -138,7 +138,8 @@ export interface LiveVehicle {
 
 /** A live link's state as a reader reads it. */
 export type LiveLinkStatus =
-  | { state: 'connecting' }
+  /** Opening; `after`: why the link last closed, when this is a try again. */
+  | { state: 'connecting'; after?: string }
   | { state: 'waiting'; for_s: number }
   | { state: 'live'; hz: number }
   | { state: 'no-data'; for_s: number }

@@ -34,8 +34,13 @@ pub enum LinkState {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "state", rename_all = "kebab-case")]
 pub enum LiveStatus {
-    /// Opening.
-    Connecting,
+    /// Opening, or opening again: after a close, why it closed (so that a link refused again
+    /// and again says so between its tries, not only "connecting").
+    Connecting {
+        /// The reason the link last closed, since it was last open.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        after: Option<String>,
+    },
     /// Open, and messages arrive.
     Live {
         /// Messages a second, over the last second.
@@ -61,7 +66,10 @@ pub enum LiveStatus {
 impl std::fmt::Display for LiveStatus {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            LiveStatus::Connecting => f.write_str("connecting"),
+            LiveStatus::Connecting { after: None } => f.write_str("connecting"),
+            LiveStatus::Connecting {
+                after: Some(reason),
+            } => write!(f, "connecting again (closed: {reason})"),
             LiveStatus::Live { hz } => write!(f, "live at {hz:.0} Hz"),
             LiveStatus::Waiting { .. } => f.write_str("open, waiting for data"),
             LiveStatus::NoData { for_s } => write!(f, "no data for {for_s:.1} s"),
@@ -74,6 +82,8 @@ impl std::fmt::Display for LiveStatus {
 #[derive(Debug, Clone)]
 pub struct LinkHealth {
     state: LinkState,
+    /// Why the link last closed, until it is open again.
+    closed_because: Option<String>,
     since: f64,
     /// (time, messages) of the last second's arrivals.
     arrivals: VecDeque<(f64, usize)>,
@@ -86,6 +96,7 @@ impl Default for LinkHealth {
     fn default() -> Self {
         Self {
             state: LinkState::Connecting,
+            closed_because: None,
             since: 0.0,
             arrivals: VecDeque::new(),
             last_message: None,
@@ -98,6 +109,11 @@ impl Default for LinkHealth {
 impl LinkHealth {
     /// The transport's news at `now`.
     pub fn set_state(&mut self, state: LinkState, now: f64) {
+        match &state {
+            LinkState::Closed { reason } => self.closed_because = Some(reason.clone()),
+            LinkState::Open => self.closed_because = None,
+            LinkState::Connecting => {}
+        }
         if state != self.state {
             self.state = state;
             self.since = now;
@@ -139,7 +155,9 @@ impl LinkHealth {
     /// The status at `now`.
     pub fn status(&self, now: f64) -> LiveStatus {
         match &self.state {
-            LinkState::Connecting => LiveStatus::Connecting,
+            LinkState::Connecting => LiveStatus::Connecting {
+                after: self.closed_because.clone(),
+            },
             LinkState::Closed { reason } => LiveStatus::Closed {
                 reason: reason.clone(),
             },
@@ -189,7 +207,8 @@ mod tests {
     #[test]
     fn a_link_goes_from_connecting_to_live_to_no_data_and_back() {
         let mut h = LinkHealth::default();
-        assert_eq!(h.status(0.0), LiveStatus::Connecting);
+        assert_eq!(h.status(0.0), LiveStatus::Connecting { after: None });
+        assert_eq!(h.status(0.0).to_string(), "connecting");
         h.set_state(LinkState::Open, 0.0);
         assert_eq!(h.status(0.5).to_string(), "open, waiting for data");
         for i in 0..250 {
@@ -212,5 +231,18 @@ mod tests {
             h.status(5.0).to_string(),
             "closed: the vehicle closed the connection"
         );
+        // Trying again says why the last try ended, until the link is open again.
+        h.set_state(LinkState::Connecting, 5.25);
+        assert_eq!(
+            h.status(5.3).to_string(),
+            "connecting again (closed: the vehicle closed the connection)"
+        );
+        assert_eq!(
+            serde_json::to_string(&h.status(5.3)).unwrap(),
+            r#"{"state":"connecting","after":"the vehicle closed the connection"}"#
+        );
+        h.set_state(LinkState::Open, 5.5);
+        h.set_state(LinkState::Connecting, 6.0);
+        assert_eq!(h.status(6.0).to_string(), "connecting");
     }
 }

@@ -146,28 +146,67 @@ pub struct StreamCounts {
     pub let_go: u64,
 }
 
-/// One attitude as the vehicle reported it: what a sample in any frame is made from.
+/// One attitude as the vehicle sent it (its float32 numbers, 48 bytes): what a sample in any
+/// frame is made from.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Reported {
-    /// The estimate, earth_from_body in the reported frame (not yet normalised).
-    pub q: Quaternion,
-    /// p q r in the reported frame, rad/s (zeros where they were not finite).
-    pub rates: Vector3<f64>,
-    /// `ATTITUDE_QUATERNION.repr_offset_q`, normalised, where the vehicle set one.
-    pub offset: Option<Quaternion>,
+pub enum Reported {
+    /// `ATTITUDE_QUATERNION`: q1…q4, the body rates, and `repr_offset_q` (all zero: none).
+    Quaternion {
+        /// w x y z, earth_from_body in the reported frame.
+        q: [f32; 4],
+        /// p q r, rad/s.
+        rates: [f32; 3],
+        /// The display offset.
+        offset: [f32; 4],
+    },
+    /// `ATTITUDE`: Euler angles and the body rates.
+    Euler {
+        /// φ θ ψ, rad.
+        roll_pitch_yaw: [f32; 3],
+        /// p q r, rad/s.
+        rates: [f32; 3],
+    },
 }
 
 impl Reported {
+    /// The estimate (not normalised), the rates (zeros where not finite) and the display offset
+    /// (normalised; `None` where not set), in the reported frame.
+    fn parts(&self) -> (Quaternion, Vector3<f64>, Option<Quaternion>) {
+        let (q, rates, offset) = match *self {
+            Reported::Quaternion { q, rates, offset } => {
+                let offset = quaternion_of(offset);
+                (
+                    quaternion_of(q),
+                    vector_of(rates),
+                    (offset.norm() > 0.0).then(|| offset.normalized()),
+                )
+            }
+            Reported::Euler {
+                roll_pitch_yaw: [roll, pitch, yaw],
+                rates,
+            } => {
+                let euler = Euler::new(f64::from(yaw), f64::from(pitch), f64::from(roll));
+                (Quaternion::from_euler(&euler), vector_of(rates), None)
+            }
+        };
+        let rates = if rates.iter().all(|c| c.is_finite()) {
+            rates
+        } else {
+            Vector3::zeros()
+        };
+        (q, rates, offset)
+    }
+
     /// The attitude and rates shown in `frame`: the display offset applied in the as-logged
     /// frame only (the tailsitter frame and a stated rotation are taken from the estimate
     /// itself), then the frame's rotation.
     fn in_frame(&self, frame: BodyFrame) -> (Quaternion, Vector3<f64>) {
-        let (q, rates) = match self.offset {
-            Some(offset) if frame == BodyFrame::AsLogged => (
-                self.q.mul(&offset),
-                offset.earth_from_body().transpose() * self.rates,
-            ),
-            _ => (self.q, self.rates),
+        let (q, rates, offset) = self.parts();
+        let (q, rates) = match offset {
+            Some(offset) if frame == BodyFrame::AsLogged => {
+                (q.mul(&offset), offset.earth_from_body().transpose() * rates)
+            }
+            _ => (q, rates),
         };
         let q = frame.attitude(&q.normalized());
         let q = if frame == BodyFrame::AsLogged {
@@ -363,9 +402,14 @@ impl LiveStream {
                         ));
                     }
                 }
-                let offset = quaternion_of(repr_offset_q);
-                let offset = (offset.norm() > 0.0).then(|| offset.normalized());
-                self.sample(time_boot_ms, quaternion_of(q), vector_of(rates), offset);
+                self.sample(
+                    time_boot_ms,
+                    Reported::Quaternion {
+                        q,
+                        rates,
+                        offset: repr_offset_q,
+                    },
+                );
             }
             Telemetry::Attitude {
                 time_boot_ms,
@@ -379,12 +423,12 @@ impl LiveStream {
                 if self.counts.attitude_euler == 1 {
                     self.note("the attitude comes from ATTITUDE, Euler angles: singular at θ = ±90°, where its ψ and φ mean nothing; a vehicle that sends ATTITUDE_QUATERNION is followed through the vertical".to_string());
                 }
-                let euler = Euler::new(f64::from(yaw), f64::from(pitch), f64::from(roll));
                 self.sample(
                     time_boot_ms,
-                    Quaternion::from_euler(&euler),
-                    vector_of(rates),
-                    None,
+                    Reported::Euler {
+                        roll_pitch_yaw: [roll, pitch, yaw],
+                        rates,
+                    },
                 );
             }
             Telemetry::LocalPosition { ned, .. } => {
@@ -488,8 +532,8 @@ impl LiveStream {
         }
     }
 
-    /// One attitude sample at the sender's `ms`, as reported: estimate, rates, display offset.
-    fn sample(&mut self, ms: u32, q: Quaternion, rates: Vector3<f64>, offset: Option<Quaternion>) {
+    /// One attitude sample at the sender's `ms`, as reported.
+    fn sample(&mut self, ms: u32, reported: Reported) {
         let at = |t: f64| format!("t = {t:.3} s");
         let Some(t) = self.time_of(ms) else {
             let t = self.last_t().unwrap_or(0.0);
@@ -508,6 +552,7 @@ impl LiveStream {
                 return;
             }
         }
+        let (q, ..) = reported.parts();
         if ![q.w, q.x, q.y, q.z].iter().all(|c| c.is_finite()) {
             self.skip(SkipReason::NotFinite, at(t));
             return;
@@ -516,12 +561,6 @@ impl LiveStream {
             self.skip(SkipReason::ZeroQuaternion, at(t));
             return;
         }
-        let rates = if rates.iter().all(|c| c.is_finite()) {
-            rates
-        } else {
-            Vector3::zeros()
-        };
-        let reported = Reported { q, rates, offset };
         let (q, rates) = reported.in_frame(self.frame);
         let sample = Sample {
             t,

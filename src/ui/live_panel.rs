@@ -33,7 +33,9 @@ pub fn live_panel(ui: &mut egui::Ui, model: &AppModel, bench: &mut Workbench) {
         Some(live) => {
             let stream = live.stream();
             ui.label(RichText::new(live.address()).strong());
-            let status = model.live_status(now).unwrap_or(LiveStatus::Connecting);
+            let status = model
+                .live_status(now)
+                .unwrap_or(LiveStatus::Connecting { after: None });
             let colour = match status {
                 LiveStatus::Live { .. } => Color32::from_rgb(150, 220, 150),
                 LiveStatus::Closed { .. } => Color32::from_rgb(255, 150, 120),

@@ -2,7 +2,10 @@
 // `stereoflight bridge`, and the app's page follows it through the bridge's WebSocket
 // (`?live=ws://…`): the views and state() follow, the Live panel says the rate, a killed
 // vehicle shows "no data", a restarted one (its clock back at boot) is followed again, and the
-// page never sends the bridge a byte.
+// page never sends the bridge a byte. The app served from another origin (Playwright answers
+// for that host with the app's own files) is refused by the bridge unless `--allow-origin`
+// names it. A WebSocket that sends text between the MAVLink (a Node `ws` server forwarding the
+// vehicle's datagrams) is said once in a notice and passed over, and the vehicle followed.
 //
 //   STEREOFLIGHT_BIN=target/ci/stereoflight PYMAVLINK_PYTHON=target/tools/pymavlink/bin/python \
 //     node live.test.mjs BASE_URL webgpu|webgl [SHOTS_DIR]
@@ -11,7 +14,9 @@ import fs from 'node:fs';
 import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
-import { assert, launch, openPage, state, suite, until, waitForApp } from './lib.mjs';
+import dgram from 'node:dgram';
+import { WebSocketServer } from 'ws';
+import { assert, launch, newContext, openPage, state, suite, until, waitForApp } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('live.test.mjs', 'live ');
 const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
@@ -112,6 +117,125 @@ await check('a vehicle through the bridge is followed live, lost and found again
   const summary = JSON.parse(bridgeOut.trim().split('\n').pop());
   assert(summary.stats.pages_served >= 1, bridgeOut);
   assert(summary.stats.page_messages_dropped === 0, `the page sent the bridge ${summary.stats.page_messages_dropped} messages`);
+});
+
+/// A bridge from UDP on a free port to a WebSocket on another, its summary line read at the end.
+async function startBridge(extra = []) {
+  const udp = await freePort();
+  const ws = await freePort();
+  const child = spawn(bin, ['bridge', `udpin:127.0.0.1:${udp}`, '--listen', `127.0.0.1:${ws}`, ...extra],
+    { stdio: ['ignore', 'pipe', 'pipe'] });
+  let out = '';
+  child.stdout.on('data', (d) => { out += d; });
+  await sleep(500);
+  return {
+    udp,
+    url: `ws://127.0.0.1:${ws}/mavlink`,
+    stop: async () => {
+      child.kill('SIGINT');
+      await new Promise((r) => child.on('exit', r));
+      return JSON.parse(out.trim().split('\n').pop());
+    },
+  };
+}
+
+/// The app's page as a page of `origin` would have it: every request to that origin answered
+/// with the file of the same path from the test's server. Chromium lets a public page reach a
+/// loopback address only with the user's leave (Local Network Access, a prompt); it is given,
+/// so what refuses a page is the bridge.
+async function openFrom(browser, origin, pathAndQuery) {
+  const context = await newContext(browser);
+  await context.grantPermissions(['local-network-access'], { origin });
+  await context.route(`${origin}/**`, async (route) => {
+    const { pathname, search } = new URL(route.request().url());
+    const response = await route.fetch({ url: `${base}${pathname}${search}` });
+    await route.fulfill({ response });
+  });
+  const page = await context.newPage();
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(`[pageerror] ${e}`));
+  await page.goto(`${origin}${pathAndQuery}`);
+  return page;
+}
+
+await check('a page of another origin is refused by the bridge, one it allows follows', async () => {
+  const refusing = await startBridge();
+  const allowing = await startBridge(['--allow-origin', 'https://docs.example.org']);
+  const senders = [vehicle(refusing.udp, 30), vehicle(allowing.udp, 30)];
+  const browser = await launch(variant);
+  try {
+    const foreign = await openFrom(browser, 'https://docs.example.org', `/index.html?live=${refusing.url}`);
+    await waitForApp(foreign);
+    // Refused at the handshake: the page says the link closed and tries again, and never
+    // follows; the bridge counts each refusal.
+    await until(foreign, () => JSON.parse(window.stereoflight.liveStatus())?.status?.state === 'closed',
+      null, 'the refused page to say the link closed', 20_000);
+    await sleep(2000);
+    const status = await liveStatus(foreign);
+    assert(status.counts.link.frames === 0, `a refused page got frames: ${JSON.stringify(status.counts)}`);
+    // Between its tries it still says why: closed, or connecting again after the close.
+    const why = status.status.reason ?? status.status.after ?? '';
+    assert(why.includes('refused'), `the page's status: ${JSON.stringify(status.status)}`);
+    assert((await state(foreign)).phase !== 'log', 'a refused page follows nothing');
+    await foreign.screenshot({ path: `${shots}/${variant}-live-foreign-refused.png` });
+    // The same page, with the bridge that allows its origin, follows the vehicle.
+    const allowed = await openFrom(browser, 'https://docs.example.org', `/index.html?live=${allowing.url}`);
+    await waitForApp(allowed);
+    await until(allowed, () => JSON.parse(window.stereoflight.liveStatus())?.status?.state === 'live',
+      null, 'the allowed page to follow the vehicle', 60_000);
+  } finally {
+    senders.forEach((s) => s.kill('SIGKILL'));
+    await browser.close();
+  }
+  const refused = await refusing.stop();
+  const let_in = await allowing.stop();
+  assert(refused.stats.refused_origin >= 1 && refused.stats.clients === 0, JSON.stringify(refused));
+  assert(let_in.stats.refused_origin === 0 && let_in.stats.pages_served >= 1, JSON.stringify(let_in));
+});
+
+await check('text on the WebSocket is said once and passed over, the MAVLink followed', async () => {
+  // A WebSocket server that is not the bridge: the vehicle's datagrams as binary messages, with
+  // a text message before them and after every hundredth.
+  const udp = dgram.createSocket('udp4');
+  await new Promise((r) => udp.bind(0, '127.0.0.1', r));
+  const wss = new WebSocketServer({ host: '127.0.0.1', port: 0 });
+  await new Promise((r) => wss.on('listening', r));
+  const url = `ws://127.0.0.1:${wss.address().port}/mavlink`;
+  let datagrams = 0;
+  let received = 0;
+  wss.on('connection', (socket) => {
+    socket.send('{"hello": "this server speaks text too"}');
+    socket.on('message', () => { received += 1; });
+  });
+  udp.on('message', (bytes) => {
+    datagrams += 1;
+    for (const client of wss.clients) {
+      client.send(bytes, { binary: true });
+      if (datagrams % 100 === 0) client.send(`status ${datagrams}`);
+    }
+  });
+  const sender = vehicle(udp.address().port, 20);
+  const browser = await launch(variant);
+  try {
+    const page = await openPage(browser, `${base}/index.html?live=${url}`);
+    await waitForApp(page);
+    await until(page, () => JSON.parse(window.stereoflight.liveStatus())?.status?.state === 'live'
+      && JSON.parse(window.stereoflight.state()).phase === 'log', null, 'the page to follow the vehicle', 60_000);
+    await until(page, () => JSON.parse(window.stereoflight.liveStatus()).counts.samples > 500,
+      null, 'samples after the text messages', 30_000);
+    const notices = JSON.parse(await page.evaluate(() => window.stereoflight.notices()));
+    const said = notices.filter((n) => n.message.includes('sent a text message'));
+    assert(said.length === 1, `the text was said once: ${JSON.stringify(notices)}`);
+    const status = await liveStatus(page);
+    assert(status.counts.link.bytes_outside_frames === 0, `text reached the decoder: ${JSON.stringify(status.counts)}`);
+    assert(received === 0, `the page sent the server ${received} messages`);
+    assert(page.errors.length === 0, page.errors.join('\n'));
+  } finally {
+    sender.kill('SIGKILL');
+    await browser.close();
+    wss.close();
+    udp.close();
+  }
 });
 
 fs.rmSync(dir, { recursive: true, force: true });
