@@ -16,7 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import dgram from 'node:dgram';
 import { WebSocketServer } from 'ws';
-import { assert, launch, newContext, openPage, state, suite, until, waitForApp } from './lib.mjs';
+import { assert, launch, newContext, openPage, pixelStats, state, suite, until, waitForApp } from './lib.mjs';
 
 const { base, variant, shots, check, finish } = suite('live.test.mjs', 'live ');
 const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
@@ -217,12 +217,15 @@ await check('text on the WebSocket is said once and passed over, the MAVLink fol
   const sender = vehicle(udp.address().port, 20);
   const browser = await launch(variant);
   try {
-    const page = await openPage(browser, `${base}/index.html?live=${url}`);
+    // The attitude indicator alone, as a ground station would show it.
+    const page = await openPage(browser, `${base}/index.html?live=${url}&view=adi&ui=none`);
     await waitForApp(page);
     await until(page, () => JSON.parse(window.stereoflight.liveStatus())?.status?.state === 'live'
       && JSON.parse(window.stereoflight.state()).phase === 'log', null, 'the page to follow the vehicle', 60_000);
     await until(page, () => JSON.parse(window.stereoflight.liveStatus()).counts.samples > 500,
       null, 'samples after the text messages', 30_000);
+    const adi = pixelStats(await page.screenshot({ path: `${shots}/${variant}-live-adi.png` }));
+    assert(adi.variance > 50 && adi.colours > 20, `the indicator drew: ${JSON.stringify(adi)}`);
     const notices = JSON.parse(await page.evaluate(() => window.stereoflight.notices()));
     const said = notices.filter((n) => n.message.includes('sent a text message'));
     assert(said.length === 1, `the text was said once: ${JSON.stringify(notices)}`);

@@ -92,6 +92,22 @@ fn run_node_with(
     run_counting(node, |line| line.starts_with("e2e "))
 }
 
+/// What a live vehicle through the bridge needs: the suite's native binary, and the pymavlink
+/// the native live tests install (tests/live_peer.rs).
+fn live_tools(what: &str) -> Result<(PathBuf, PathBuf), String> {
+    let binary = target_dir().join("ci/stereoflight");
+    let python = target_dir().join("tools/pymavlink/bin/python");
+    for needed in [&binary, &python] {
+        if !needed.exists() {
+            return Err(format!(
+                "{what} needs {} (made by `cargo xtask test`, or by `cargo test --profile ci --test live_peer`)",
+                needed.display()
+            ));
+        }
+    }
+    Ok((binary, python))
+}
+
 /// The browser tests of the app, of embedding and of the package, on both paths, on the build
 /// and tools [`prepare_in_background`] made; screenshots go to target/e2e-shots.
 pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
@@ -113,18 +129,7 @@ pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
         failed += f;
         ok &= success;
     }
-    // A live vehicle through the bridge: the suite's native binary, and the pymavlink the
-    // native live tests installed (tests/live_peer.rs).
-    let binary = target_dir().join("ci/stereoflight");
-    let python = target_dir().join("tools/pymavlink/bin/python");
-    for needed in [&binary, &python] {
-        if !needed.exists() {
-            return Err(format!(
-                "the live browser test needs {} (made by the native build and tests/live_peer.rs)",
-                needed.display()
-            ));
-        }
-    }
+    let (binary, python) = live_tools("the live browser test")?;
     for variant in ["webgpu", "webgl"] {
         let (p, f, success) = run_node_with(
             "live.test.mjs",
@@ -178,7 +183,15 @@ pub fn bench() -> Result<(), String> {
     let (_, _, ok) = run_node("bench.mjs", &[&base, &wasm, &baseline, &baseline_wasm])?;
     // A one-hour flight log dropped on the page: its first frame, and the frame rate after.
     let (_, _, logs_ok) = run_node("log-bench.mjs", &[&base, "3"])?;
-    if ok && logs_ok {
+    // A live vehicle at 1 250 messages a second through the bridge: the frame with and without
+    // them, and how old the freshest message is at each frame.
+    let (binary, python) = live_tools("the live benchmark")?;
+    let (_, _, live_ok) = run_node_with(
+        "live-bench.mjs",
+        &[&base],
+        &[("STEREOFLIGHT_BIN", &binary), ("PYMAVLINK_PYTHON", &python)],
+    )?;
+    if ok && logs_ok && live_ok {
         Ok(())
     } else {
         Err("the web benchmark failed".into())

@@ -30,7 +30,9 @@ tasks:
           and wasm-opt)
   bench-web
           the web build's gzipped size, cold load to first frame and CPU time per frame
-          in headless Chromium
+          in headless Chromium, a one-hour log dropped on the page, and a live vehicle
+          through the bridge (after cargo xtask test, whose native binary and pymavlink
+          it uses)
   dist [--dev]
           the package for authors: dist/stereoflight-VERSION/ (the release build, or --dev's,
           with package.json, TypeScript declarations, integrity hashes, README, licences and

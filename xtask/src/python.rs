@@ -27,6 +27,29 @@ pub fn test_venv() -> Result<PathBuf, String> {
     crate::venv::venv("python", &packages)
 }
 
+/// Zig, from PyPI, for maturin to link the release wheel against glibc 2.17 (manylinux2014)
+/// whatever the glibc of the machine that builds it: a wheel linked by the system's own
+/// linker needs that system's glibc or newer (Debian 12's: manylinux_2_35).
+const ZIG: &str = "ziglang==0.17.1";
+
+/// The venv the release wheel is built in: the tests' maturin, and Zig.
+fn wheel_venv() -> Result<PathBuf, String> {
+    let maturin = requirements()?
+        .into_iter()
+        .find(|p| p.starts_with("maturin=="))
+        .ok_or("python/requirements-test.txt pins no maturin")?;
+    crate::venv::venv("python-wheel", &[&maturin, ZIG])
+}
+
+/// How portable a wheel is made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Linking {
+    /// The system's linker: for the machine that builds it (the suite's wheel).
+    Here,
+    /// Zig's, against glibc 2.17: manylinux2014, for every Linux of the last decade.
+    Manylinux2014,
+}
+
 /// The widget's assets, which the wheel carries: its front end (python/widget/widget.js with
 /// the page's modules it imports, bundled by esbuild from tests/e2e's npm packages into one ES
 /// module, as anywidget loads it) and the WebAssembly module of web/pkg (the build there now:
@@ -63,7 +86,7 @@ pub fn widget_assets() -> Result<(), String> {
 
 /// Builds the wheel with cargo's `profile` (linted like every build of the suite) into
 /// target/wheels/PROFILE, and returns its file.
-pub fn build_wheel(venv: &Path, profile: &str) -> Result<PathBuf, String> {
+pub fn build_wheel(venv: &Path, profile: &str, linking: Linking) -> Result<PathBuf, String> {
     let out = target_dir().join("wheels").join(profile);
     if out.exists() {
         std::fs::remove_dir_all(&out)
@@ -77,6 +100,13 @@ pub fn build_wheel(venv: &Path, profile: &str) -> Result<PathBuf, String> {
         .arg(venv.join("bin/python"))
         .arg("--out")
         .arg(&out);
+    if linking == Linking::Manylinux2014 {
+        // maturin runs the venv's `python -m ziglang`.
+        let path = std::env::var("PATH").unwrap_or_default();
+        maturin
+            .args(["--zig", "--compatibility", "manylinux2014"])
+            .env("PATH", format!("{}:{path}", venv.join("bin").display()));
+    }
     for (key, value) in crate::lint_env()? {
         maturin.env(key, value);
     }
@@ -115,7 +145,7 @@ pub fn install(venv: &Path, wheel: &Path) -> Result<(), String> {
 pub fn test() -> Result<(u64, u64), String> {
     let venv = test_venv()?;
     widget_assets()?;
-    let wheel = build_wheel(&venv, "ci")?;
+    let wheel = build_wheel(&venv, "ci", Linking::Here)?;
     install(&venv, &wheel)?;
     let mut pytest = Command::new(venv.join("bin/pytest"));
     pytest
@@ -141,12 +171,13 @@ pub fn test() -> Result<(u64, u64), String> {
     }
 }
 
-/// `cargo xtask wheel`: the release wheel users install, in target/wheels/release.
+/// `cargo xtask wheel`: the release wheel users install, in target/wheels/release, linked
+/// for manylinux2014.
 pub fn wheel() -> Result<(), String> {
-    let venv = test_venv()?;
+    let venv = wheel_venv()?;
     crate::web::build_web(crate::web::Profile::Release)?;
     widget_assets()?;
-    let wheel = build_wheel(&venv, "release")?;
+    let wheel = build_wheel(&venv, "release", Linking::Manylinux2014)?;
     println!(
         "xtask: built {}\ninstall it with: pip install {}",
         wheel.display(),
@@ -163,7 +194,7 @@ pub fn bench() -> Result<(), String> {
         crate::web::build_web(crate::web::Profile::Dev)?;
         widget_assets()?;
     }
-    let wheel = build_wheel(&venv, "release")?;
+    let wheel = build_wheel(&venv, "release", Linking::Here)?;
     install(&venv, &wheel)?;
     let mut cli = crate::cargo();
     cli.args(["build", "--release", "--bin", "stereoflight"]);
