@@ -12,12 +12,11 @@
 // by the messages a frame took, what one message costs. A message waits in the socket's queue
 // for the next frame, which draws it: it is on screen at most a frame interval and a frame's
 // time after it arrived, which the script prints from the same figures.
-import { spawn, spawnSync } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
-import os from 'node:os';
 import path from 'node:path';
 import { launch, openPage, waitForApp } from './lib.mjs';
+import { freePort, root, sleep, vehicleSamples } from './live_vehicle.mjs';
 
 const [base] = process.argv.slice(2);
 const bin = process.env.STEREOFLIGHT_BIN;
@@ -26,25 +25,7 @@ if (!base || !bin || !python) {
   console.error('usage: STEREOFLIGHT_BIN=… PYMAVLINK_PYTHON=… node live-bench.mjs BASE_URL');
   process.exit(2);
 }
-const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
-const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'stereoflight-live-bench-'));
-const samples = path.join(dir, 'loop.json');
-const made = spawnSync(bin, ['log', path.join(root, 'tests/logs/ulog/loop-250hz.ulg'), '--out', samples]);
-if (made.status !== 0) {
-  console.error(`cannot make the samples: ${made.stderr}`);
-  process.exit(2);
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-function freePort() {
-  return new Promise((resolve) => {
-    const server = net.createServer();
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
+const { dir, samples } = vehicleSamples(bin, 'tests/logs/ulog/loop-250hz.ulg', 'stereoflight-live-bench-');
 
 /// Over `ms`: frames per second, eframe's mean CPU time per frame, and the messages a second the
 /// page took.

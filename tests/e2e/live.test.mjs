@@ -9,17 +9,15 @@
 //
 //   STEREOFLIGHT_BIN=target/ci/stereoflight PYMAVLINK_PYTHON=target/tools/pymavlink/bin/python \
 //     node live.test.mjs BASE_URL webgpu|webgl [SHOTS_DIR]
-import { spawn, spawnSync } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
-import os from 'node:os';
 import path from 'node:path';
 import dgram from 'node:dgram';
 import { WebSocketServer } from 'ws';
 import { assert, launch, newContext, openPage, pixelStats, state, suite, until, waitForApp } from './lib.mjs';
+import { freePort, root, sleep, vehicleSamples } from './live_vehicle.mjs';
 
 const { base, variant, shots, check, finish } = suite('live.test.mjs', 'live ');
-const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
 const bin = process.env.STEREOFLIGHT_BIN;
 const python = process.env.PYMAVLINK_PYTHON;
 if (!bin || !python) {
@@ -27,25 +25,7 @@ if (!bin || !python) {
   process.exit(2);
 }
 
-function freePort() {
-  return new Promise((resolve) => {
-    const server = net.createServer();
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'stereoflight-live-e2e-'));
-const samples = path.join(dir, 'f16.json');
-const made = spawnSync(bin, ['log', path.join(root, 'tests/logs/jsbsim/f16-loop.csv'), '--out', samples]);
-if (made.status !== 0) {
-  console.error(`cannot make the samples: ${made.stderr}`);
-  process.exit(2);
-}
+const { dir, samples } = vehicleSamples(bin, 'tests/logs/jsbsim/f16-loop.csv', 'stereoflight-live-e2e-');
 
 /// The vehicle: the F-16 from its start, in real time, for `seconds` of flight.
 function vehicle(udp, seconds) {
