@@ -40,8 +40,9 @@ tasks:
   test-dist
           the package's tests alone (part of test): the dev build packaged in target/dist-test,
           its mdBook example built and drawn in Chromium, tsc on its typed example
-  wheel   the Python package's wheel (release build, abi3: one for every CPython from 3.9)
-          in target/wheels/release, with maturin from target/tools/python
+  wheel   the Python package's wheel (release build, abi3: one for every CPython from 3.9;
+          linked by Zig for manylinux2014) in target/wheels/release, with maturin and Zig
+          from target/tools/python-wheel
   bench-python
           the Python package's speed beside SciPy's and the command line's (release builds)
   serve [--dev] [--port N]
