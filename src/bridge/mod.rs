@@ -9,7 +9,6 @@
 //! allows, takes at most `max_clients` pages at once, and with `--serve` serves the app's
 //! files too, so one command takes a vehicle to a browser.
 
-pub mod http;
 pub mod origin;
 
 use std::io::{Cursor, Read, Write};
@@ -21,6 +20,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use serde::Serialize;
+use static_files as http;
 use tungstenite::handshake::server::{ErrorResponse, Request, Response};
 
 use crate::live::LinkState;
@@ -288,7 +288,16 @@ fn connection(
         return;
     };
     if !head.upgrade {
-        http::serve_file(&mut stream, &head, config.serve.as_deref());
+        match config.serve.as_deref() {
+            Some(root) => http::serve_file(&mut stream, &head, root),
+            None => http::respond(
+                &mut stream,
+                "404 Not Found",
+                "text/plain",
+                b"this bridge serves only its WebSocket (/mavlink); start it with --serve to serve the app",
+                head.method == "HEAD",
+            ),
+        }
         return;
     }
     if head.path != WEBSOCKET_PATH {

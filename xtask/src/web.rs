@@ -1,12 +1,12 @@
-//! `build-web` and `serve`: the wasm build of the app and a small static file server for `web/`.
+//! `build-web` and `serve`: the wasm build of the app, and `web/` served (by the `static-files`
+//! crate, as `stereoflight bridge --serve` serves it).
 //!
 //! The wasm is built with `cargo rustc --lib --crate-type cdylib` (a `["cdylib", "rlib"]`
 //! crate type would silently skip LTO), bound with wasm-bindgen-cli-support used as a library at
 //! the version in Cargo.lock, and, for release, shrunk with npm's binaryen `wasm-opt` when it
 //! is installed in tests/e2e (Debian's binaryen 108 makes a wasm that Chromium rejects).
 
-use std::io::{BufRead, BufReader, Write};
-use std::net::{TcpListener, TcpStream};
+use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -208,75 +208,6 @@ fn optimise(wasm: &Path) -> Result<(), String> {
     std::fs::rename(&optimised, wasm).map_err(|e| format!("cannot replace {}: {e}", wasm.display()))
 }
 
-fn content_type(path: &Path) -> &'static str {
-    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
-        "html" => "text/html; charset=utf-8",
-        "js" | "mjs" => "text/javascript; charset=utf-8",
-        "wasm" => "application/wasm",
-        "css" => "text/css; charset=utf-8",
-        "json" => "application/json",
-        "png" => "image/png",
-        "svg" => "image/svg+xml",
-        "txt" | "md" => "text/plain; charset=utf-8",
-        _ => "application/octet-stream",
-    }
-}
-
-/// The file a request path names under `web/`, or `None` (outside it, or missing).
-fn resolve(root: &Path, request_path: &str) -> Option<PathBuf> {
-    let path = request_path.split(['?', '#']).next().unwrap_or("/");
-    let decoded = path.replace("%20", " ");
-    if decoded
-        .split('/')
-        .any(|part| part == ".." || part.contains('\\'))
-    {
-        return None;
-    }
-    let mut file = root.join(decoded.trim_start_matches('/'));
-    if file.is_dir() {
-        file = file.join("index.html");
-    }
-    file.is_file().then_some(file)
-}
-
-fn respond(mut stream: TcpStream, root: &Path) {
-    let mut reader = BufReader::new(match stream.try_clone() {
-        Ok(s) => s,
-        Err(_) => return,
-    });
-    let mut request_line = String::new();
-    if reader.read_line(&mut request_line).is_err() {
-        return;
-    }
-    // Read (and ignore) the headers.
-    let mut line = String::new();
-    while reader.read_line(&mut line).map(|n| n > 2).unwrap_or(false) {
-        line.clear();
-    }
-    let mut parts = request_line.split_whitespace();
-    let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
-    let (status, body, kind) = match (method, resolve(root, target)) {
-        ("GET" | "HEAD", Some(file)) => match std::fs::read(&file) {
-            Ok(bytes) => ("200 OK", bytes, content_type(&file)),
-            Err(_) => (
-                "500 Internal Server Error",
-                b"cannot read".to_vec(),
-                "text/plain",
-            ),
-        },
-        ("GET" | "HEAD", None) => ("404 Not Found", b"not found".to_vec(), "text/plain"),
-        _ => ("405 Method Not Allowed", b"GET only".to_vec(), "text/plain"),
-    };
-    let header = format!(
-        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
-        body.len()
-    );
-    let _ = stream.write_all(header.as_bytes());
-    if method != "HEAD" {
-        let _ = stream.write_all(&body);
-    }
-}
-
 /// Serves `web/` on 127.0.0.1:`port` (0: any free port) in background threads; returns the
 /// bound port.
 pub fn serve_in_background(port: u16) -> Result<u16, String> {
@@ -292,7 +223,7 @@ pub fn serve_folder_in_background(root: PathBuf, port: u16) -> Result<u16, Strin
     std::thread::spawn(move || {
         for stream in listener.incoming().flatten() {
             let root = root.clone();
-            std::thread::spawn(move || respond(stream, &root));
+            std::thread::spawn(move || static_files::answer(stream, &root));
         }
     });
     Ok(port)

@@ -1,6 +1,8 @@
-//! The bridge's HTTP side: a request's head read with a bound on its size and time, and the
-//! app's files served (GET and HEAD only, nothing outside the folder). The WebSocket itself is
-//! `tungstenite`'s.
+//! A folder's files over HTTP/1.1, one request a connection (`Connection: close`): a request's
+//! head read with a bound on its size and time, GET and HEAD only, nothing outside the folder.
+//! `stereoflight bridge --serve` serves the app with it beside its WebSocket (which reads a
+//! [`Head`] first to route the request), and `cargo xtask serve` and the browser tests serve
+//! `web/` with it.
 
 use std::io::{Read, Write};
 use std::net::TcpStream;
@@ -125,7 +127,7 @@ pub fn resolve(root: &Path, path: &str) -> Option<PathBuf> {
 }
 
 /// Answers a plain request for a file under `root` (or 404, 405).
-pub fn serve_file(stream: &mut TcpStream, head: &Head, root: Option<&Path>) {
+pub fn serve_file(stream: &mut TcpStream, head: &Head, root: &Path) {
     let head_only = head.method == "HEAD";
     if head.method != "GET" && !head_only {
         respond(
@@ -137,16 +139,6 @@ pub fn serve_file(stream: &mut TcpStream, head: &Head, root: Option<&Path>) {
         );
         return;
     }
-    let Some(root) = root else {
-        respond(
-            stream,
-            "404 Not Found",
-            "text/plain",
-            b"this bridge serves only its WebSocket (/mavlink); start it with --serve to serve the app",
-            head_only,
-        );
-        return;
-    };
     match resolve(root, &head.path) {
         Some(file) => match std::fs::read(&file) {
             Ok(bytes) => respond(stream, "200 OK", content_type(&file), &bytes, head_only),
@@ -165,5 +157,81 @@ pub fn serve_file(stream: &mut TcpStream, head: &Head, root: Option<&Path>) {
             b"not found",
             head_only,
         ),
+    }
+}
+
+/// One connection: its request read and answered with a file under `root`; a head too large,
+/// too slow or not HTTP is dropped.
+pub fn answer(mut stream: TcpStream, root: &Path) {
+    if let Some(head) = read_head(&mut stream) {
+        serve_file(&mut stream, &head, root);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_path_resolves_inside_its_folder_only() {
+        let root = std::env::temp_dir().join(format!("static-files-{}", std::process::id()));
+        std::fs::create_dir_all(root.join("pkg")).unwrap();
+        std::fs::write(root.join("index.html"), "<p>").unwrap();
+        std::fs::write(root.join("pkg/a b.wasm"), [0u8]).unwrap();
+        assert_eq!(resolve(&root, "/"), Some(root.join("index.html")));
+        assert_eq!(
+            resolve(&root, "/pkg/a%20b.wasm"),
+            Some(root.join("pkg/a b.wasm"))
+        );
+        for outside in [
+            "/../etc/passwd",
+            "/pkg/../../x",
+            "/%2e%2e/x",
+            "/..%5cx",
+            "/a\\b",
+            "/nothing",
+        ] {
+            assert_eq!(resolve(&root, outside), None, "{outside}");
+        }
+        assert_eq!(content_type(&root.join("pkg/a b.wasm")), "application/wasm");
+        assert_eq!(
+            content_type(Path::new("x.mjs")),
+            "text/javascript; charset=utf-8"
+        );
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_request_is_answered_and_a_bad_one_dropped() {
+        use std::io::{Read, Write};
+        let root = std::env::temp_dir().join(format!("static-files-serve-{}", std::process::id()));
+        std::fs::create_dir_all(&root).unwrap();
+        std::fs::write(root.join("index.html"), "<p>hello").unwrap();
+        let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        let address = listener.local_addr().unwrap();
+        let served = root.clone();
+        let server = std::thread::spawn(move || {
+            for stream in listener.incoming().take(3).flatten() {
+                answer(stream, &served);
+            }
+        });
+        let ask = |request: &[u8]| {
+            let mut client = TcpStream::connect(address).unwrap();
+            client.write_all(request).unwrap();
+            let mut reply = String::new();
+            client.read_to_string(&mut reply).unwrap();
+            reply
+        };
+        let ok = ask(b"GET /index.html?x=1 HTTP/1.1\r\nHost: a\r\n\r\n");
+        assert!(
+            ok.starts_with("HTTP/1.1 200 OK") && ok.ends_with("<p>hello"),
+            "{ok}"
+        );
+        assert!(ok.contains("Content-Type: text/html"), "{ok}");
+        let post = ask(b"POST / HTTP/1.1\r\nHost: a\r\n\r\n");
+        assert!(post.starts_with("HTTP/1.1 405"), "{post}");
+        assert_eq!(ask(b"\x16\x03\x01 not http\r\n\r\n"), "");
+        server.join().unwrap();
+        std::fs::remove_dir_all(&root).unwrap();
     }
 }
