@@ -142,6 +142,7 @@ await check('a page of another origin is refused by the bridge, one it allows fo
   const refusing = await startBridge();
   const allowing = await startBridge(['--allow-origin', 'https://docs.example.org']);
   const senders = [vehicle(refusing.udp, 30), vehicle(allowing.udp, 30)];
+  const summaries = [];
   const browser = await launch(variant);
   try {
     const foreign = await openFrom(browser, 'https://docs.example.org', `/index.html?live=${refusing.url}`);
@@ -166,11 +167,12 @@ await check('a page of another origin is refused by the bridge, one it allows fo
   } finally {
     senders.forEach((s) => s.kill('SIGKILL'));
     await browser.close();
+    // Stopped whatever happened above, so that a failed check leaves no bridge running.
+    summaries.push(await refusing.stop(), await allowing.stop());
   }
-  const refused = await refusing.stop();
-  const let_in = await allowing.stop();
+  const [refused, letIn] = summaries;
   assert(refused.stats.refused_origin >= 1 && refused.stats.clients === 0, JSON.stringify(refused));
-  assert(let_in.stats.refused_origin === 0 && let_in.stats.pages_served >= 1, JSON.stringify(let_in));
+  assert(letIn.stats.refused_origin === 0 && letIn.stats.pages_served >= 1, JSON.stringify(letIn));
 });
 
 await check('text on the WebSocket is said once and passed over, the MAVLink followed', async () => {
