@@ -9,8 +9,10 @@ use std::net::TcpStream;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-/// The largest request head read: a browser's is under 2 kB.
-pub const MAX_HEAD: usize = 16 << 10;
+/// The largest request head read: the longest URL Chromium sends (2 MiB) and its headers. A
+/// page's options ride in its query, which the app reads and bounds itself; the server only
+/// looks at the path.
+pub const MAX_HEAD: usize = (2 << 20) + (16 << 10);
 
 /// How long a client may take to send its request head.
 pub const HEAD_TIME: Duration = Duration::from_secs(5);
@@ -35,14 +37,22 @@ pub fn read_head(stream: &mut TcpStream) -> Option<Head> {
         .set_read_timeout(Some(Duration::from_millis(200)))
         .ok()?;
     let mut bytes = Vec::new();
-    let mut buf = [0u8; 2048];
+    let mut buf = vec![0u8; 64 << 10];
     loop {
         if start.elapsed() > HEAD_TIME || bytes.len() > MAX_HEAD {
             return None;
         }
         match stream.read(&mut buf) {
             Ok(0) => return None,
-            Ok(n) => bytes.extend_from_slice(&buf[..n]),
+            Ok(n) => {
+                bytes.extend_from_slice(&buf[..n]);
+                // Parsed once the head's empty line has come, not after every read: a long
+                // head is read in linear time.
+                let from = bytes.len().saturating_sub(n + 3);
+                if !bytes[from..].windows(4).any(|w| w == b"\r\n\r\n") {
+                    continue;
+                }
+            }
             Err(e)
                 if matches!(
                     e.kind(),
@@ -211,7 +221,7 @@ mod tests {
         let address = listener.local_addr().unwrap();
         let served = root.clone();
         let server = std::thread::spawn(move || {
-            for stream in listener.incoming().take(3).flatten() {
+            for stream in listener.incoming().take(4).flatten() {
                 answer(stream, &served);
             }
         });
@@ -227,6 +237,12 @@ mod tests {
             ok.starts_with("HTTP/1.1 200 OK") && ok.ends_with("<p>hello"),
             "{ok}"
         );
+        // A page's long query (the app's bad-option checks send 42 kB of it) is served too.
+        let long = format!(
+            "GET /?view={} HTTP/1.1\r\nHost: a\r\n\r\n",
+            "x".repeat(100_000)
+        );
+        assert!(ask(long.as_bytes()).ends_with("<p>hello"));
         assert!(ok.contains("Content-Type: text/html"), "{ok}");
         let post = ask(b"POST / HTTP/1.1\r\nHost: a\r\n\r\n");
         assert!(post.starts_with("HTTP/1.1 405"), "{post}");
