@@ -125,7 +125,12 @@ async function startBridge(extra = []) {
 /// so what refuses a page is the bridge.
 async function openFrom(browser, origin, pathAndQuery) {
   const context = await newContext(browser);
-  await context.grantPermissions(['local-network-access'], { origin });
+  try {
+    await context.grantPermissions(['local-network-access'], { origin });
+  } catch (e) {
+    // A Chromium from before Local Network Access knows no such permission, and blocks nothing.
+    if (!String(e).includes('Unknown permission')) throw e;
+  }
   await context.route(`${origin}/**`, async (route) => {
     const { pathname, search } = new URL(route.request().url());
     const response = await route.fetch({ url: `${base}${pathname}${search}` });
