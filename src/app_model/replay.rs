@@ -118,17 +118,10 @@ impl Replay {
         }
         self.pending
             .iter()
-            .map(|run| {
-                let values = run.values();
-                LiveDrift {
-                    scheme: run.scheme(),
-                    latest: values.last().copied().unwrap_or(0.0),
-                    largest: values
-                        .iter()
-                        .copied()
-                        .filter(|v| v.is_finite())
-                        .fold(0.0, f64::max),
-                }
+            .map(|run| LiveDrift {
+                scheme: run.scheme(),
+                latest: run.last(),
+                largest: run.max(),
             })
             .collect()
     }

@@ -197,11 +197,18 @@ impl Reported {
         (q, rates, offset)
     }
 
-    /// The attitude and rates shown in `frame`: the display offset applied in the as-logged
-    /// frame only (the tailsitter frame and a stated rotation are taken from the estimate
-    /// itself), then the frame's rotation.
+    /// The attitude and rates shown in `frame`.
     fn in_frame(&self, frame: BodyFrame) -> (Quaternion, Vector3<f64>) {
-        let (q, rates, offset) = self.parts();
+        Self::shown(self.parts(), frame)
+    }
+
+    /// The attitude and rates of the report's [`parts`](Self::parts) shown in `frame`: the
+    /// display offset applied in the as-logged frame only (the tailsitter frame and a stated
+    /// rotation are taken from the estimate itself), then the frame's rotation.
+    fn shown(
+        (q, rates, offset): (Quaternion, Vector3<f64>, Option<Quaternion>),
+        frame: BodyFrame,
+    ) -> (Quaternion, Vector3<f64>) {
         let (q, rates) = match offset {
             Some(offset) if frame == BodyFrame::AsLogged => {
                 (q.mul(&offset), offset.earth_from_body().transpose() * rates)
@@ -552,7 +559,8 @@ impl LiveStream {
                 return;
             }
         }
-        let (q, ..) = reported.parts();
+        let parts = reported.parts();
+        let q = parts.0;
         if ![q.w, q.x, q.y, q.z].iter().all(|c| c.is_finite()) {
             self.skip(SkipReason::NotFinite, at(t));
             return;
@@ -561,7 +569,7 @@ impl LiveStream {
             self.skip(SkipReason::ZeroQuaternion, at(t));
             return;
         }
-        let (q, rates) = reported.in_frame(self.frame);
+        let (q, rates) = Reported::shown(parts, self.frame);
         let sample = Sample {
             t,
             q,

@@ -59,17 +59,27 @@ pub struct SchemeDrift {
 impl SchemeDrift {
     /// The largest drift before any divergence, rad.
     pub fn max(&self) -> f64 {
-        self.values
-            .iter()
-            .copied()
-            .filter(|v| v.is_finite())
-            .fold(0.0, f64::max)
+        largest(&self.values)
     }
 
     /// The drift at the last sample, rad (NaN if it diverged).
     pub fn last(&self) -> f64 {
-        self.values.last().copied().unwrap_or(0.0)
+        latest(&self.values)
     }
+}
+
+/// The largest finite drift of `values` (0 for none).
+fn largest(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+}
+
+/// The last drift of `values` (0 for none).
+fn latest(values: &[f64]) -> f64 {
+    values.last().copied().unwrap_or(0.0)
 }
 
 /// How the schemes of a log's drift share the machine.
@@ -224,6 +234,16 @@ impl DriftRun {
     /// The drift of the samples integrated so far.
     pub fn values(&self) -> &[f64] {
         &self.values
+    }
+
+    /// The largest drift so far before any divergence, rad.
+    pub fn max(&self) -> f64 {
+        largest(&self.values)
+    }
+
+    /// The drift at the last sample integrated, rad (NaN if it diverged).
+    pub fn last(&self) -> f64 {
+        latest(&self.values)
     }
 
     /// The result.
