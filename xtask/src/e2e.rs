@@ -184,7 +184,7 @@ pub fn bench() -> Result<(), String> {
     // A one-hour flight log dropped on the page: its first frame, and the frame rate after.
     let (_, _, logs_ok) = run_node("log-bench.mjs", &[&base, "3"])?;
     // A live vehicle at 1 250 messages a second through the bridge: the frame with and without
-    // them, and how old the freshest message is at each frame.
+    // them, a message's cost, and how soon after it arrives a message is drawn.
     let (binary, python) = live_tools("the live benchmark")?;
     let (_, _, live_ok) = run_node_with(
         "live-bench.mjs",
