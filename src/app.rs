@@ -246,7 +246,7 @@ impl StereoflightApp {
             }
             s.egui_ctx = Some(cc.egui_ctx.clone());
             match load_input_settings(&store) {
-                Ok(Some(settings)) => s.bench.gamepads.settings = settings,
+                Ok(Some(settings)) => s.bench.controls.gamepads.settings = settings,
                 Err(notice) => s.bench.notices.push(notice),
                 Ok(None) => {}
             }
@@ -327,7 +327,7 @@ impl eframe::App for StereoflightApp {
             gpu.hand_to_egui(ui.ctx());
         }
         stats.push(frame.info().cpu_usage, now_ms() - start);
-        if std::mem::take(&mut bench.gamepads.settings_changed)
+        if std::mem::take(&mut bench.controls.gamepads.settings_changed)
             && let Err(why) = save_input_settings(&mut self.store, bench)
         {
             // Said once: a slider dragged changes the settings every frame.
@@ -366,7 +366,7 @@ fn load_input_settings(store: &dyn SettingsStore) -> Result<Option<InputSettings
 }
 
 fn save_input_settings(store: &mut dyn SettingsStore, bench: &Workbench) -> Result<(), StoreError> {
-    let text = serde_json::to_string(&bench.gamepads.settings)
+    let text = serde_json::to_string(&bench.controls.gamepads.settings)
         .map_err(|e| StoreError::NotJson(e.to_string()))?;
     store.set(INPUT_SETTINGS_KEY, &text)
 }
@@ -424,12 +424,12 @@ mod tests {
         assert_eq!(load_input_settings(&storage), Ok(None));
         let (options, _) = AppOptions::from_query("");
         let mut bench = Workbench::new(&options, vec![]);
-        bench.gamepads.settings.gamepad.pitch =
+        bench.controls.gamepads.settings.gamepad.pitch =
             Some(crate::input_mapping::AxisBinding::inverted(1));
         save_input_settings(&mut storage, &bench).unwrap();
         assert_eq!(
             load_input_settings(&storage),
-            Ok(Some(bench.gamepads.settings))
+            Ok(Some(bench.controls.gamepads.settings))
         );
         storage.set(INPUT_SETTINGS_KEY, "{\"gamepad\": 3}").unwrap();
         let notice = load_input_settings(&storage).unwrap_err();

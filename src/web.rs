@@ -75,7 +75,7 @@ impl WebHandle {
         let coarse = web_sys::window()
             .and_then(|w| w.match_media("(pointer: coarse)").ok().flatten())
             .is_some_and(|m| m.matches());
-        handle.shared.borrow_mut().bench.touch.shown = coarse;
+        handle.shared.borrow_mut().bench.controls.touch.shown = coarse;
         // The page itself, until the page says otherwise.
         if let Some(location) = web_sys::window().map(|w| w.location())
             && let (Ok(origin), Ok(path)) = (location.origin(), location.pathname())
@@ -166,7 +166,7 @@ impl WebHandle {
             })
         });
         // The gamepad or joystick flying, or null.
-        let gamepad = shared.bench.gamepads.active().map(|a| {
+        let gamepad = shared.bench.controls.gamepads.active().map(|a| {
             serde_json::json!({
                 "name": a.reading.name,
                 "mapping": a.reading.mapping,
@@ -179,7 +179,7 @@ impl WebHandle {
             map.insert("log".into(), log.unwrap_or_default());
             map.insert("gamepad".into(), gamepad.unwrap_or_default());
             // The touch controls: shown, and how many fingers they hold.
-            let touch = &shared.bench.touch;
+            let touch = &shared.bench.controls.touch;
             map.insert(
                 "touch".into(),
                 serde_json::json!({"shown": touch.shown, "fingers": touch.fingers()}),

@@ -15,7 +15,7 @@ fn tree(query: &str) -> Vec<(NodeId, Node)> {
     // The Teach and Controls panels open too, for their sliders: a pad plugged in opens the
     // Controls panel.
     app.bench.teach = true;
-    app.bench.gamepads.set_source(Box::new(|| {
+    app.bench.controls.gamepads.set_source(Box::new(|| {
         Ok(vec![DeviceReading {
             key: "0".into(),
             name: "Xbox 360 Controller (XInput STANDARD GAMEPAD)".into(),

@@ -32,6 +32,7 @@ fn app() -> (HeadlessApp, Rc<RefCell<Vec<DeviceReading>>>) {
     let socket = Rc::new(RefCell::new(Vec::new()));
     let plugged = socket.clone();
     app.bench
+        .controls
         .gamepads
         .set_source(Box::new(move || Ok(plugged.borrow().clone())));
     (app, socket)
@@ -101,7 +102,7 @@ fn a_device_unplugged_mid_flight_leaves_the_flight_flying() {
     // Plugged in again, it flies again.
     socket.borrow_mut().push(pad([0.0; 4], &[]));
     app.idle(1);
-    assert!(app.bench.gamepads.active().is_some());
+    assert!(app.bench.controls.gamepads.active().is_some());
 }
 
 #[test]
@@ -135,7 +136,7 @@ fn the_controls_panel_shows_the_device_and_its_settings() {
     });
     app.idle(3);
     assert!(app.rects().iter().any(|(n, _)| n == "controls-header"));
-    let active = app.bench.gamepads.active().unwrap();
+    let active = app.bench.controls.gamepads.active().unwrap();
     // The joystick layout: the lever on axis 3, pulled back (+1) is idle; axis 4 is bound to
     // nothing, so its NaN goes unsaid.
     assert_eq!(active.controls.throttle, Some(0.0));
@@ -145,7 +146,7 @@ fn the_controls_panel_shows_the_device_and_its_settings() {
 #[test]
 fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
     let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 800.0));
-    app.bench.touch.shown = true;
+    app.bench.controls.touch.shown = true;
     app.idle(3);
     let rect =
         |app: &HeadlessApp, name: &str| app.rect(name).unwrap_or_else(|| panic!("no {name}"));
@@ -198,7 +199,7 @@ fn on_a_phone_the_touch_stick_pitches_up_and_the_throttle_stays_where_put() {
 #[test]
 fn on_a_phone_a_swipe_beside_the_views_scrolls_to_every_view_and_the_plot() {
     let (mut app, _) = HeadlessApp::new("", egui::vec2(390.0, 844.0));
-    app.bench.touch.shown = true;
+    app.bench.controls.touch.shown = true;
     app.idle(3);
     let gutter = app.rect("scroll gutter").expect("a scroll gutter");
     let central = app.rect("central").expect("the central area");
@@ -371,7 +372,7 @@ fn on_a_phone_the_keys_window_fits_the_screen_and_hides_the_touch_controls() {
     // iPhone 14's viewport in Playwright's descriptor, the shorter of the phones tested.
     let size = egui::vec2(390.0, 664.0);
     let (mut app, _) = HeadlessApp::new("", size);
-    app.bench.touch.shown = true;
+    app.bench.controls.touch.shown = true;
     app.idle(3);
     assert!(app.rect("touch-stick").is_some(), "the stick before");
     let help = app.rect("help").expect("the ? button");

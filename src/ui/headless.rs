@@ -85,7 +85,10 @@ impl HeadlessApp {
         notices.extend(model_notices);
         let mut bench = Workbench::new(&options, vec![]);
         // No device unless a test plugs one in (whatever the machine running it has).
-        bench.gamepads.set_source(Box::new(|| Ok(Vec::new())));
+        bench
+            .controls
+            .gamepads
+            .set_source(Box::new(|| Ok(Vec::new())));
         let ctx = egui::Context::default();
         super::egui_settings::apply(&ctx);
         // Every test of the UI fails on a character that none of the app's fonts has (tofu in

@@ -31,8 +31,8 @@ const STANDARD_BUTTON_NAMES: [&str; 17] = [
 ];
 
 pub fn input_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
-    let Some(active) = bench.gamepads.active().cloned() else {
-        match &bench.gamepads.unavailable {
+    let Some(active) = bench.controls.gamepads.active().cloned() else {
+        match &bench.controls.gamepads.unavailable {
             Some(why) => ui.label(why.as_str()),
             None => ui.label(
                 "No gamepad or joystick. Plug one in and press any of its buttons (a browser \
@@ -58,9 +58,13 @@ pub fn input_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
     });
     axis_bars(ui, &reading.axes);
 
-    let before = bench.gamepads.settings;
+    let before = bench.controls.gamepads.settings;
     let axes = reading.axes.len();
-    let mapping = bench.gamepads.settings.for_kind_mut(&reading.mapping);
+    let mapping = bench
+        .controls
+        .gamepads
+        .settings
+        .for_kind_mut(&reading.mapping);
     egui::Grid::new("axis bindings")
         .num_columns(3)
         .show(ui, |ui| {
@@ -103,9 +107,9 @@ pub fn input_panel(ui: &mut egui::Ui, bench: &mut Workbench) {
             defaults.joystick
         };
     }
-    if bench.gamepads.settings != before {
-        bench.gamepads.settings_changed = true;
-        bench.gamepads.settings_seen = true;
+    if bench.controls.gamepads.settings != before {
+        bench.controls.gamepads.settings_changed = true;
+        bench.controls.gamepads.settings_seen = true;
     }
     if !active.suspended.is_empty() {
         ui.colored_label(

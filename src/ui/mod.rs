@@ -10,6 +10,7 @@
 
 pub mod atlas;
 pub mod charts;
+pub mod controls;
 pub mod egui_settings;
 pub mod flight;
 mod fonts;
@@ -41,7 +42,7 @@ use eframe::egui::{self, Color32, RichText};
 use crate::aircraft::ControlInputs;
 use crate::app_model::{AppModel, Command};
 use crate::autopilot::Figure;
-use crate::input_mapping::{ButtonAction, ControlSources, fuse};
+use crate::input_mapping::ButtonAction;
 use crate::notice::Notice;
 use crate::options::{AppOptions, AppView, UiMode};
 use crate::scene::ViewSettings;
@@ -76,7 +77,8 @@ pub struct Workbench {
     pub teach: bool,
     pub plot_kind: PlotKind,
     views: HashMap<Slot, ViewSettings>,
-    stick: keys::Stick,
+    /// The keyboard's stick, the gamepads and the touch controls.
+    pub controls: controls::Controls,
     /// What the user asked this frame, applied after the layout.
     commands: Vec<Command>,
     /// Where named widgets were drawn last frame (the browser tests click them).
@@ -85,12 +87,8 @@ pub struct Workbench {
     pub log_inbox: log_panel::LogInbox,
     /// The Live panel's address field.
     pub connect: live_panel::ConnectForm,
-    /// Gamepads and joysticks, and the user's axis settings for them.
-    pub gamepads: gamepad::Gamepads,
     /// What the app hands out: saved files, copied links, pictures of the views.
     pub outbox: outbox::Outbox,
-    /// The on-screen stick, rudder and throttle of phones and tablets.
-    pub touch: touch_controls::TouchControls,
 }
 
 impl Workbench {
@@ -109,14 +107,12 @@ impl Workbench {
                 PlotKind::Angles
             },
             views: HashMap::new(),
-            stick: keys::Stick::default(),
+            controls: controls::Controls::default(),
             commands: Vec::new(),
             rects: HashMap::new(),
             log_inbox: log_panel::LogInbox::default(),
             connect: live_panel::ConnectForm::default(),
-            gamepads: gamepad::Gamepads::default(),
             outbox: outbox::Outbox::default(),
-            touch: touch_controls::TouchControls::default(),
         }
     }
 
@@ -243,9 +239,10 @@ impl Workbench {
                 .copied()
                 .map(|v| central.map_or(v, |c| v.intersect(c)))
                 .filter(|v| v.height() >= TOUCH_CONTROLS_MIN_HEIGHT && v.width() > 0.0);
-            if let Some(layout) = self
-                .touch
-                .draw(ui.ctx(), view, model.sim().inputs().throttle)
+            if let Some(layout) =
+                self.controls
+                    .touch
+                    .draw(ui.ctx(), view, model.sim().inputs().throttle)
             {
                 self.record_rect(
                     "touch-stick",
@@ -317,11 +314,9 @@ impl Workbench {
         if let Some(i) = s.figure {
             self.send(Command::StartFigure(Figure::ALL[i]));
         }
-        let was_active = self.stick.active;
-        let (stick, throttle) = self.stick.update(ctx, dt);
-        let pad = self.gamepads.poll(dt);
-        self.notices.extend(pad.notices);
-        for action in pad.actions {
+        let mut input = self.controls.read(ctx, dt);
+        self.notices.append(&mut input.notices);
+        for action in std::mem::take(&mut input.actions) {
             match action {
                 ButtonAction::Figure(f) => self.send(Command::StartFigure(f)),
                 ButtonAction::TogglePause => self.send(Command::TogglePause),
@@ -333,19 +328,9 @@ impl Workbench {
                 }
             }
         }
-        let touch = self.touch.read(ctx, self.gamepads.active().is_some());
-        let sources = ControlSources {
-            keys: stick,
-            keys_throttle: throttle,
-            keys_held: self.stick.held,
-            keys_moving: self.stick.active || was_active,
-            pad: pad.controls,
-            touch_stick: touch.stick,
-            touch_throttle: touch.throttle,
-        };
         let figure_flying = model.sim().maneuver().is_some();
         let now = model.sim().inputs().throttle;
-        if let Some((deflection, throttle)) = fuse(&sources, figure_flying, now, dt) {
+        if let Some((deflection, throttle)) = input.fused(figure_flying, now, dt) {
             model.fly_manual(deflection, throttle);
         }
     }
@@ -443,7 +428,10 @@ impl Workbench {
 
     /// The gamepad or joystick flying, or the one just unplugged.
     fn device_label(&mut self, ui: &mut egui::Ui) {
-        let (text, colour) = match (self.gamepads.active(), self.gamepads.unplugged()) {
+        let (text, colour) = match (
+            self.controls.gamepads.active(),
+            self.controls.gamepads.unplugged(),
+        ) {
             (Some(a), _) => (
                 format!("pad: {}", short_device_name(&a.reading.name)),
                 Color32::from_rgb(150, 220, 150),
@@ -456,10 +444,11 @@ impl Workbench {
         };
         ui.separator();
         let full = self
+            .controls
             .gamepads
             .active()
             .map(|a| a.reading.name.clone())
-            .or_else(|| self.gamepads.unplugged().map(str::to_string))
+            .or_else(|| self.controls.gamepads.unplugged().map(str::to_string))
             .unwrap_or_default();
         let label = ui
             .label(RichText::new(text).color(colour))
@@ -505,7 +494,7 @@ impl Workbench {
         egui::CollapsingHeader::new("Flight")
             .default_open(true)
             .show(ui, |ui| flight::flight_panel(ui, model, self));
-        let device = self.gamepads.active().is_some();
+        let device = self.controls.gamepads.active().is_some();
         let controls = egui::CollapsingHeader::new("Controls")
             .id_salt("controls")
             .default_open(device)

@@ -31,7 +31,7 @@ const wasm = fs.readFileSync(wasmPath);
 const gzipped = zlib.gzipSync(wasm, { level: 9 }).length;
 const js = fs.readFileSync(wasmPath.replace(/_bg\.wasm$/, '.js'));
 const jsGzipped = zlib.gzipSync(js, { level: 9 }).length;
-console.log(`wasm: ${(wasm.length / 1e6).toFixed(2)} MB raw, ${(gzipped / 1e6).toFixed(2)} MB gzipped (goal ≤ 2.5 MB); JS glue ${(jsGzipped / 1e3).toFixed(1)} kB gzipped`);
+console.log(`wasm: ${(wasm.length / 1e6).toFixed(2)} MB raw, ${(gzipped / 1e6).toFixed(3)} MB gzipped (goal ≤ 2.2 MB); JS glue ${(jsGzipped / 1e3).toFixed(1)} kB gzipped`);
 if (baselineWasm) {
   const b = fs.readFileSync(baselineWasm);
   const bz = zlib.gzipSync(b, { level: 9 }).length;

@@ -350,8 +350,13 @@ fn test() -> Result<(), String> {
     // What the browser tests need, made beside the native build and tests in cargo folders of
     // their own: the native build leaves a core idle while one crate's front end runs, a binary
     // links or the tests run, and the wasm build (target/web) and the package's tools fill it
-    // (docs/performance.md: what else was tried there made the native build slower).
-    let browser = std::thread::spawn(e2e::prepare_in_background);
+    // (docs/performance.md: what else was tried there made the native build slower). Then the
+    // Python package's venv, whose downloads and unpacking leave the cores to the build.
+    let browser = std::thread::spawn(|| {
+        let prepared = e2e::prepare_in_background()?;
+        python::test_venv()?;
+        Ok::<_, String>(prepared)
+    });
     // The workspace's tests in the suite's one native configuration (xtask has none).
     // The Python package's native module links against the interpreter that loads it, so it
     // has no Rust tests of its own: its wheel is built and tested below.

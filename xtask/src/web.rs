@@ -178,6 +178,9 @@ const ONE_CALLER_INLINE_MAX_SIZE: u32 = 500;
 /// largest is 46 kB, the gzipped wasm is 20 kB smaller, and the cold load's median (9 loads
 /// each) went 1620 → 1266 ms on WebGL2 and 847 → 752 ms on WebGPU; the steady frame stayed the
 /// same (3.92 → 3.82 ms on WebGPU).
+///
+/// `--converge` runs the passes again until the module stops shrinking: 10 kB less gzipped
+/// than one run (2 226 → 2 216 kB), where `-Oz` saved 3 kB; it takes a minute or two more.
 fn optimise(wasm: &Path) -> Result<(), String> {
     let wasm_opt = root().join("tests/e2e/node_modules/.bin/wasm-opt");
     if !wasm_opt.exists() {
@@ -195,6 +198,7 @@ fn optimise(wasm: &Path) -> Result<(), String> {
         .args([
             "-Os",
             &format!("--one-caller-inline-max-function-size={ONE_CALLER_INLINE_MAX_SIZE}"),
+            "--converge",
             "--enable-bulk-memory",
             "--enable-nontrapping-float-to-int",
             "--enable-sign-ext",
