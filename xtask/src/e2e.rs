@@ -108,27 +108,15 @@ fn live_tools(what: &str) -> Result<(PathBuf, PathBuf), String> {
     Ok((binary, python))
 }
 
-/// The browser tests of the app, of embedding and of the package, on both paths, on the build
-/// and tools [`prepare_in_background`] made; screenshots go to target/e2e-shots.
-pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
-    let port = serve_in_background(0)?;
-    let base = format!("http://127.0.0.1:{port}");
+/// The browser tests that leave a core idle, run beside the Python package's tests: a live
+/// vehicle through the bridge on both paths, and the package for authors (made from the same
+/// build). Returns the counts and whether every check passed; screenshots go to
+/// target/e2e-shots.
+pub fn test_live_and_package(prepared: &Prepared) -> Result<(u64, u64, bool), String> {
+    let base = format!("http://127.0.0.1:{}", serve_in_background(0)?);
     let shots = target_dir().join("e2e-shots");
     let shots = shots.to_string_lossy();
     let (mut passed, mut failed, mut ok) = (0, 0, true);
-    // One suite after another: SwiftShader keeps both cores busy, and two suites at a time
-    // took 744 s where one after another takes about 620 s (docs/performance.md).
-    for (script, variant) in [
-        ("app.test.mjs", "webgpu"),
-        ("app.test.mjs", "webgl"),
-        ("embed.test.mjs", "webgpu"),
-        ("embed.test.mjs", "webgl"),
-    ] {
-        let (p, f, success) = run_node(script, &[&base, variant, &shots])?;
-        passed += p;
-        failed += f;
-        ok &= success;
-    }
     let (binary, python) = live_tools("the live browser test")?;
     for variant in ["webgpu", "webgl"] {
         let (p, f, success) = run_node_with(
@@ -140,18 +128,32 @@ pub fn test(prepared: Prepared) -> Result<(u64, u64), String> {
         failed += f;
         ok &= success;
     }
-    // The package for authors, made from the same build.
-    let (p, f, success) = dist_checks(&shots, &prepared)?;
-    passed += p;
-    failed += f;
-    ok &= success;
-    println!("xtask: browser screenshots are in {shots}");
-    if ok {
-        Ok((passed, failed))
-    } else {
-        println!("xtask: browser tests: {passed} passed, {failed} failed");
-        Err("the browser tests failed".into())
+    let (p, f, success) = dist_checks(&shots, prepared)?;
+    Ok((passed + p, failed + f, ok && success))
+}
+
+/// The browser tests of the app and of embedding, on both paths, one suite after another:
+/// SwiftShader keeps both cores busy, and two suites at a time took 744 s where one after
+/// another takes about 620 s (docs/performance.md). Returns the counts and whether every check
+/// passed.
+pub fn test_app_and_embedding() -> Result<(u64, u64, bool), String> {
+    let base = format!("http://127.0.0.1:{}", serve_in_background(0)?);
+    let shots = target_dir().join("e2e-shots");
+    let shots = shots.to_string_lossy();
+    let (mut passed, mut failed, mut ok) = (0, 0, true);
+    for (script, variant) in [
+        ("app.test.mjs", "webgpu"),
+        ("app.test.mjs", "webgl"),
+        ("embed.test.mjs", "webgpu"),
+        ("embed.test.mjs", "webgl"),
+    ] {
+        let (p, f, success) = run_node(script, &[&base, variant, &shots])?;
+        passed += p;
+        failed += f;
+        ok &= success;
     }
+    println!("xtask: browser screenshots are in {shots}");
+    Ok((passed, failed, ok))
 }
 
 /// The baseline app of the web benchmark (`xtask/web-baseline`: eframe and wgpu drawing one

@@ -9,6 +9,7 @@ mod e2e;
 mod files;
 mod node;
 mod python;
+mod rustc_wrapper;
 mod vendor;
 mod venv;
 mod web;
@@ -21,9 +22,9 @@ const USAGE: &str = "usage: cargo xtask <task>
 tasks:
   test    the whole test suite: cargo fmt --check, the vendored crate against its patch,
           every build linted by clippy -D warnings (natively and for wasm), every test, each
-          benchmark run once, the doctests, cargo doc -D warnings, the core alone without the
-          renderer, the Python package's wheel and its tests, and the browser tests on WebGPU
-          and WebGL2 (installs what it needs first)
+          benchmark run once, the doctests, the API docs (rustdoc -D warnings), the core
+          alone without the renderer, the Python package's wheel and its tests, and the
+          browser tests on WebGPU and WebGL2 (installs what it needs first)
   bench   run the benchmarks (criterion) and print their figures
   build-web [--release]
           build the browser app into web/pkg (wasm-bindgen as a library; release adds LTO
@@ -55,7 +56,14 @@ tasks:
           patches (--check: only compare)";
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let raw: Vec<std::ffi::OsString> = std::env::args_os().skip(1).collect();
+    if let Some(code) = rustc_wrapper::invoked(&raw) {
+        return code;
+    }
+    let args: Vec<String> = raw
+        .iter()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
     let result = match args.first().map(String::as_str) {
         Some("test") => test(),
         Some("bench") => bench(),
@@ -309,7 +317,8 @@ fn clippy_driver() -> Result<PathBuf, String> {
 /// every dependency once more in a configuration nothing else reuses. The lint level goes to
 /// clippy-driver alone (`CLIPPY_ARGS`, as `cargo clippy -- -D warnings` passes it), not through
 /// `RUSTFLAGS`, which would change every dependency's build and share nothing with a plain
-/// `cargo build`.
+/// `cargo build`. clippy-driver is called through [`rustc_wrapper`], which also writes the
+/// library's docs when the build asks for them.
 pub(crate) fn linted_cargo() -> Result<Command, String> {
     let mut command = cargo();
     for (key, value) in lint_env()? {
@@ -319,14 +328,41 @@ pub(crate) fn linted_cargo() -> Result<Command, String> {
 }
 
 /// The environment of [`linted_cargo`], for a tool that runs cargo itself (maturin).
-pub(crate) fn lint_env() -> Result<[(&'static str, std::ffi::OsString); 2], String> {
+pub(crate) fn lint_env() -> Result<[(&'static str, std::ffi::OsString); 3], String> {
     Ok([
-        ("RUSTC_WORKSPACE_WRAPPER", clippy_driver()?.into_os_string()),
+        ("RUSTC_WORKSPACE_WRAPPER", wrapper()?.into_os_string()),
+        (
+            rustc_wrapper::CLIPPY_DRIVER,
+            clippy_driver()?.into_os_string(),
+        ),
         (
             "CLIPPY_ARGS",
             "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__".into(),
         ),
     ])
+}
+
+/// This program, copied once a run to target/tools/rustc-wrapper/ to be cargo's rustc wrapper
+/// ([`rustc_wrapper`]): at a path of its own, which cargo's fingerprints keep, and which a
+/// rebuild of xtask does not replace while cargo runs it. The copy is written beside and
+/// renamed into place, so a wrapper another cargo is running is never written over.
+fn wrapper() -> Result<PathBuf, String> {
+    static WRAPPER: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    WRAPPER
+        .get_or_init(|| {
+            let me = std::env::current_exe()
+                .map_err(|e| format!("cannot find this program's file: {e}"))?;
+            let dir = target_dir().join("tools/rustc-wrapper");
+            std::fs::create_dir_all(&dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+            let name = format!("xtask{}", std::env::consts::EXE_SUFFIX);
+            let (copy, path) = (dir.join(format!("{name}.new")), dir.join(name));
+            std::fs::copy(&me, &copy)
+                .and_then(|_| std::fs::rename(&copy, &path))
+                .map_err(|e| format!("cannot copy {} to {}: {e}", me.display(), path.display()))?;
+            Ok(path)
+        })
+        .clone()
 }
 
 /// The whole suite. Every build lints (see [`linted_cargo`]), and the native builds share one
@@ -343,10 +379,14 @@ fn test() -> Result<(), String> {
     run(fmt)?;
     vendor::vendor(&["--check".to_string()])?;
     web::ensure_wasm_target()?;
-    // xtask has no tests: it is linted in the build that runs it, not built again for release.
+    // xtask is linted in its own build and its tests (the rustc wrapper's arguments), not built
+    // again for release.
     let mut xtask = linted_cargo()?;
     xtask.args(["build", "--package", "xtask"]);
     run(xtask)?;
+    let mut xtask_tests = linted_cargo()?;
+    xtask_tests.args(["test", "--package", "xtask"]);
+    let (mut passed, mut failed) = run_counting_tests(xtask_tests)?;
     // What the browser tests need, made beside the native build and tests in cargo folders of
     // their own: the native build leaves a core idle while one crate's front end runs, a binary
     // links or the tests run, and the wasm build (target/web) and the package's tools fill it
@@ -370,19 +410,55 @@ fn test() -> Result<(), String> {
         "--profile",
         "ci",
     ];
+    // The library's API docs are written by rustdoc beside the library's compile, from this
+    // build's dependencies ([`rustc_wrapper`]); `cargo doc` would check every dependency again.
+    let doc_dir = target_dir().join("doc");
+    let stamp = doc_dir.join(rustc_wrapper::STAMP);
+    std::fs::create_dir_all(&doc_dir)
+        .map_err(|e| format!("cannot create {}: {e}", doc_dir.display()))?;
+    let _ = std::fs::remove_file(&stamp);
     let mut tests = linted_cargo()?;
-    tests.args(WORKSPACE_TESTS).arg("--all-targets");
-    let (mut passed, mut failed) = run_counting_tests(tests)?;
+    tests
+        .args(WORKSPACE_TESTS)
+        .arg("--all-targets")
+        .env(rustc_wrapper::DOC_DIR, &doc_dir);
+    let (p, f) = run_counting_tests(tests)?;
+    passed += p;
+    failed += f;
     let mut doctests = linted_cargo()?;
     doctests.args(WORKSPACE_TESTS).arg("--doc");
     let (p, f) = run_counting_tests(doctests)?;
     passed += p;
     failed += f;
-    // The library's documentation builds without a warning (broken links, missing docs).
-    let mut doc = linted_cargo()?;
-    doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
-        .env("RUSTDOCFLAGS", "-D warnings");
-    run(doc)?;
+    // The library's documentation builds without a warning (broken links, missing docs): by
+    // the build above, or, when the library was built before this run, by cargo doc.
+    if stamp.exists() {
+        eprintln!(
+            "xtask: the API docs were written beside the library's compile, without a warning ({})",
+            doc_dir.display()
+        );
+    } else {
+        let mut doc = linted_cargo()?;
+        doc.args(["doc", "--profile", "ci", "--no-deps", "--lib"])
+            .env("RUSTDOCFLAGS", "-D warnings");
+        run(doc)?;
+    }
+    // What the browser tests need (the wasm build lints the browser entry point, src/web.rs
+    // and src/web/, which only build for wasm).
+    let prepared = browser
+        .join()
+        .map_err(|_| "the browser tests' preparation panicked".to_string())
+        .and_then(|prepared| prepared);
+    let before_browser = |passed, failed, e| {
+        println!("xtask: {passed} passed, {failed} failed (before the browser tests)");
+        e
+    };
+    let prepared = prepared.map_err(|e| before_browser(passed, failed, e))?;
+    // The Python package: its wheel (on the core just built, with the widget of the browser
+    // tests' build), installed; its tests run beside the core alone, the live browser suites
+    // and the package's checks (docs/performance.md: they leave most of a core idle).
+    let venv = python::install_for_tests().map_err(|e| before_browser(passed, failed, e))?;
+    let python_tests = std::thread::spawn(move || python::test(&venv));
     // The simulation core must build and pass on its own, without the renderer.
     let mut core = linted_cargo()?;
     core.args([
@@ -400,30 +476,37 @@ fn test() -> Result<(), String> {
         "--test",
         "live",
     ]);
-    let (core_passed, core_failed) = run_counting_tests(core)?;
-    passed += core_passed;
-    failed += core_failed;
-    // The browser end-to-end tests, on WebGPU and on WebGL2 (the wasm build lints the browser
-    // entry point, src/web.rs and src/web/, which only build for wasm).
-    let prepared = browser
-        .join()
-        .map_err(|_| "the browser tests' preparation panicked".to_string())
-        .and_then(|prepared| prepared);
-    // The Python package: its wheel (on the core just built, with the widget of the browser
-    // tests' build), installed, and its tests.
-    let prepared = prepared.and_then(|prepared| {
-        let (p, f) = python::test()?;
+    let core = run_counting_tests(core);
+    // The browser tests: first those beside the Python tests, then the app's and embedding's,
+    // which keep both cores busy, alone. A failed check does not stop the suites after it.
+    let beside = core.and_then(|(p, f)| {
         passed += p;
         failed += f;
-        Ok(prepared)
+        e2e::test_live_and_package(&prepared)
     });
-    match prepared.and_then(e2e::test) {
-        Ok((p, f)) => {
-            passed += p;
-            failed += f;
+    let python = python_tests
+        .join()
+        .map_err(|_| "the Python package's tests panicked".to_string())
+        .and_then(|result| result);
+    let alone = beside.and_then(|(p, f, beside_ok)| {
+        passed += p;
+        failed += f;
+        let (p, f) = python?;
+        passed += p;
+        failed += f;
+        let (p, f, alone_ok) = e2e::test_app_and_embedding()?;
+        passed += p;
+        failed += f;
+        Ok(beside_ok && alone_ok)
+    });
+    match alone {
+        Ok(true) => {}
+        Ok(false) => {
+            println!("xtask: {passed} passed, {failed} failed");
+            return Err("the browser tests failed".into());
         }
         Err(e) => {
-            println!("xtask: {passed} passed, {failed} failed (before the browser tests)");
+            println!("xtask: {passed} passed, {failed} failed");
             return Err(e);
         }
     }

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{root, run, run_counting, target_dir};
+use crate::{root, run, target_dir};
 
 /// The pinned packages the tests run with, from python/requirements-test.txt.
 fn requirements() -> Result<Vec<String>, String> {
@@ -140,35 +140,52 @@ pub fn install(venv: &Path, wheel: &Path) -> Result<(), String> {
     run(pip)
 }
 
-/// The package's tests, on the wheel of the suite's `ci` profile: the counts of pytest's
-/// summary line.
-pub fn test() -> Result<(u64, u64), String> {
+/// The package as its tests use it: the wheel of the suite's `ci` profile (with the widget of
+/// the browser tests' build), installed into the test venv; returns the venv.
+pub fn install_for_tests() -> Result<PathBuf, String> {
     let venv = test_venv()?;
     widget_assets()?;
     let wheel = build_wheel(&venv, "ci", Linking::Here)?;
     install(&venv, &wheel)?;
+    Ok(venv)
+}
+
+/// The package's tests and its benchmark script, on the package [`install_for_tests`] put in
+/// `venv`: the counts of pytest's summary line. They run beside other steps of the suite (they
+/// keep a core busy less than the time they take: JupyterLab and Notebook start, a browser
+/// draws the widget), so their output goes to target/python-tests.log and is shown when they
+/// are done.
+pub fn test(venv: &Path) -> Result<(u64, u64), String> {
+    let log = target_dir().join("python-tests.log");
+    let _ = std::fs::remove_file(&log);
     let mut pytest = Command::new(venv.join("bin/pytest"));
     pytest
         .current_dir(root())
         .args(["-q", "python/tests"])
         .env("STEREOFLIGHT_BIN", target_dir().join("ci/stereoflight"));
-    let (passed, failed, ok) = run_counting(pytest, |line| {
-        (line.contains(" passed") || line.contains(" failed")) && line.contains(" in ")
-    })?;
+    let tests = crate::run_logged(pytest, &log);
+    let output = std::fs::read_to_string(&log).unwrap_or_default();
+    print!("{output}");
+    let (mut passed, mut failed) = (0, 0);
+    for line in output.lines() {
+        if (line.contains(" passed") || line.contains(" failed")) && line.contains(" in ") {
+            passed += crate::count_before(line, " passed");
+            failed += crate::count_before(line, " failed");
+        }
+    }
+    if let Err(e) = tests {
+        return Err(format!(
+            "the Python package's tests failed ({passed} passed, {failed} failed): {e}"
+        ));
+    }
     // The benchmark script, once on small inputs, so that it keeps working.
     let mut bench = Command::new(venv.join("bin/python"));
     bench
         .current_dir(root())
         .args(["python/bench/bench.py", "--quick"])
         .env("STEREOFLIGHT_BIN", target_dir().join("ci/stereoflight"));
-    run(bench)?;
-    if ok {
-        Ok((passed, failed))
-    } else {
-        Err(format!(
-            "the Python package's tests failed ({passed} passed, {failed} failed)"
-        ))
-    }
+    crate::run_logged(bench, &log)?;
+    Ok((passed, failed))
 }
 
 /// `cargo xtask wheel`: the release wheel users install, in target/wheels/release, linked
