@@ -108,14 +108,20 @@ fn live_tools(what: &str) -> Result<(PathBuf, PathBuf), String> {
     Ok((binary, python))
 }
 
+/// web/ served on a free port for a browser suite, and the folder of its screenshots
+/// (target/e2e-shots): the suite's two arguments besides the path.
+fn served() -> Result<(String, String), String> {
+    let base = format!("http://127.0.0.1:{}", serve_in_background(0)?);
+    let shots = target_dir().join("e2e-shots");
+    Ok((base, shots.to_string_lossy().into_owned()))
+}
+
 /// The browser tests that leave a core idle, run beside the Python package's tests: a live
 /// vehicle through the bridge on both paths, and the package for authors (made from the same
 /// build). Returns the counts and whether every check passed; screenshots go to
 /// target/e2e-shots.
 pub fn test_live_and_package(prepared: &Prepared) -> Result<(u64, u64, bool), String> {
-    let base = format!("http://127.0.0.1:{}", serve_in_background(0)?);
-    let shots = target_dir().join("e2e-shots");
-    let shots = shots.to_string_lossy();
+    let (base, shots) = served()?;
     let (mut passed, mut failed, mut ok) = (0, 0, true);
     let (binary, python) = live_tools("the live browser test")?;
     for variant in ["webgpu", "webgl"] {
@@ -137,9 +143,7 @@ pub fn test_live_and_package(prepared: &Prepared) -> Result<(u64, u64, bool), St
 /// another takes about 620 s (docs/performance.md). Returns the counts and whether every check
 /// passed.
 pub fn test_app_and_embedding() -> Result<(u64, u64, bool), String> {
-    let base = format!("http://127.0.0.1:{}", serve_in_background(0)?);
-    let shots = target_dir().join("e2e-shots");
-    let shots = shots.to_string_lossy();
+    let (base, shots) = served()?;
     let (mut passed, mut failed, mut ok) = (0, 0, true);
     for (script, variant) in [
         ("app.test.mjs", "webgpu"),

@@ -499,16 +499,14 @@ fn test() -> Result<(), String> {
         failed += f;
         Ok(beside_ok && alone_ok)
     });
-    match alone {
-        Ok(true) => {}
-        Ok(false) => {
-            println!("xtask: {passed} passed, {failed} failed");
-            return Err("the browser tests failed".into());
-        }
-        Err(e) => {
-            println!("xtask: {passed} passed, {failed} failed");
-            return Err(e);
-        }
+    let failure = match alone {
+        Ok(true) => None,
+        Ok(false) => Some("the browser tests failed".to_string()),
+        Err(e) => Some(e),
+    };
+    if let Some(e) = failure {
+        println!("xtask: {passed} passed, {failed} failed");
+        return Err(e);
     }
     println!(
         "xtask: {passed} passed, {failed} failed in {:.0} s",
@@ -537,8 +535,9 @@ pub(crate) fn run_counting(
         for line in BufReader::new(stdout).lines().map_while(Result::ok) {
             println!("{line}");
             if summary(&line) {
-                passed += count_before(&line, " passed");
-                failed += count_before(&line, " failed");
+                let (p, f) = counts_in(&line);
+                passed += p;
+                failed += f;
             }
         }
     }
@@ -559,8 +558,13 @@ fn run_counting_tests(command: Command) -> Result<(u64, u64), String> {
     }
 }
 
+/// The passed and failed counts of a summary line ("ok. 8 passed; 0 failed; …").
+pub(crate) fn counts_in(line: &str) -> (u64, u64) {
+    (count_before(line, " passed"), count_before(line, " failed"))
+}
+
 /// The number just before `label` in "ok. 8 passed; 0 failed; …".
-pub(crate) fn count_before(text: &str, label: &str) -> u64 {
+fn count_before(text: &str, label: &str) -> u64 {
     text.find(label)
         .and_then(|end| text[..end].rsplit([' ', '.']).next()?.parse().ok())
         .unwrap_or(0)

@@ -169,8 +169,9 @@ pub fn test(venv: &Path) -> Result<(u64, u64), String> {
     let (mut passed, mut failed) = (0, 0);
     for line in output.lines() {
         if (line.contains(" passed") || line.contains(" failed")) && line.contains(" in ") {
-            passed += crate::count_before(line, " passed");
-            failed += crate::count_before(line, " failed");
+            let (p, f) = crate::counts_in(line);
+            passed += p;
+            failed += f;
         }
     }
     if let Err(e) = tests {
