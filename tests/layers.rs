@@ -341,3 +341,84 @@ fn a_planted_upward_import_is_named() {
             .is_err_and(|e| e.contains("two layers"))
     );
 }
+
+/// The JS modules of `web/stereoflight/` and what each imports of the others, as the table of
+/// docs/architecture.md (`| module | what it is | uses |`) has them: `(module, uses)`.
+fn js_modules_from_doc(doc: &str) -> Vec<(String, Vec<String>)> {
+    doc.lines()
+        .skip_while(|line| !line.starts_with("| module | what it is | uses |"))
+        .skip(2)
+        .take_while(|line| line.starts_with('|'))
+        .map(|line| {
+            let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+            let module = cells[1].trim_matches('`').to_string();
+            let uses = cells[cells.len() - 2]
+                .split(',')
+                .map(str::trim)
+                .filter(|u| !u.is_empty() && *u != "—")
+                .map(|u| format!("{u}.js"))
+                .collect();
+            (module, uses)
+        })
+        .collect()
+}
+
+/// The sibling modules a JS module imports (`from './x.js'`), sorted.
+fn js_imports(source: &str) -> Vec<String> {
+    let mut found: Vec<String> = source
+        .match_indices("from './")
+        .filter_map(|(at, quote)| {
+            let rest = &source[at + quote.len()..];
+            Some(rest[..rest.find('\'')?].to_string())
+        })
+        .collect();
+    found.sort();
+    found.dedup();
+    found
+}
+
+#[test]
+fn the_js_modules_import_what_the_map_says() {
+    let mapped = js_modules_from_doc(&doc());
+    let dir = root().join("web/stereoflight");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|name| name.ends_with(".js"))
+        .collect();
+    files.sort();
+    let mut names: Vec<String> = mapped.iter().map(|(m, _)| m.clone()).collect();
+    names.sort();
+    assert_eq!(
+        names, files,
+        "docs/architecture.md's table of web/stereoflight/ and the folder differ"
+    );
+    for (module, mut uses) in mapped {
+        uses.sort();
+        let source = std::fs::read_to_string(dir.join(&module)).unwrap();
+        assert_eq!(
+            js_imports(&source),
+            uses,
+            "web/stereoflight/{module} imports other modules than docs/architecture.md says"
+        );
+    }
+}
+
+#[test]
+fn a_js_import_is_read_from_its_line() {
+    let source = "import { a } from './budget.js';\nimport init from '../pkg/x.js';\n\
+                  import { b, c } from './options.js';\n// import { d } from './budget.js';\n";
+    assert_eq!(js_imports(source), vec!["budget.js", "options.js"]);
+    let doc = "| module | what it is | uses |\n|---|---|---|\n| `a.js` | one, two | b, c |\n\
+               | `b.js` | none | — |\n\nafter\n";
+    assert_eq!(
+        js_modules_from_doc(doc),
+        vec![
+            (
+                "a.js".to_string(),
+                vec!["b.js".to_string(), "c.js".to_string()]
+            ),
+            ("b.js".to_string(), vec![]),
+        ]
+    );
+}

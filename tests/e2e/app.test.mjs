@@ -28,7 +28,7 @@ async function dropFile(page, path, name) {
     const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
     const data = new DataTransfer();
     data.items.add(new File([bytes], name));
-    const canvas = document.getElementById('stereoflight-canvas');
+    const canvas = document.getElementById('app').shadowRoot.querySelector('canvas');
     for (const type of ['dragenter', 'dragover', 'drop']) {
       canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
     }
@@ -58,6 +58,15 @@ try {
       `backend is '${backend}', expected '${EXPECTED_BACKEND[variant]}'`);
     await page.waitForTimeout(1500);
     assert(page.errors.length === 0, `console errors: ${page.errors.join(' | ')}`);
+    // The page is an instance that acts as the page: the canvas has the keys from the start,
+    // with no click-to-interact button over it and no notice box of its own.
+    const page_ = await page.evaluate(() => {
+      const root = document.getElementById('app').shadowRoot;
+      return { focused: root.activeElement?.tagName ?? null, shield: !!root.querySelector('.shield'),
+        box: !!root.querySelector('.notice'), status: getComputedStyle(document.getElementById('status')).display };
+    });
+    assert(page_.focused === 'CANVAS' && !page_.shield && !page_.box && page_.status === 'none',
+      `the page's instance: ${JSON.stringify(page_)}`);
   });
 
   await check('the canvas is not blank and shows the sphere', async () => {
@@ -253,7 +262,7 @@ try {
       await p.waitForTimeout(800);
       const dpr = descriptor.deviceScaleFactor;
       const size = await p.evaluate(() => {
-        const c = document.getElementById('stereoflight-canvas');
+        const c = document.getElementById('app').shadowRoot.querySelector('canvas');
         return { w: c.width, h: c.height, cw: c.clientWidth, ch: c.clientHeight, dpr: window.devicePixelRatio };
       });
       assert(size.dpr === dpr, `devicePixelRatio ${size.dpr}, expected ${dpr}`);
@@ -428,7 +437,7 @@ try {
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
       const before = await state(page);
       await page.evaluate(() => {
-        const gl = document.getElementById('stereoflight-canvas').getContext('webgl2');
+        const gl = document.getElementById('app').shadowRoot.querySelector('canvas').getContext('webgl2');
         const ext = gl && gl.getExtension('WEBGL_lose_context');
         if (!ext) throw new Error('no WEBGL_lose_context');
         ext.loseContext();
@@ -507,7 +516,7 @@ try {
     for (const n of notices) assert(n.message.length < 300, `a notice of ${n.message.length} characters`);
     assert(notices.some((n) => n.message.includes('3000 in all')), JSON.stringify(notices));
     const rect = await huge.evaluate(() => window.stereoflight.widgetRect('notices'));
-    const height = await huge.evaluate(() => document.querySelector('canvas').clientHeight);
+    const height = await huge.evaluate(() => document.getElementById('app').shadowRoot.querySelector('canvas').clientHeight);
     assert(rect && rect[3] > 0 && rect[1] + rect[3] < height, `the notices at [${rect}] leave the ${height}-px canvas`);
     await shot(huge, '6b-folded-notices');
     assert(huge.errors.length === 0, `console errors: ${huge.errors.join(' | ')}`);
@@ -588,7 +597,7 @@ try {
     await waitForApp(phone);
     await phone.waitForTimeout(1500);
     const size = () => phone.evaluate(() => {
-      const c = document.getElementById('stereoflight-canvas');
+      const c = document.getElementById('app').shadowRoot.querySelector('canvas');
       return [c.width, c.height, c.clientWidth, c.clientHeight, window.devicePixelRatio];
     });
     await shot(phone, '7-phone');

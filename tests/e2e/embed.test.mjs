@@ -70,6 +70,30 @@ try {
       'the hammerhead to run again in view', 20_000);
   });
 
+  if (variant === 'webgl') {
+    await check('a lost WebGL context is drawn again on a fresh canvas, the flight running on', async () => {
+      await bringIntoView(page, '#hammerhead');
+      await until(page, live, 'hammerhead', '#hammerhead to draw');
+      const before = await page.evaluate(() => {
+        const instance = document.getElementById('hammerhead').instance;
+        const canvas = document.getElementById('hammerhead').shadowRoot.querySelector('canvas');
+        window.__lostCanvas = canvas;
+        const ext = canvas.getContext('webgl2')?.getExtension('WEBGL_lose_context');
+        if (!ext) throw new Error('no WEBGL_lose_context');
+        ext.loseContext();
+        setTimeout(() => ext.restoreContext(), 300);
+        return instance.state().t;
+      });
+      await until(page, (t) => {
+        const el = document.getElementById('hammerhead');
+        const canvas = el.shadowRoot.querySelector('canvas');
+        return canvas && canvas !== window.__lostCanvas && el.instance.isLive && el.instance.state().t > t + 0.3;
+      }, before, 'a fresh canvas and the clock running on', 30_000);
+      const stats = await elementStats(page, '#hammerhead', 'docs-hammerhead-restored');
+      assert(stats.variance > 100 && stats.colours > 30, `blank after the rebuild: ${JSON.stringify(stats)}`);
+    });
+  }
+
   await check('the JS API calls take effect and events arrive', async () => {
     await bringIntoView(page, '#fig1');
     await until(page, live, 'fig1', '#fig1 to draw');

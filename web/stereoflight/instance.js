@@ -1,5 +1,7 @@
-// One embedded instance: its WebAssembly handle, its canvas in a shadow root, the events it
-// emits, its notices, and its part in the page's budget of GPU contexts.
+// One instance: its WebAssembly handle, its canvas in a shadow root, the events it emits, its
+// notices, and its part in the page's budget of GPU contexts. An embedded instance (`mount`, the
+// element) lives inside someone else's page; the whole app's page (`main.js`) is an instance too,
+// made with `{ handle }`, which fills the page and acts as the page.
 import { WebHandle } from '../pkg/stereoflight.js';
 import { holds, inTurn, release as releaseContext, take } from './budget.js';
 import { LiveSocket } from './live_socket.js';
@@ -16,6 +18,7 @@ export const STYLE = `
   canvas { display: block; width: 100%; height: 100%; touch-action: none; outline: none; }
   .frame:focus-within::after { content: ''; position: absolute; inset: 0; pointer-events: none;
           outline: 3px solid #ffb347; outline-offset: -3px; }
+  .frame.whole:focus-within::after { content: none; }
   .shield { position: absolute; inset: 0; cursor: pointer; background: transparent; border: 0;
           padding: 0; margin: 0; width: 100%; height: 100%; }
   .shield span { position: absolute; right: 8px; bottom: 8px; padding: 2px 8px; border-radius: 4px;
@@ -50,7 +53,6 @@ export function touchesOnce(canvas) {
   }
 }
 
-/// One embedded instance. Create with `mount`.
 /// The whole app's page beside the script at `scriptUrl`, or 'index.html' where the script has
 /// no hierarchical location (a blob: or data: module).
 function appBeside(scriptUrl) {
@@ -61,8 +63,24 @@ function appBeside(scriptUrl) {
   }
 }
 
+/// Why no GPU path started, for a message that says what to try.
+function noGpuPath(error) {
+  const gpu = 'gpu' in navigator ? 'WebGPU has no adapter here' : 'this browser has no WebGPU';
+  let gl = 'WebGL2 is not available';
+  try {
+    if (document.createElement('canvas').getContext('webgl2')) gl = 'WebGL2 failed to start';
+  } catch {
+    // No WebGL2 context can be made: as said.
+  }
+  return `stereoflight cannot draw in this browser: ${gpu}, and ${gl}. `
+    + `Try a current Chrome, Edge, Firefox or Safari with hardware acceleration on. (${error})`;
+}
+
+/// One instance. Embedded ones are made by `mount` and the element.
 export class Instance {
   #host;
+  // The whole app's page rather than an instance in someone else's: see the constructor.
+  #whole;
   #options;
   #listeners;
   #visible = false;
@@ -114,8 +132,15 @@ export class Instance {
     return this.#call('paused', () => this.#handle.paused());
   }
 
-  constructor(host, options) {
+  /// An instance in `host` with `options` (the app's URL keys). `page` is for the whole app's
+  /// page only: `{ handle }`, the `WebHandle` that page made from its own URL, every key read
+  /// by the app as typed and a bad one shown as the app's own notice. That instance acts as the
+  /// page: it has the keys from the start (no click-to-interact button, Tab moves among the
+  /// app's own widgets), the app shows the notices and takes dropped files itself, and its links
+  /// are to that page. Of `options` it reads `log` and `autoplay` only.
+  constructor(host, options, page = null) {
     this.#host = host;
+    this.#whole = page !== null;
     this.#options = { ...options };
     this.#listeners = new Map(EVENTS.map((e) => [e, new Set()]));
     this.#userPaused = options.autoplay === false || options.autoplay === 0
@@ -126,33 +151,42 @@ export class Instance {
     this.#root.innerHTML = `<style>${STYLE}</style><div class="frame"></div>`
       + '<div class="sr" role="status" aria-live="polite"></div>';
     this.#frame = this.#root.querySelector('.frame');
+    this.#frame.classList.toggle('whole', this.#whole);
     this.#announcer = this.#root.querySelector('.sr');
-    // Tab and Escape always leave the instance: caught on the way down (egui's canvas and its
-    // hidden text field never see them), so egui cannot hold the page's focus.
-    this.#root.addEventListener('keydown', (event) => {
-      if (event.key !== 'Tab' && event.key !== 'Escape') return;
-      event.stopPropagation();
-      if (event.key === 'Escape') this.#root.activeElement?.blur();
-    }, true);
+    // Tab and Escape always leave an embedded instance: caught on the way down (egui's canvas
+    // and its hidden text field never see them), so egui cannot hold the page's focus.
+    if (!this.#whole) {
+      this.#root.addEventListener('keydown', (event) => {
+        if (event.key !== 'Tab' && event.key !== 'Escape') return;
+        event.stopPropagation();
+        if (event.key === 'Escape') this.#root.activeElement?.blur();
+      }, true);
+    }
     // Reduced motion: nothing moves until the reader presses play.
-    if (typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches) {
+    const still = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+    if (still) {
       options = { ...options, autoplay: 0 };
       this.#options.autoplay = 0;
       this.#userPaused = true;
     }
-    if (options.width) host.style.width = cssLength(options.width);
-    if (options.height) host.style.height = cssLength(options.height);
-    this.#handle = new WebHandle(queryOf(this.#options));
-    // A link from an instance opens the whole app, beside this script (where the script has
-    // a location of its own: a notebook's widget is a blob without one, and links relative).
-    this.#handle.setLinkBase(appBeside(import.meta.url));
+    if (this.#whole) {
+      this.#handle = page.handle;
+      if (still) this.#handle.pause();
+    } else {
+      if (options.width) host.style.width = cssLength(options.width);
+      if (options.height) host.style.height = cssLength(options.height);
+      this.#handle = new WebHandle(queryOf(this.#options));
+      // A link from an instance opens the whole app, beside this script (where the script has
+      // a location of its own: a notebook's widget is a blob without one, and links relative).
+      this.#handle.setLinkBase(appBeside(import.meta.url));
+    }
     // A live vehicle's WebSocket, opened when the app follows one (`live=`, connectLive()).
     this.#live = new LiveSocket(this.#handle);
-    // The notices are shown here, in the page's own small box, not by the app as well.
-    const notices = JSON.parse(this.#handle.takeNotices());
+    // An embedded instance shows the notices in its own small box, not in the app as well.
+    const notices = this.#whole ? [] : JSON.parse(this.#handle.takeNotices());
     if (serverProblem()) notices.push({ key: 'server', message: serverProblem() });
     this.showNotices(notices);
-    this.#acceptDrops();
+    if (!this.#whole) this.#acceptDrops();
     if (this.#options.log) this.loadLog(this.#options.log).catch(() => {});
     this.#observer = new IntersectionObserver((entries) => {
       for (const entry of entries) this.setVisible(entry.isIntersecting);
@@ -425,8 +459,7 @@ export class Instance {
   /// One frame's bookkeeping: a lost device, and the 'state' and 'switch' events.
   #follow(lost) {
     if (lost) {
-      this.park();
-      this.wake(true);
+      this.#rebuild();
       return;
     }
     const done = JSON.parse(this.#handle.takeGoalsDone());
@@ -485,6 +518,17 @@ export class Instance {
       + `held in the ${s.chart} chart${s.paused ? ', paused' : ''}`);
   }
 
+  /// Draws again on a fresh canvas and GPU context, from the simulation's CPU state, after the
+  /// device or the context was lost (a driver reset, a GPU process crash, a context the browser
+  /// took back); a flight that was running runs on.
+  #rebuild() {
+    const running = !this.#handle.paused();
+    this.park();
+    this.wake(true).then(() => {
+      if (running && !this.#destroyed && this.isLive) this.#handle.play();
+    });
+  }
+
   setVisible(visible) {
     this.#visible = visible;
     if (visible) {
@@ -524,12 +568,55 @@ export class Instance {
       lastUsed: () => this.#lastUsed,
       park: () => this.park(),
     });
-    this.#frame.innerHTML = '';
     const canvas = document.createElement('canvas');
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', 'stereoflight: attitude on the sphere S and the stereographic planes');
-    // Not focusable until clicked (or its button pressed): the page keeps its keyboard and its
-    // scrolling.
+    // A lost WebGL context is given back by the browser when kept (the default is to drop it
+    // for good), and drawn on again from the CPU state.
+    canvas.addEventListener('webglcontextlost', (event) => event.preventDefault());
+    canvas.addEventListener('webglcontextrestored', () => {
+      if (this.#canvas === canvas && !this.#destroyed && !this.#stopped) this.#rebuild();
+    });
+    this.#frame.innerHTML = '';
+    touchesOnce(canvas);
+    this.#canvas = canvas;
+    if (this.#whole) {
+      // The whole page: the keys are the app's from the start.
+      canvas.tabIndex = 0;
+      this.#frame.append(canvas);
+    } else {
+      this.#shield(canvas);
+    }
+    try {
+      this.#attaching = this.#handle.attach(canvas);
+      try {
+        await this.#attaching;
+      } finally {
+        this.#attaching = null;
+      }
+      // Destroyed meanwhile: destroy() releases the handle once this call has ended.
+      if (this.#destroyed) return;
+      if (this.#whole) {
+        canvas.focus({ preventScroll: true });
+        return;
+      }
+      // eframe's hidden text field (it takes typed text and the phone keyboard's): named, and
+      // out of the Tab order (eframe focuses it itself), so Tab leaves the instance.
+      for (const input of this.#root.querySelectorAll('input')) {
+        input.setAttribute('aria-label', 'stereoflight text input');
+        input.tabIndex = -1;
+      }
+    } catch (e) {
+      releaseContext(this);
+      if (this.#destroyed) return;
+      this.#showFailure(noGpuPath(e));
+      this.#emit('error', String(e));
+    }
+  }
+
+  /// An embedded instance's canvas is not focusable until clicked (or its button pressed): the
+  /// page keeps its keyboard and its scrolling.
+  #shield(canvas) {
     canvas.tabIndex = -1;
     // A button over the picture: Tab reaches it, Enter or a click hands the instance the keys.
     const shield = document.createElement('button');
@@ -554,29 +641,6 @@ export class Instance {
       if (canvas.isConnected && !shield.isConnected) this.#frame.append(shield);
     });
     this.#frame.append(canvas, shield);
-    touchesOnce(canvas);
-    this.#canvas = canvas;
-    try {
-      this.#attaching = this.#handle.attach(canvas);
-      try {
-        await this.#attaching;
-      } finally {
-        this.#attaching = null;
-      }
-      // Destroyed meanwhile: destroy() releases the handle once this call has ended.
-      if (this.#destroyed) return;
-      // eframe's hidden text field (it takes typed text and the phone keyboard's): named, and
-      // out of the Tab order (eframe focuses it itself), so Tab leaves the instance.
-      for (const input of this.#root.querySelectorAll('input')) {
-        input.setAttribute('aria-label', 'stereoflight text input');
-        input.tabIndex = -1;
-      }
-    } catch (e) {
-      releaseContext(this);
-      if (this.#destroyed) return;
-      this.#showFailure(`stereoflight cannot draw here: ${e}. It needs WebGPU or WebGL2.`);
-      this.#emit('error', String(e));
-    }
   }
 
   /// Replaces the picture with a readable message.
@@ -609,9 +673,15 @@ export class Instance {
   }
 
   /// Shows `notices` in the instance's one notice box, which replaces what it showed before (a
-  /// run of live attribute changes once stacked a box on a box).
+  /// run of live attribute changes once stacked a box on a box); the whole app's page shows
+  /// them in the app, beside its own.
   showNotices(notices) {
     if (!notices.length) return;
+    if (this.#whole) {
+      for (const n of notices) this.#handle.addNotice(n.key, n.message);
+      this.#notices = notices;
+      return;
+    }
     this.#noticeBox?.remove();
     const box = document.createElement('div');
     box.className = 'notice';
