@@ -1,7 +1,9 @@
 // Browser end-to-end tests of the app, on one path: `node app.test.mjs BASE_URL webgpu|webgl SHOTS`.
 // Run by `cargo xtask test` against its own server. Every step saves a screenshot in SHOTS.
 //
-// What it checks: the page loads without console errors on the expected backend; the canvas
+// What it checks: the page loads without console errors on the expected backend, its instance
+// holding the keys from the start; (WebGL2) a browser with neither GPU path is told what to
+// try; the canvas
 // is not blank and the sphere view is drawn; keys change the attitude; the hammerhead button
 // flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a notice
 // and the app runs on defaults; phones at their own device scale fly, scroll, pinch and tap by
@@ -434,6 +436,22 @@ try {
   }
 
   if (variant === 'webgl') {
+    await check('a browser with neither WebGPU nor WebGL2 is told so, and what to try', async () => {
+      // This path has no WebGPU adapter; WebGL2 is taken away before the page's scripts run.
+      const p = await openPage(browser, `${base}/index.html`, {}, () => {
+        const getContext = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+          return type === 'webgl2' || type === 'webgl' ? null : getContext.call(this, type, ...rest);
+        };
+      });
+      await p.waitForFunction(() => document.getElementById('app').shadowRoot?.querySelector('.failed'),
+        null, { timeout: 60_000, polling: 100 });
+      const text = await p.evaluate(() => document.getElementById('app').shadowRoot.querySelector('.failed').textContent);
+      assert(/WebGPU/.test(text) && text.includes('WebGL2 is not available') && text.includes('Try a current'),
+        `the page says: ${text}`);
+      await shot(p, '5a-no-gpu-path');
+      await p.context().close();
+    });
     await check('a lost WebGL context is rebuilt without losing the flight', async () => {
       const before = await state(page);
       await page.evaluate(() => {

@@ -38,6 +38,7 @@ export const STYLE = `
           currentColor; border-radius: 3px; cursor: pointer; }
   .failed { position: absolute; inset: 0; display: flex; align-items: center; padding: 1em;
           font: 14px/1.5 system-ui, sans-serif; color: #ffe3d0; background: #4a2418; }
+  .whole .failed { justify-content: center; padding: 1em max(1em, calc(50% - 20em)); font-size: 16px; }
 `;
 
 /// Lets a finger reach the app once, as touches. A browser sends a touch both as pointer
