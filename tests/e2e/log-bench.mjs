@@ -98,7 +98,7 @@ function dropAndTime() {
   return new Promise((resolve) => {
     const data = new DataTransfer();
     data.items.add(window.__log);
-    const canvas = document.getElementById('stereoflight-canvas');
+    const canvas = document.getElementById('app').shadowRoot.querySelector('canvas');
     const t0 = performance.now();
     for (const type of ['dragenter', 'dragover', 'drop']) {
       canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
