@@ -6,6 +6,9 @@
 // loads alternating, and printed as stereoflight's ratio to it: on a software GPU an absolute
 // time says more about the machine than about the program.
 //
+// Given another build of the app as the baseline (its page's URL and its .wasm), the same
+// figures compare two trees, interleaved alike, the other one flying the hammerhead too.
+//
 // Prints, for the release build: the .wasm transfer size gzipped; the cold load to the app's
 // first frame on 127.0.0.1 in headless Chromium (a fresh browser context each time, so nothing
 // is cached), measured in the page with performance.now() from navigation start; and the mean
@@ -178,6 +181,7 @@ async function measure(page, seconds) {
 // the same build's steady frame measured 3.6 to 9.4 ms over those windows; so each figure is
 // printed with the host's steal share meanwhile.
 const STEADY_FLAGS = ['--js-flags=--no-wasm-dynamic-tiering'];
+const STEADY_RUNS = 3;
 
 // Pins the main thread of Chromium's renderer processes to core 0, and every other thread of
 // Chromium to the other cores.
@@ -205,12 +209,14 @@ async function hammerheadFrame(browser, variant, settle, before, url = `${base}/
   if (backend !== EXPECTED_BACKEND[variant]) throw new Error(`${url} on ${variant}: backend ${backend}`);
   const note = before ? before() : '';
   await page.waitForTimeout(settle);
-  if (app) {
+  // Another build of the app given as the baseline (an A/B of two trees) flies it too.
+  const flies = app || await page.evaluate(() => typeof window.stereoflight.runManeuver === 'function');
+  if (flies) {
     await page.evaluate(() => window.stereoflight.runManeuver('hammerhead'));
     await page.waitForTimeout(1000);
   }
   const m = await measure(page, 10);
-  m.phase = app ? (await page.evaluate(() => JSON.parse(window.stereoflight.state()))).phase : '';
+  m.phase = flies ? (await page.evaluate(() => JSON.parse(window.stereoflight.state()))).phase : '';
   m.note = note;
   await context.close();
   return { backend, m };
@@ -223,7 +229,7 @@ const baselineFrame = async (browser, variant, settle, before) =>
 const line = (m) => `${m.mean.toFixed(2)} ms for the whole frame, of which the app's own part (model, UI layout, scenes, render passes) ${m.app.toFixed(2)} ms; CPU time of the page's main thread ${m.mainMs.toFixed(1)} ms a frame (all the renderer process's threads ${m.rendererMs.toFixed(1)} ms); ${m.fps.toFixed(1)} frames/s (${m.frames} frames, phase at the end '${m.phase}'); host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
 
 const ratio = (a, b) => (b > 0 ? (a / b).toFixed(2) : 'n/a');
-const baseLine = (m) => `${m.mean.toFixed(2)} ms a frame; main thread ${m.mainMs.toFixed(1)} ms a frame; ${m.fps.toFixed(1)} frames/s; host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
+const baseLine = (m) => `${m.mean.toFixed(2)} ms a frame${Number.isFinite(m.app) ? ` (the app's own part ${m.app.toFixed(2)} ms)` : ''}; main thread ${m.mainMs.toFixed(1)} ms a frame; ${m.fps.toFixed(1)} frames/s; host's steal ${(100 * m.steal).toFixed(0)}%${m.note}`;
 
 for (const variant of ['webgpu', 'webgl']) {
   const loads = [];
@@ -253,27 +259,33 @@ for (const variant of ['webgpu', 'webgl']) {
     await browser.close();
   }
   browser = await launch(variant, STEADY_FLAGS);
-  let steady;
-  let baseSteady;
+  // Three of each, alternating: the baseline's frame is half a millisecond, which the VM's
+  // host moves by tens of percent from one 10-s window to the next. Each figure is the run
+  // with the median whole frame.
+  const steadies = [];
+  const baseSteadies = [];
+  const pinned = () => (pinRenderer() ? '' : '; one core: not pinned');
   try {
-    ({ m: steady } = await hammerheadFrame(browser, variant, 3000,
-      () => (pinRenderer() ? '' : '; one core: not pinned')));
-    if (baselineBase) {
-      baseSteady = await baselineFrame(browser, variant, 3000,
-        () => (pinRenderer() ? '' : '; one core: not pinned'));
+    for (let i = 0; i < STEADY_RUNS; i++) {
+      steadies.push((await hammerheadFrame(browser, variant, 3000, pinned)).m);
+      if (baselineBase) baseSteadies.push(await baselineFrame(browser, variant, 3000, pinned));
     }
   } finally {
     await browser.close();
   }
+  const byFrame = (ms) => [...ms].sort((a, b) => a.mean - b.mean)[Math.floor(ms.length / 2)];
+  const steady = byFrame(steadies);
+  const baseSteady = baselineBase ? byFrame(baseSteadies) : null;
+  const frames = (ms) => ms.map((m) => m.mean.toFixed(2)).join(', ');
   const list = (xs) => xs.map((x) => x.toFixed(0)).join(', ');
   console.log(`${backend}: cold load to first frame ${median(loads).toFixed(0)} ms (median of ${loads.length}: ${list(loads)}; goal ≤ 1000 ms; host's steal ${(100 * loadSteal).toFixed(0)}%)`);
   console.log(`${backend}: first non-blank screenshot ${median(shots).toFixed(0)} ms (median of ${shots.length}: ${list(shots)})`);
   console.log(`${backend}: CPU time per frame during the hammerhead, all views (goal ≤ 4 ms):`);
-  console.log(`  steady (all wasm optimised, main thread on its own core): ${line(steady)}`);
+  console.log(`  steady (all wasm optimised, main thread on its own core): ${line(steady)} (whole frame of each run: ${frames(steadies)} ms)`);
   console.log(`  as it is, 9 s after load:                                ${line(plain)}`);
   if (baselineBase) {
     console.log(`${backend} baseline (one triangle): cold load to first frame ${median(baseLoads).toFixed(0)} ms (${list(baseLoads)}); first non-blank screenshot ${median(baseShots).toFixed(0)} ms (${list(baseShots)})`);
-    console.log(`  steady: ${baseLine(baseSteady)}`);
+    console.log(`  steady: ${baseLine(baseSteady)} (each run: ${frames(baseSteadies)} ms)`);
     console.log(`  as it is: ${baseLine(basePlain)}`);
     console.log(`${backend} ratios, stereoflight / baseline: load to first frame ${ratio(median(loads), median(baseLoads))}; first non-blank screenshot ${ratio(median(shots), median(baseShots))}; steady frame ${ratio(steady.mean, baseSteady.mean)}; frame as it is ${ratio(plain.mean, basePlain.mean)}`);
   }
