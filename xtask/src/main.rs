@@ -366,8 +366,8 @@ fn wrapper() -> Result<PathBuf, String> {
 }
 
 /// The whole suite. Every build lints (see [`linted_cargo`]), and the native builds share one
-/// configuration (the `ci` profile of Cargo.toml: release at opt-level 1, without debug info,
-/// which builds a fresh clone in 8.5 min instead of 10.5, with the same flags): the tests, the
+/// configuration (the `ci` profile of Cargo.toml: release without debug info, the workspace at
+/// opt-level 2 and its dependencies at 0, with the same flags): the tests, the
 /// benches (run once each, as tests), the examples, the doctests, the API docs and the core
 /// without the renderer reuse each other's dependencies.
 fn test() -> Result<(), String> {
