@@ -2,8 +2,8 @@
 // Run by `cargo xtask test` against its own server. Every step saves a screenshot in SHOTS.
 //
 // What it checks: the page loads without console errors on the expected backend, its instance
-// holding the keys from the start; (WebGL2) a browser with neither GPU path is told what to
-// try; the canvas
+// holding the keys from the start, and still under prefers-reduced-motion until play; (WebGL2)
+// a browser with neither GPU path is told what to try; the canvas
 // is not blank and the sphere view is drawn; keys change the attitude; the hammerhead button
 // flies the figure and the readouts pass zenith, then nadir; a bad URL parameter shows a notice
 // and the app runs on defaults; phones at their own device scale fly, scroll, pinch and tap by
@@ -505,6 +505,17 @@ try {
     });
   }
   await page.context().close();
+
+  await check('prefers-reduced-motion: the page waits for play', async () => {
+    const p = await openPage(browser, `${base}/index.html?maneuver=loop`, { reducedMotion: 'reduce' });
+    await waitForApp(p);
+    await p.waitForTimeout(1000);
+    const still = await state(p);
+    assert(still.paused && still.t === 0, `the page ran without play: ${JSON.stringify({ paused: still.paused, t: still.t })}`);
+    await p.evaluate(() => window.stereoflight.play());
+    await until(p, (s) => s.t > 0.2, 'the loop to fly after play', 30_000);
+    await p.context().close();
+  });
 
   await check('a bad URL parameter shows its notice and the app runs on defaults', async () => {
     const bad = await openPage(browser, `${base}/index.html?view=bogus&threshold=99&maneuver=loop`);
