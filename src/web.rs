@@ -141,7 +141,8 @@ impl WebHandle {
             .map(|p| p.message())
     }
 
-    /// Whether the GPU device was lost (the page then calls [`Self::restart`]).
+    /// Whether the GPU device was lost (the page's instance then parks it and draws again on a
+    /// fresh canvas with [`Self::attach`]).
     #[wasm_bindgen(js_name = gpuLost)]
     pub fn gpu_lost(&self) -> bool {
         self.shared.borrow().gpu_lost

@@ -136,9 +136,9 @@ export class Instance {
   /// An instance in `host` with `options` (the app's URL keys). `page` is for the whole app's
   /// page only: `{ handle }`, the `WebHandle` that page made from its own URL, every key read
   /// by the app as typed and a bad one shown as the app's own notice. That instance acts as the
-  /// page: it has the keys from the start (no click-to-interact button, Tab moves among the
-  /// app's own widgets), the app shows the notices and takes dropped files itself, and its links
-  /// are to that page. Of `options` it reads `log` and `autoplay` only.
+  /// page: it has the keys from the start (no click-to-interact button, Tab and Escape not
+  /// caught), the app shows the notices and takes dropped files itself, and its links are to
+  /// that page. Of `options` it reads `log` and `autoplay` only.
   constructor(host, options, page = null) {
     this.#host = host;
     this.#whole = page !== null;
